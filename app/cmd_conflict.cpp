@@ -1,0 +1,59 @@
+// duet conflict INSTANCE --a FROM,TO --b FROM,TO: one look-up in the conflict relation.
+#include <iostream>
+
+#include "app/command.hpp"
+#include "app/common.hpp"
+
+namespace duet::app {
+namespace {
+
+struct ConflictFlags {
+  std::string instance;
+  std::string a;
+  std::string b;
+  bool json = false;
+  RelationFlags relation;
+};
+
+ArmState parse_state(const Instance& instance, int arm, const std::string& text) {
+  const auto comma = text.find(',');
+  if (comma == std::string::npos || text.find(',', comma + 1) != std::string::npos)
+    throw std::runtime_error(std::string("--") + static_cast<char>(arm_name(arm) + 32) +
+                             ": expected FROM,TO (nodes are task ids or 'home')");
+  return {parse_node(instance, arm, text.substr(0, comma)),
+          parse_node(instance, arm, text.substr(comma + 1))};
+}
+
+void run(const ConflictFlags& f) {
+  const Instance instance = Instance::load(f.instance);
+  const ArmState a = parse_state(instance, 0, f.a);
+  const ArmState b = parse_state(instance, 1, f.b);
+  // One look-up needs no full relation: force the on-demand mode.
+  RelationFlags flags = f.relation;
+  flags.dense_limit = 0;
+  const LoadedRelation loaded = load_relation(instance, flags);
+  const bool c = loaded.relation->conflict(a, b);
+  if (f.json) {
+    print_json({{"conflict", c}});
+    return;
+  }
+  std::cout << "A " << (a.is_pose() ? "at " : "moving ") << f.a << " vs B "
+            << (b.is_pose() ? "at " : "moving ") << f.b << ": " << (c ? "conflict" : "no conflict")
+            << "\n";
+}
+
+const CommandRegistrar reg{
+    22, [](CLI::App& app) {
+      auto f = std::make_shared<ConflictFlags>();
+      auto* sub = app.add_subcommand(
+          "conflict", "whether two arm states conflict (FROM == TO: standing at the pose)");
+      sub->add_option("instance", f->instance, "instance JSON file")->required();
+      sub->add_option("--a", f->a, "arm A's state FROM,TO")->required();
+      sub->add_option("--b", f->b, "arm B's state FROM,TO")->required();
+      sub->add_flag("--json", f->json, "machine-readable output");
+      add_relation_flags(sub, f->relation);
+      sub->callback([f] { run(*f); });
+    }};
+
+}  // namespace
+}  // namespace duet::app

@@ -1,0 +1,254 @@
+#include "model/conflict.hpp"
+
+#include <chrono>
+#include <cmath>
+#include <thread>
+
+#include "model/hash.hpp"
+
+namespace duet {
+namespace {
+
+constexpr std::uint64_t kAlgorithmVersion = 1;  // bump when the pair test changes
+constexpr double kRoundoff = 1e-9;              // mm; keeps pruning safe against rounding
+
+struct Shapes {
+  std::array<Vec2, 3> p;  // segment starts: base, base, elbow
+  std::array<Vec2, 3> q;  // segment ends:   base, elbow, tool
+};
+
+Shapes shapes_at(const ArmModel& arm, const StateSweep& w, double s) {
+  const Config q{w.q0.q1 + s * w.dq.q1, w.q0.q2 + s * w.dq.q2};
+  const ArmPose pose = forward(arm, q);
+  return {{arm.base, arm.base, pose.elbow}, {arm.base, pose.elbow, pose.tool}};
+}
+
+std::array<double, 3> radii(const ArmModel& arm) {
+  return {arm.base_radius.value(), arm.link1_radius.value(), arm.link2_radius.value()};
+}
+
+// Link pairs (k, l) as bits 3k + l; the base-base pair is never tested: bases do not
+// move, and the instance rejects homes (hence bases) that touch.
+constexpr unsigned kAllPairs = 0x1FEu;
+
+struct Box2 {
+  double s, h, t, g;
+  unsigned mask;
+};
+
+void parallel_for(std::uint32_t count, int threads, const auto& body) {
+  std::atomic<std::uint32_t> next{0};
+  auto worker = [&] {
+    for (;;) {
+      const std::uint32_t begin = next.fetch_add(16);
+      if (begin >= count) return;
+      const std::uint32_t end = std::min(count, begin + 16);
+      for (std::uint32_t i = begin; i < end; ++i) body(i);
+    }
+  };
+  std::vector<std::thread> pool;
+  for (int t = 1; t < threads; ++t) pool.emplace_back(worker);
+  worker();
+  for (auto& th : pool) th.join();
+}
+
+}  // namespace
+
+std::vector<ArmState> all_states(int nodes) {
+  std::vector<ArmState> states;
+  states.reserve(state_count(nodes));
+  for (int v = 0; v < nodes; ++v)
+    for (int u = 0; u <= v; ++u) states.push_back({u, v});  // ascending state_index
+  return states;
+}
+
+StateSweep make_sweep(const ArmModel& arm, const Config& from, const Config& to, double margin) {
+  StateSweep w;
+  w.q0 = from;
+  w.dq = {to.q1 - from.q1, to.q2 - from.q2};
+  const double v1 = arm.link1.value() * std::abs(w.dq.q1);
+  w.speed = {0.0, v1, v1 + arm.link2.value() * std::abs(w.dq.q1 + w.dq.q2)};
+  // Samples every <= 10 mm of axis travel; any s is within 1/(2K) of a sample.
+  const int k = std::max(1, static_cast<int>(std::ceil(w.speed[2] / 10.0)));
+  const auto r = radii(arm);
+  for (int i = 0; i <= k; ++i) {
+    const Shapes sh = shapes_at(arm, w, static_cast<double>(i) / k);
+    for (std::size_t c = 0; c < 3; ++c) {
+      const double grow = r[c] + margin + w.speed[c] / (2.0 * k) + kRoundoff;
+      w.box[c].add(sh.p[c], grow);
+      w.box[c].add(sh.q[c], grow);
+    }
+  }
+  for (const auto& b : w.box) w.all.add(b);
+  return w;
+}
+
+bool sweeps_conflict(const ArmModel& arm_a, const StateSweep& a, const ArmModel& arm_b,
+                     const StateSweep& b, double margin, double tolerance) {
+  if (!a.all.overlaps(b.all)) return false;
+  unsigned root = 0;
+  for (unsigned k = 0; k < 3; ++k)
+    for (unsigned l = 0; l < 3; ++l)
+      if ((kAllPairs >> (3 * k + l) & 1u) && a.box[k].overlaps(b.box[l])) root |= 1u << (3 * k + l);
+  if (root == 0) return false;
+
+  const auto ra = radii(arm_a);
+  const auto rb = radii(arm_b);
+  thread_local std::vector<Box2> stack;
+  stack.clear();
+  stack.push_back({0.5, 0.5, 0.5, 0.5, root});
+  while (!stack.empty()) {
+    const Box2 box = stack.back();
+    stack.pop_back();
+    const Shapes sa = shapes_at(arm_a, a, box.s);
+    const Shapes sb = shapes_at(arm_b, b, box.t);
+    unsigned keep = 0;
+    double slack_a = 0.0;
+    double slack_b = 0.0;
+    for (unsigned k = 0; k < 3; ++k) {
+      for (unsigned l = 0; l < 3; ++l) {
+        if (!(box.mask >> (3 * k + l) & 1u)) continue;
+        const double gap =
+            segment_distance(sa.p[k], sa.q[k], sb.p[l], sb.q[l]) - ra[k] - rb[l] - 2.0 * margin;
+        if (gap <= 0.0) return true;  // the shapes at (s, t) touch: a true conflict
+        const double da = a.speed[k] * box.h;
+        const double db = b.speed[l] * box.g;
+        if (gap > da + db + kRoundoff) continue;  // proven apart on the whole box
+        if (da + db <= tolerance) return true;    // within tolerance of touching
+        keep |= 1u << (3 * k + l);
+        slack_a = std::max(slack_a, da);
+        slack_b = std::max(slack_b, db);
+      }
+    }
+    if (keep == 0) continue;
+    if (slack_a >= slack_b) {
+      const double h = box.h / 2.0;
+      stack.push_back({box.s - h, h, box.t, box.g, keep});
+      stack.push_back({box.s + h, h, box.t, box.g, keep});
+    } else {
+      const double g = box.g / 2.0;
+      stack.push_back({box.s, box.h, box.t - g, g, keep});
+      stack.push_back({box.s, box.h, box.t + g, g, keep});
+    }
+  }
+  return false;
+}
+
+ConflictRelation::ConflictRelation(const Instance& instance, const ConflictOptions& options,
+                                   Deferred)
+    : instance_(&instance), options_(options) {
+  if (!(options_.tolerance_mm > 0.0) || !std::isfinite(options_.tolerance_mm))
+    throw std::invalid_argument("tolerance: must be a finite number > 0 mm");
+  const double margin = instance.safety_margin().value();
+  for (int arm = 0; arm < kArms; ++arm) {
+    const auto& nodes = instance.nodes(arm);
+    count_[arm] = state_count(nodes.size());
+    auto& sweeps = sweeps_[arm];
+    sweeps.resize(count_[arm]);
+    for (const ArmState st : all_states(nodes.size()))
+      sweeps[state_index(st)] =
+          make_sweep(instance.arm(arm), nodes.config[st.u], nodes.config[st.v], margin);
+  }
+  dense_ = static_cast<std::uint64_t>(count_[0]) * count_[1] <= options_.dense_limit;
+  row_words_ = (count_[1] + 63) / 64;
+}
+
+ConflictRelation::ConflictRelation(const Instance& instance, const ConflictOptions& options)
+    : ConflictRelation(instance, options, Deferred{}) {
+  if (dense_) build_dense();
+}
+
+bool ConflictRelation::compute(std::uint32_t ia, std::uint32_t ib) const {
+  tests_.fetch_add(1, std::memory_order_relaxed);
+  return sweeps_conflict(instance_->arm(0), sweeps_[0][ia], instance_->arm(1), sweeps_[1][ib],
+                         instance_->safety_margin().value(), options_.tolerance_mm);
+}
+
+void ConflictRelation::build_dense() {
+  const auto start = std::chrono::steady_clock::now();
+  bits_.assign(row_words_ * count_[0], 0);
+  auto set = [&](std::uint32_t ia, std::uint32_t ib) {
+    bits_[ia * row_words_ + ib / 64] |= 1ULL << (ib % 64);
+  };
+  auto get = [&](std::uint32_t ia, std::uint32_t ib) {
+    return bits_[ia * row_words_ + ib / 64] >> (ib % 64) & 1ULL;
+  };
+  const int na = instance_->nodes(0).size();
+  const int nb = instance_->nodes(1).size();
+  const int threads = options_.threads > 0
+                          ? options_.threads
+                          : static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
+  // A row is one A state; rows are written by one thread each. Phase 1: every pair with
+  // a pose on at least one side.
+  std::vector<std::uint32_t> pose_b(static_cast<std::size_t>(nb));
+  for (int w = 0; w < nb; ++w) pose_b[w] = state_index({w, w});
+  const std::vector<ArmState> a_states = all_states(na);
+  parallel_for(count_[0], threads, [&](std::uint32_t ia) {
+    if (a_states[ia].is_pose()) {
+      for (std::uint32_t ib = 0; ib < count_[1]; ++ib)
+        if (compute(ia, ib)) set(ia, ib);
+    } else {
+      for (const auto ib : pose_b)
+        if (compute(ia, ib)) set(ia, ib);
+    }
+  });
+  // Phase 2: move-move. A move's shadow contains its end poses, so a conflict of either
+  // end pose with the other move implies the move-move conflict without a test.
+  std::vector<ArmState> b_moves;
+  for (const ArmState sb : all_states(nb))
+    if (!sb.is_pose()) b_moves.push_back(sb);
+  std::vector<ArmState> a_moves;
+  for (const ArmState sa : a_states)
+    if (!sa.is_pose()) a_moves.push_back(sa);
+  parallel_for(static_cast<std::uint32_t>(a_moves.size()), threads, [&](std::uint32_t m) {
+    const ArmState sa = a_moves[m];
+    const std::uint32_t ia = state_index(sa);
+    const std::uint32_t pu = state_index({sa.u, sa.u});
+    const std::uint32_t pv = state_index({sa.v, sa.v});
+    for (const ArmState sb : b_moves) {
+      const std::uint32_t ib = state_index(sb);
+      const bool implied =
+          get(pu, ib) || get(pv, ib) || get(ia, pose_b[sb.u]) || get(ia, pose_b[sb.v]);
+      if (implied || compute(ia, ib)) set(ia, ib);
+    }
+  });
+  build_seconds_ = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+}
+
+void ConflictRelation::adopt_bits(std::vector<std::uint64_t> bits, double load_seconds) {
+  bits_ = std::move(bits);
+  build_seconds_ = load_seconds;
+  from_cache_ = true;
+}
+
+bool ConflictRelation::conflict(ArmState a, ArmState b) const {
+  const std::uint32_t ia = state_index(a);
+  const std::uint32_t ib = state_index(b);
+  if (dense_) return bits_[ia * row_words_ + ib / 64] >> (ib % 64) & 1ULL;
+  const std::uint64_t key = static_cast<std::uint64_t>(ia) * count_[1] + ib;
+  {
+    std::lock_guard lock(memo_mutex_);
+    if (const auto it = memo_.find(key); it != memo_.end()) return it->second;
+  }
+  const bool c = compute(ia, ib);
+  std::lock_guard lock(memo_mutex_);
+  memo_.emplace(key, c);
+  return c;
+}
+
+std::uint64_t ConflictRelation::cache_key(const Instance& instance,
+                                          const ConflictOptions& options) {
+  Hasher h;
+  h.u64(kAlgorithmVersion).f64(options.tolerance_mm).f64(instance.safety_margin().value());
+  for (int a = 0; a < kArms; ++a) {
+    const ArmModel& arm = instance.arm(a);
+    h.f64(arm.base.x()).f64(arm.base.y()).f64(arm.link1.value()).f64(arm.link2.value());
+    for (const double r : radii(arm)) h.f64(r);
+    const auto& nodes = instance.nodes(a);
+    h.u64(static_cast<std::uint64_t>(nodes.size()));
+    for (const auto& q : nodes.config) h.f64(q.q1).f64(q.q2);
+  }
+  return h.digest();
+}
+
+}  // namespace duet

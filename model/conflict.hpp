@@ -1,0 +1,118 @@
+#pragma once
+// The shadow-space conflict relation (model.md section 3) between the states of arm A and
+// the states of arm B. A state is a pose (standing at node u) or a move between nodes u
+// and v; a move's shadow is the union of the arm's shapes along the straight joint-space
+// path, the same in both directions, so states are unordered node pairs.
+//
+// Guarantee (the "proven cover"): `conflict(a, b)` is true whenever the true shadows
+// intersect, and false whenever they are more than `tolerance` apart. Between those the
+// answer may be either. The test is a branch and bound over the two path parameters
+// (s, t) in [0,1]^2: on a parameter interval of half-width h around s, every point of a
+// link axis stays within V*h of its position at s, where V bounds the point's speed
+// along the path (link 1: L1|dq1|; link 2: L1|dq1| + L2|dq1 + dq2|, from differentiating
+// the forward kinematics). A box is discarded when the centre shapes are farther apart
+// than their radii plus V_A*h + V_B*g (a proof that no shapes in it touch); a conflict is
+// proven when the centre shapes touch, and declared when V_A*h + V_B*g <= tolerance with
+// the centre shapes within that slack.
+#include <atomic>
+#include <cstdint>
+#include <memory>
+#include <mutex>
+#include <unordered_map>
+#include <vector>
+
+#include "model/instance.hpp"
+
+namespace duet {
+
+struct ConflictOptions {
+  double tolerance_mm = 1.0;  // reported conflicts are at most this far apart
+  int threads = 0;            // 0: all hardware threads
+  // Above this many state pairs the relation is not precomputed but computed on demand.
+  std::uint64_t dense_limit = 40'000'000;
+};
+
+// Standing at u (u == v) or moving between u and v; node indices of that arm.
+struct ArmState {
+  int u = 0;
+  int v = 0;
+  [[nodiscard]] bool is_pose() const { return u == v; }
+};
+
+inline std::uint32_t state_index(ArmState s) {
+  const auto lo = static_cast<std::uint32_t>(std::min(s.u, s.v));
+  const auto hi = static_cast<std::uint32_t>(std::max(s.u, s.v));
+  return hi * (hi + 1) / 2 + lo;
+}
+inline std::uint32_t state_count(int nodes) {
+  const auto n = static_cast<std::uint32_t>(nodes);
+  return n * (n + 1) / 2;
+}
+
+// Every state of an arm with `nodes` nodes, in ascending state_index order.
+std::vector<ArmState> all_states(int nodes);
+
+// Precomputed geometry of one state: its path and conservative bounding boxes.
+struct StateSweep {
+  Config q0;
+  Config dq;                    // q(s) = q0 + s dq
+  std::array<double, 3> speed;  // bound on axis-point speed per unit s: base, link 1, link 2
+  std::array<Box, 3> box;       // bounding box of each shape's sweep (radius and margin included)
+  Box all;
+};
+
+StateSweep make_sweep(const ArmModel& arm, const Config& from, const Config& to, double margin);
+
+// The pair test itself, on two sweeps. Pure: no caching.
+bool sweeps_conflict(const ArmModel& arm_a, const StateSweep& a, const ArmModel& arm_b,
+                     const StateSweep& b, double margin, double tolerance);
+
+class ConflictRelation {
+ public:
+  // Builds the relation: dense (every pair precomputed in parallel) when the pair count
+  // is at most options.dense_limit, otherwise on demand (memoized).
+  ConflictRelation(const Instance& instance, const ConflictOptions& options);
+
+  [[nodiscard]] bool conflict(ArmState a, ArmState b) const;
+  [[nodiscard]] bool dense() const { return dense_; }
+  [[nodiscard]] std::uint32_t states(int arm) const { return count_[arm]; }
+  [[nodiscard]] double tolerance() const { return options_.tolerance_mm; }
+  [[nodiscard]] double build_seconds() const { return build_seconds_; }
+  [[nodiscard]] bool loaded_from_cache() const { return from_cache_; }
+  // Pair tests run so far (build plus on-demand), for statistics.
+  [[nodiscard]] std::uint64_t pair_tests() const { return tests_.load(); }
+
+  // Key of everything the relation depends on (geometry, node configurations, margin,
+  // tolerance, algorithm version), for the disk cache.
+  [[nodiscard]] static std::uint64_t cache_key(const Instance& instance,
+                                               const ConflictOptions& options);
+
+  // Raw dense bits (row per A state, `row_words()` words a row) for the cache.
+  [[nodiscard]] const std::vector<std::uint64_t>& bits() const { return bits_; }
+  [[nodiscard]] std::size_t row_words() const { return row_words_; }
+  // Adopts bits read from the cache (sizes already checked by the caller).
+  void adopt_bits(std::vector<std::uint64_t> bits, double load_seconds);
+
+  // Constructs without building, for the cache loader.
+  struct Deferred {};
+  ConflictRelation(const Instance& instance, const ConflictOptions& options, Deferred);
+  void build_dense();
+
+ private:
+  bool compute(std::uint32_t ia, std::uint32_t ib) const;
+
+  const Instance* instance_;
+  ConflictOptions options_;
+  std::array<std::uint32_t, kArms> count_{};
+  std::array<std::vector<StateSweep>, kArms> sweeps_;
+  bool dense_ = true;
+  std::size_t row_words_ = 0;
+  std::vector<std::uint64_t> bits_;
+  double build_seconds_ = 0.0;
+  bool from_cache_ = false;
+  mutable std::atomic<std::uint64_t> tests_{0};
+  mutable std::mutex memo_mutex_;
+  mutable std::unordered_map<std::uint64_t, bool> memo_;
+};
+
+}  // namespace duet

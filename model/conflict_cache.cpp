@@ -1,0 +1,129 @@
+#include "model/conflict_cache.hpp"
+
+#include <chrono>
+#include <cstdlib>
+#include <cstring>
+#include <filesystem>
+#include <fstream>
+
+#include "model/hash.hpp"
+
+namespace duet {
+namespace {
+
+constexpr char kMagic[8] = {'D', 'U', 'E', 'T', 'R', 'E', 'L', '1'};
+
+struct Header {
+  char magic[8];
+  std::uint64_t key;
+  std::uint64_t states_a;
+  std::uint64_t states_b;
+  std::uint64_t words;
+  std::uint64_t checksum;  // FNV-1a of the payload
+};
+
+std::uint64_t checksum(const std::vector<std::uint64_t>& words) {
+  return Hasher().bytes(words.data(), words.size() * sizeof(std::uint64_t)).digest();
+}
+
+// Reads and checks a cache file; returns the reason on rejection.
+std::string read_cache(const std::string& path, const ConflictRelation& rel, std::uint64_t key,
+                       std::vector<std::uint64_t>& out) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) return "missing";
+  Header h{};
+  if (!in.read(reinterpret_cast<char*>(&h), sizeof h)) return "truncated header";
+  if (std::memcmp(h.magic, kMagic, sizeof kMagic) != 0) return "not a duet relation cache";
+  if (h.key != key) return "stale (key mismatch)";
+  const std::uint64_t words = rel.row_words() * rel.states(0);
+  if (h.states_a != rel.states(0) || h.states_b != rel.states(1) || h.words != words)
+    return "size mismatch";
+  out.resize(words);
+  if (!in.read(reinterpret_cast<char*>(out.data()),
+               static_cast<std::streamsize>(words * sizeof(std::uint64_t))))
+    return "truncated payload";
+  if (in.peek() != std::char_traits<char>::eof()) return "trailing bytes";
+  if (checksum(out) != h.checksum) return "checksum mismatch";
+  return {};
+}
+
+void write_cache(const std::string& path, const ConflictRelation& rel, std::uint64_t key) {
+  namespace fs = std::filesystem;
+  fs::create_directories(fs::path(path).parent_path());
+  Header h{};
+  std::memcpy(h.magic, kMagic, sizeof kMagic);
+  h.key = key;
+  h.states_a = rel.states(0);
+  h.states_b = rel.states(1);
+  h.words = rel.bits().size();
+  h.checksum = checksum(rel.bits());
+  const std::string tmp =
+      path + ".tmp" + std::to_string(std::chrono::steady_clock::now().time_since_epoch().count());
+  {
+    std::ofstream out(tmp, std::ios::binary | std::ios::trunc);
+    out.write(reinterpret_cast<const char*>(&h), sizeof h);
+    out.write(reinterpret_cast<const char*>(rel.bits().data()),
+              static_cast<std::streamsize>(rel.bits().size() * sizeof(std::uint64_t)));
+    if (!out) {
+      std::error_code ec;
+      fs::remove(tmp, ec);
+      return;  // a cache that cannot be written is only a lost speed-up
+    }
+  }
+  fs::rename(tmp, path);  // atomic: readers see the old file or the whole new one
+}
+
+}  // namespace
+
+std::string default_cache_directory() {
+  if (const char* d = std::getenv("DUET_CACHE_DIR"); d && *d) return d;
+  if (const char* x = std::getenv("XDG_CACHE_HOME"); x && *x) return std::string(x) + "/duet";
+  if (const char* home = std::getenv("HOME"); home && *home)
+    return std::string(home) + "/.cache/duet";
+  return ".duet-cache";
+}
+
+const char* to_string(CacheOutcome c) {
+  switch (c) {
+    case CacheOutcome::Disabled:
+      return "disabled";
+    case CacheOutcome::Hit:
+      return "hit";
+    case CacheOutcome::Miss:
+      return "miss";
+    case CacheOutcome::Rebuilt:
+      return "rebuilt";
+  }
+  return "disabled";
+}
+
+LoadedRelation load_or_build_relation(const Instance& instance, const ConflictOptions& options,
+                                      const CacheOptions& cache) {
+  LoadedRelation out;
+  const auto start = std::chrono::steady_clock::now();
+  out.relation =
+      std::make_unique<ConflictRelation>(instance, options, ConflictRelation::Deferred{});
+  ConflictRelation& rel = *out.relation;
+  if (!rel.dense()) return out;
+  if (cache.directory.empty()) {
+    rel.build_dense();
+    return out;
+  }
+  const std::uint64_t key = ConflictRelation::cache_key(instance, options);
+  out.cache_file = cache.directory + "/relation-" + to_hex(key) + ".bin";
+  std::vector<std::uint64_t> bits;
+  const std::string problem = read_cache(out.cache_file, rel, key, bits);
+  if (problem.empty()) {
+    rel.adopt_bits(std::move(bits),
+                   std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count());
+    out.cache = CacheOutcome::Hit;
+    return out;
+  }
+  out.cache = problem == "missing" ? CacheOutcome::Miss : CacheOutcome::Rebuilt;
+  if (problem != "missing") out.cache_problem = problem;
+  rel.build_dense();
+  write_cache(out.cache_file, rel, key);
+  return out;
+}
+
+}  // namespace duet

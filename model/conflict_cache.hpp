@@ -1,0 +1,35 @@
+#pragma once
+// The dense conflict relation cached on disk. A cache file is trusted only when its
+// magic, format version, key (a hash of everything the relation depends on), sizes and
+// payload checksum all match; anything else (stale, truncated, corrupted) is rebuilt.
+#include <memory>
+#include <optional>
+#include <string>
+
+#include "model/conflict.hpp"
+
+namespace duet {
+
+struct CacheOptions {
+  std::string directory;  // empty: no cache
+};
+
+// Default cache folder: $DUET_CACHE_DIR, else $XDG_CACHE_HOME/duet, else ~/.cache/duet.
+std::string default_cache_directory();
+
+enum class CacheOutcome { Disabled, Hit, Miss, Rebuilt };
+const char* to_string(CacheOutcome c);
+
+struct LoadedRelation {
+  std::unique_ptr<ConflictRelation> relation;
+  CacheOutcome cache = CacheOutcome::Disabled;
+  std::string cache_file;
+  std::string cache_problem;  // why a present cache file was rejected
+};
+
+// Loads the dense relation from the cache or builds (and stores) it. On-demand relations
+// (too large to precompute) are never cached.
+LoadedRelation load_or_build_relation(const Instance& instance, const ConflictOptions& options,
+                                      const CacheOptions& cache);
+
+}  // namespace duet

@@ -1,0 +1,326 @@
+#include "model/instance.hpp"
+
+#include <cmath>
+#include <fstream>
+#include <set>
+#include <sstream>
+
+#include "model/hash.hpp"
+
+namespace duet {
+namespace {
+
+using nlohmann::json;
+
+[[noreturn]] void fail(const std::string& field, const std::string& reason) {
+  throw InstanceError(field + ": " + reason);
+}
+
+// Typed, path-aware access to the JSON tree: every failure names the field.
+void check_keys(const json& j, const std::string& path, const std::set<std::string>& allowed) {
+  if (!j.is_object()) fail(path.empty() ? "instance" : path, "expected an object");
+  for (const auto& [key, _] : j.items())
+    if (!allowed.count(key)) fail(path.empty() ? key : path + "." + key, "unknown field");
+}
+
+const json& member(const json& j, const std::string& path, const char* key) {
+  if (!j.contains(key)) fail(path.empty() ? key : path + "." + key, "missing");
+  return j.at(key);
+}
+
+double number(const json& j, const std::string& path) {
+  if (!j.is_number()) fail(path, "expected a number");
+  const double v = j.get<double>();
+  if (!std::isfinite(v)) fail(path, "not a finite number");
+  return v;
+}
+
+double positive(const json& j, const std::string& path) {
+  const double v = number(j, path);
+  if (!(v > 0.0)) fail(path, "must be > 0 (got " + j.dump() + ")");
+  return v;
+}
+
+double non_negative(const json& j, const std::string& path) {
+  const double v = number(j, path);
+  if (!(v >= 0.0)) fail(path, "must be >= 0 (got " + j.dump() + ")");
+  return v;
+}
+
+std::vector<double> numbers(const json& j, const std::string& path, std::size_t n) {
+  if (!j.is_array() || j.size() != n)
+    fail(path, "expected an array of " + std::to_string(n) + " numbers");
+  std::vector<double> out;
+  for (std::size_t i = 0; i < n; ++i)
+    out.push_back(number(j[i], path + "[" + std::to_string(i) + "]"));
+  return out;
+}
+
+Vec2 point(const json& j, const std::string& path) {
+  const auto v = numbers(j, path, 2);
+  return {v[0], v[1]};
+}
+
+ArmModel parse_arm(const json& j, const std::string& path, std::optional<Vec2>& home_point) {
+  check_keys(j, path,
+             {"base", "links", "radii", "elbow", "joint_limits_deg", "max_speed_deg_s",
+              "max_accel_deg_s2", "home"});
+  ArmModel arm;
+  arm.base = point(member(j, path, "base"), path + ".base");
+  const auto& links = member(j, path, "links");
+  if (!links.is_array() || links.size() != 2) fail(path + ".links", "expected [L1, L2]");
+  arm.link1 = Millimetres(positive(links[0], path + ".links[0]"));
+  arm.link2 = Millimetres(positive(links[1], path + ".links[1]"));
+
+  const std::string rpath = path + ".radii";
+  const auto& radii = member(j, path, "radii");
+  check_keys(radii, rpath, {"base", "link1", "link2"});
+  arm.base_radius = Millimetres(positive(member(radii, rpath, "base"), rpath + ".base"));
+  arm.link1_radius = Millimetres(positive(member(radii, rpath, "link1"), rpath + ".link1"));
+  arm.link2_radius = Millimetres(positive(member(radii, rpath, "link2"), rpath + ".link2"));
+
+  const auto& elbow = member(j, path, "elbow");
+  if (elbow == "positive")
+    arm.elbow_sign = 1;
+  else if (elbow == "negative")
+    arm.elbow_sign = -1;
+  else
+    fail(path + ".elbow", "expected \"positive\" (q2 > 0) or \"negative\" (q2 < 0)");
+
+  const std::string lpath = path + ".joint_limits_deg";
+  const auto& limits = member(j, path, "joint_limits_deg");
+  if (!limits.is_array() || limits.size() != 2)
+    fail(lpath, "expected [[q1min, q1max], [q2min, q2max]]");
+  for (std::size_t k = 0; k < 2; ++k) {
+    const std::string p = lpath + "[" + std::to_string(k) + "]";
+    const auto lim = numbers(limits[k], p, 2);
+    if (!(lim[0] < lim[1])) fail(p, "min must be below max");
+    if (lim[1] - lim[0] > 360.0) fail(p, "wider than 360 degrees");
+    arm.limits[k] = {degrees(lim[0]), degrees(lim[1])};
+  }
+  const std::string spath = path + ".max_speed_deg_s";
+  const auto& speed = member(j, path, "max_speed_deg_s");
+  if (!speed.is_array() || speed.size() != 2) fail(spath, "expected [joint 1, joint 2]");
+  for (std::size_t k = 0; k < 2; ++k)
+    arm.joints[k].max_speed =
+        degrees(positive(speed[k], spath + "[" + std::to_string(k) + "]")).value();
+  if (j.contains("max_accel_deg_s2")) {
+    const std::string apath = path + ".max_accel_deg_s2";
+    const auto& accel = j.at("max_accel_deg_s2");
+    if (!accel.is_array() || accel.size() != 2) fail(apath, "expected [joint 1, joint 2]");
+    for (std::size_t k = 0; k < 2; ++k)
+      arm.joints[k].max_accel =
+          degrees(positive(accel[k], apath + "[" + std::to_string(k) + "]")).value();
+  }
+
+  const std::string hpath = path + ".home";
+  const auto& home = member(j, path, "home");
+  check_keys(home, hpath, {"point", "joints_deg"});
+  if (home.contains("point") == home.contains("joints_deg"))
+    fail(hpath, "give exactly one of \"point\" (a tool point) or \"joints_deg\"");
+  if (home.contains("point")) {
+    home_point = point(home.at("point"), hpath + ".point");
+    const auto q = inverse(arm, *home_point);
+    if (!q) fail(hpath + ".point", "not reachable within the joint limits");
+    arm.home = *q;
+  } else {
+    const auto q = numbers(home.at("joints_deg"), hpath + ".joints_deg", 2);
+    arm.home = {degrees(q[0]).value(), degrees(q[1]).value()};
+    if (!within_limits(arm, arm.home)) fail(hpath + ".joints_deg", "outside the joint limits");
+  }
+  return arm;
+}
+
+Task parse_task(const json& j, const std::string& path) {
+  check_keys(j, path, {"id", "x", "y", "work", "arms"});
+  Task t;
+  const auto& id = member(j, path, "id");
+  if (!id.is_number_integer()) fail(path + ".id", "expected an integer");
+  t.id = id.get<int>();
+  t.point = {number(member(j, path, "x"), path + ".x"), number(member(j, path, "y"), path + ".y")};
+  if (j.contains("work")) t.work = Seconds(non_negative(j.at("work"), path + ".work"));
+  if (j.contains("arms")) {
+    const auto& arms = j.at("arms");
+    if (!arms.is_array() || arms.empty())
+      fail(path + ".arms", "expected a non-empty list of \"A\"/\"B\"");
+    t.allowed = {false, false};
+    for (const auto& a : arms) {
+      if (a == "A")
+        t.allowed[0] = true;
+      else if (a == "B")
+        t.allowed[1] = true;
+      else
+        fail(path + ".arms", "unknown arm " + a.dump());
+    }
+  }
+  return t;
+}
+
+ArmNodes build_nodes(const ArmModel& arm, int a, const std::vector<Task>& tasks) {
+  ArmNodes n;
+  n.task.push_back(-1);
+  n.config.push_back(arm.home);
+  n.node_of_task.assign(tasks.size(), -1);
+  for (std::size_t t = 0; t < tasks.size(); ++t) {
+    if (!tasks[t].allowed[a]) continue;
+    if (const auto q = inverse(arm, tasks[t].point)) {
+      n.node_of_task[t] = n.size();
+      n.task.push_back(static_cast<int>(t));
+      n.config.push_back(*q);
+    }
+  }
+  const auto size = static_cast<std::size_t>(n.size());
+  n.travel.resize(size * size);
+  for (std::size_t u = 0; u < size; ++u)
+    for (std::size_t v = 0; v < size; ++v)
+      n.travel[u * size + v] = travel_time(arm, n.config[u], n.config[v]).value();
+  return n;
+}
+
+json arm_json(const ArmModel& arm, const std::optional<Vec2>& home_point) {
+  json home;
+  if (home_point)
+    home["point"] = {home_point->x(), home_point->y()};
+  else
+    home["joints_deg"] = {to_degrees(Radians(arm.home.q1)), to_degrees(Radians(arm.home.q2))};
+  json j = {
+      {"base", {arm.base.x(), arm.base.y()}},
+      {"links", {arm.link1.value(), arm.link2.value()}},
+      {"radii",
+       {{"base", arm.base_radius.value()},
+        {"link1", arm.link1_radius.value()},
+        {"link2", arm.link2_radius.value()}}},
+      {"elbow", arm.elbow_sign > 0 ? "positive" : "negative"},
+      {"joint_limits_deg",
+       {{to_degrees(arm.limits[0].lo), to_degrees(arm.limits[0].hi)},
+        {to_degrees(arm.limits[1].lo), to_degrees(arm.limits[1].hi)}}},
+      {"max_speed_deg_s",
+       {to_degrees(Radians(arm.joints[0].max_speed)),
+        to_degrees(Radians(arm.joints[1].max_speed))}},
+      {"home", home},
+  };
+  if (arm.joints[0].max_accel > 0.0 || arm.joints[1].max_accel > 0.0)
+    j["max_accel_deg_s2"] = {to_degrees(Radians(arm.joints[0].max_accel)),
+                             to_degrees(Radians(arm.joints[1].max_accel))};
+  return j;
+}
+
+}  // namespace
+
+Instance::Instance(std::string name, std::array<ArmModel, kArms> arms,
+                   std::array<std::optional<Vec2>, kArms> home_points, std::vector<Task> tasks,
+                   Millimetres margin, bool return_home)
+    : name_(std::move(name)),
+      arms_(arms),
+      home_points_(home_points),
+      tasks_(std::move(tasks)),
+      margin_(margin),
+      return_home_(return_home) {
+  if (!(margin_.value() >= 0.0) || !std::isfinite(margin_.value()))
+    fail("safety_margin", "must be a finite number >= 0");
+  if (tasks_.empty()) fail("tasks", "no tasks");
+  std::set<int> ids;
+  for (std::size_t t = 0; t < tasks_.size(); ++t)
+    if (!ids.insert(tasks_[t].id).second)
+      fail("tasks[" + std::to_string(t) + "].id",
+           "duplicate task id " + std::to_string(tasks_[t].id));
+  for (int a = 0; a < kArms; ++a) {
+    if (!within_limits(arms_[a], arms_[a].home))
+      fail(std::string("arms.") + arm_name(a) + ".home", "outside the joint limits");
+    nodes_[a] = build_nodes(arms_[a], a, tasks_);
+  }
+  for (std::size_t t = 0; t < tasks_.size(); ++t)
+    if (nodes_[0].node_of_task[t] < 0 && nodes_[1].node_of_task[t] < 0) {
+      std::ostringstream os;
+      os << "task id " << tasks_[t].id << " at (" << tasks_[t].point.x() << ", "
+         << tasks_[t].point.y() << ") is reached by no allowed arm";
+      fail("tasks[" + std::to_string(t) + "]", os.str());
+    }
+  const auto ha = shapes(arms_[0], arms_[0].home, margin_.value());
+  const auto hb = shapes(arms_[1], arms_[1].home, margin_.value());
+  for (const auto& ca : ha)
+    for (const auto& cb : hb)
+      if (clearance(ca, cb) <= 0.0) fail("arms.B.home", "collides with arm A's home");
+  fingerprint_ = Hasher().str(to_json().dump()).digest();
+}
+
+Instance Instance::from_json(const json& j) {
+  check_keys(j, "", {"name", "arms", "safety_margin", "return_home", "tasks"});
+  std::string name = "unnamed";
+  if (j.contains("name")) {
+    if (!j.at("name").is_string()) fail("name", "expected a string");
+    name = j.at("name").get<std::string>();
+  }
+  const auto& arms = member(j, "", "arms");
+  check_keys(arms, "arms", {"A", "B"});
+  std::array<ArmModel, kArms> models;
+  std::array<std::optional<Vec2>, kArms> home_points;
+  for (int a = 0; a < kArms; ++a) {
+    const std::string key(1, arm_name(a));
+    models[a] = parse_arm(member(arms, "arms", key.c_str()), "arms." + key, home_points[a]);
+  }
+  Millimetres margin{0.0};
+  if (j.contains("safety_margin"))
+    margin = Millimetres(non_negative(j.at("safety_margin"), "safety_margin"));
+  bool return_home = true;
+  if (j.contains("return_home")) {
+    if (!j.at("return_home").is_boolean()) fail("return_home", "expected true or false");
+    return_home = j.at("return_home").get<bool>();
+  }
+  const auto& tasks = member(j, "", "tasks");
+  if (!tasks.is_array()) fail("tasks", "expected an array");
+  std::vector<Task> parsed;
+  for (std::size_t t = 0; t < tasks.size(); ++t)
+    parsed.push_back(parse_task(tasks[t], "tasks[" + std::to_string(t) + "]"));
+  return {std::move(name), models, home_points, std::move(parsed), margin, return_home};
+}
+
+Instance Instance::from_text(const std::string& text) {
+  json j;
+  try {
+    j = json::parse(text);
+  } catch (const json::parse_error& e) {
+    // nlohmann's message carries the byte position; keep it on one line.
+    std::string what = e.what();
+    throw InstanceError("instance: malformed JSON (" + what + ")");
+  }
+  return from_json(j);
+}
+
+Instance Instance::load(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw InstanceError(path + ": cannot read the instance file");
+  std::ostringstream ss;
+  ss << in.rdbuf();
+  try {
+    return from_text(ss.str());
+  } catch (const InstanceError& e) {
+    throw InstanceError(path + ": " + e.what());
+  }
+}
+
+json Instance::to_json() const {
+  json tasks = json::array();
+  for (const auto& t : tasks_) {
+    json jt = {{"id", t.id}, {"x", t.point.x()}, {"y", t.point.y()}};
+    if (t.work.value() != 0.0) jt["work"] = t.work.value();
+    if (!(t.allowed[0] && t.allowed[1])) jt["arms"] = {t.allowed[0] ? "A" : "B"};
+    tasks.push_back(jt);
+  }
+  json j = {
+      {"name", name_},
+      {"arms",
+       {{"A", arm_json(arms_[0], home_points_[0])}, {"B", arm_json(arms_[1], home_points_[1])}}},
+      {"return_home", return_home_},
+      {"tasks", tasks}};
+  if (margin_.value() != 0.0) j["safety_margin"] = margin_.value();
+  return j;
+}
+
+int Instance::task_index(int id) const {
+  for (std::size_t t = 0; t < tasks_.size(); ++t)
+    if (tasks_[t].id == id) return static_cast<int>(t);
+  return -1;
+}
+
+}  // namespace duet

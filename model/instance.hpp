@@ -1,0 +1,90 @@
+#pragma once
+// The cell instance (model.md sections 1, 6): two arms and their tasks. Immutable and
+// validated on construction; the derived per-arm data (IK of every node, travel-time
+// matrix) is computed once here so that no algorithm recomputes or mutates it.
+#include <array>
+#include <cstdint>
+#include <nlohmann/json.hpp>
+#include <optional>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+#include "model/kinematics.hpp"
+
+namespace duet {
+
+// Thrown for every invalid instance; the message starts with the offending field.
+struct InstanceError : std::runtime_error {
+  using std::runtime_error::runtime_error;
+};
+
+inline constexpr int kArms = 2;
+enum class ArmId : int { A = 0, B = 1 };
+constexpr int idx(ArmId a) {
+  return static_cast<int>(a);
+}
+constexpr char arm_name(int a) {
+  return a == 0 ? 'A' : 'B';
+}
+
+struct Task {
+  int id = 0;
+  Vec2 point{0.0, 0.0};
+  Seconds work{0.0};
+  std::array<bool, kArms> allowed{true, true};  // which arms may serve it
+};
+
+// An arm's view of the instance: node 0 is home, nodes 1.. are the tasks this arm may
+// serve (allowed and reachable), in ascending task order.
+struct ArmNodes {
+  std::vector<int> task;          // node -> task index (-1 for home)
+  std::vector<Config> config;     // node -> joint configuration
+  std::vector<int> node_of_task;  // task index -> node, or -1
+  std::vector<double> travel;     // size() x size(), seconds, row-major
+
+  [[nodiscard]] int size() const { return static_cast<int>(task.size()); }
+  [[nodiscard]] Seconds travel_time(int from, int to) const {
+    return Seconds(travel[static_cast<std::size_t>(from) * task.size() + to]);
+  }
+};
+
+class Instance {
+ public:
+  // Parses and validates; throws InstanceError naming the field.
+  static Instance from_json(const nlohmann::json& j);
+  static Instance from_text(const std::string& text);
+  static Instance load(const std::string& path);
+
+  [[nodiscard]] nlohmann::json to_json() const;
+
+  [[nodiscard]] const std::string& name() const { return name_; }
+  [[nodiscard]] const ArmModel& arm(int a) const { return arms_[a]; }
+  [[nodiscard]] const ArmNodes& nodes(int a) const { return nodes_[a]; }
+  [[nodiscard]] const std::vector<Task>& tasks() const { return tasks_; }
+  [[nodiscard]] int num_tasks() const { return static_cast<int>(tasks_.size()); }
+  [[nodiscard]] Millimetres safety_margin() const { return margin_; }
+  [[nodiscard]] bool return_home() const { return return_home_; }
+  // Task index of a task id, or -1.
+  [[nodiscard]] int task_index(int id) const;
+  // Stable hash of the whole instance (its canonical JSON), for plans and caches.
+  [[nodiscard]] std::uint64_t fingerprint() const { return fingerprint_; }
+
+  // Builds from already-parsed parts (validates like from_json). `home_points` keeps
+  // how each home was given, for to_json.
+  Instance(std::string name, std::array<ArmModel, kArms> arms,
+           std::array<std::optional<Vec2>, kArms> home_points, std::vector<Task> tasks,
+           Millimetres margin, bool return_home);
+
+ private:
+  std::string name_;
+  std::array<ArmModel, kArms> arms_;
+  std::array<std::optional<Vec2>, kArms> home_points_;
+  std::vector<Task> tasks_;
+  Millimetres margin_{0.0};
+  bool return_home_ = true;
+  std::array<ArmNodes, kArms> nodes_;
+  std::uint64_t fingerprint_ = 0;
+};
+
+}  // namespace duet

@@ -1,0 +1,6 @@
+# One static library per solver family; each folder owns its CMakeLists.txt.
+add_subdirectory(core)
+add_subdirectory(timing)
+add_subdirectory(paper)
+add_subdirectory(bounds)
+add_subdirectory(search)
