@@ -1,0 +1,29 @@
+#pragma once
+// TSPLIB reader (NODE_COORD_SECTION, EDGE_WEIGHT_TYPE EUC_2D) and the mTSPLib reading of a
+// TSPLIB file as a routing relaxation: node 1 is the shared depot of every vehicle, every
+// other node a task any vehicle may serve with work 0, distances exact Euclidean (no
+// TSPLIB rounding, as the mTSPLib benchmark computes them).
+#include <string>
+#include <vector>
+
+#include "model/routing.hpp"
+
+namespace duet {
+
+struct TsplibInstance {
+  std::string name;
+  std::vector<double> x, y;  // node i (TSPLIB number i+1)
+};
+
+// Parses TSPLIB text; `source` names the input in errors. Throws std::runtime_error with a
+// one-line message ("SOURCE: ...") on a missing or bad DIMENSION, an unsupported
+// EDGE_WEIGHT_TYPE, a missing NODE_COORD_SECTION, a malformed, duplicate or out-of-range
+// node line, or a truncated coordinate section.
+TsplibInstance parse_tsplib(const std::string& text, const std::string& source);
+// Reads and parses a file ("cannot read PATH" if it cannot be opened).
+TsplibInstance read_tsplib(const std::string& path);
+
+// K >= 1 identical vehicles sharing node 1 as depot (throws std::invalid_argument otherwise).
+RoutingProblem routing_from_tsplib(const TsplibInstance& inst, int vehicles);
+
+}  // namespace duet

@@ -1,0 +1,77 @@
+#include "solvers/bounds/bounds.hpp"
+
+#include <algorithm>
+#include <chrono>
+
+#include "solvers/bounds/branch_and_cut.hpp"
+#include "solvers/bounds/heuristic.hpp"
+#include "solvers/bounds/lower_bounds.hpp"
+
+namespace duet {
+
+BoundReport compute_bounds(const RoutingProblem& p, const BoundOptions& options,
+                           const Termination& stop) {
+  using Clock = std::chrono::steady_clock;
+  const auto start = Clock::now();
+  auto elapsed = [&] { return std::chrono::duration<double>(Clock::now() - start).count(); };
+  const Termination deadline = Termination::after_seconds(options.time_limit) || stop;
+  BoundReport rep;
+
+  // Upper bound. The heuristic stops by its iteration count (deterministic); a guard at
+  // 40 % of the budget keeps it from eating branch and cut's time.
+  const Termination heuristic_stop = Termination::after_seconds(0.4 * options.time_limit) || stop;
+  bool have = false;
+  for (int run = 0; run < std::max(1, options.heuristic_runs); ++run) {
+    HeuristicOptions ho;
+    ho.seed = options.seed + static_cast<std::uint64_t>(run);
+    ho.iterations = options.heuristic_iterations;
+    const HeuristicResult h = solve_heuristic(p, ho, heuristic_stop);
+    if (!have || h.evaluation.makespan < rep.upper_bound) {
+      have = true;
+      rep.upper_bound = h.evaluation.makespan;
+      rep.tours = h.solution;
+      rep.evaluation = h.evaluation;
+      rep.upper_method = "heuristic";
+    }
+    if (heuristic_stop.should_stop()) break;
+  }
+
+  auto offer = [&](const std::string& method, double value) {
+    rep.lower_bounds.push_back({method, value});
+    if (rep.lower_method.empty() || value > rep.lower_bound) {
+      rep.lower_bound = value;
+      rep.lower_method = method;
+    }
+  };
+  offer("round_trip", round_trip_bound(p));
+  offer("dedicated_tasks", dedicated_tasks_bound(p, deadline));
+  const LpBoundResult lp = lp_bound(p, rep.upper_bound * (1 + 1e-9) + 1e-9, {}, deadline);
+  offer("lp_gsec", lp.bound);
+
+  bool bc_proven = false;
+  if (options.branch_and_cut && !deadline.should_stop()) {
+    BranchCutOptions bo;
+    bo.time_limit = std::max(0.1, options.time_limit - elapsed());
+    const BranchCutResult bc = branch_and_cut(p, rep.tours, bo, stop);
+    offer("branch_and_cut", bc.lower_bound);
+    rep.bc_nodes = bc.nodes;
+    bc_proven = bc.status == SolveStatus::Optimal;
+    if (bc.solution && bc.upper_bound < rep.upper_bound) {
+      rep.tours = *bc.solution;
+      rep.evaluation = evaluate(p, rep.tours);
+      rep.upper_bound = rep.evaluation.makespan;
+      rep.upper_method = "branch_and_cut";
+    }
+  }
+  // A lower bound can never usefully exceed a feasible value; clamp rounding residue.
+  rep.lower_bound = std::min(rep.lower_bound, rep.upper_bound);
+  rep.gap = rep.upper_bound > 0 ? (rep.upper_bound - rep.lower_bound) / rep.upper_bound : 0.0;
+  if (bc_proven || rep.gap <= 1e-5)
+    rep.status = SolveStatus::Optimal;
+  else
+    rep.status = options.branch_and_cut ? SolveStatus::TimeLimit : SolveStatus::Feasible;
+  rep.seconds = elapsed();
+  return rep;
+}
+
+}  // namespace duet

@@ -1,0 +1,45 @@
+#pragma once
+// Proven bounds for the routing relaxation in one call: the heuristic's upper bound (with
+// its tours), then every lower bound (round trip, dedicated tasks, LP with exact GSEC
+// separation, branch and cut), reporting the best of each and where it came from.
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include "model/routing.hpp"
+#include "model/status.hpp"
+#include "solvers/core/termination.hpp"
+
+namespace duet {
+
+struct BoundOptions {
+  double time_limit = 60.0;  // seconds for everything; branch and cut gets what is left
+  std::uint64_t seed = 1;
+  long heuristic_iterations = 4000;
+  int heuristic_runs = 2;  // independent seeds seed, seed+1, ...; the best is kept
+  bool branch_and_cut = true;
+};
+
+struct NamedBound {
+  std::string method;
+  double value = 0.0;
+};
+
+struct BoundReport {
+  double lower_bound = 0.0;              // the best proven lower bound
+  std::string lower_method;              // which method proved it
+  std::vector<NamedBound> lower_bounds;  // every method's bound, in the order computed
+  double upper_bound = 0.0;              // makespan of `tours`, re-evaluated
+  std::string upper_method;              // "heuristic" or "branch_and_cut"
+  RoutingSolution tours;
+  RoutingEvaluation evaluation;
+  double gap = 0.0;                            // (UB - LB) / UB, 0 when UB = 0
+  SolveStatus status = SolveStatus::Feasible;  // Optimal when the gap is closed
+  long bc_nodes = 0;
+  double seconds = 0.0;
+};
+
+BoundReport compute_bounds(const RoutingProblem& p, const BoundOptions& options = {},
+                           const Termination& stop = {});
+
+}  // namespace duet

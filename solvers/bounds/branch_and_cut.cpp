@@ -1,0 +1,186 @@
+#include "solvers/bounds/branch_and_cut.hpp"
+
+#include <CbcModel.hpp>
+// CbcModel.hpp first: the other Cbc headers rely on its declarations.
+#include <CbcCutGenerator.hpp>
+#include <CbcEventHandler.hpp>
+#include <CbcFeasibilityBase.hpp>
+#include <CglCutGenerator.hpp>
+#include <CglGomory.hpp>
+#include <CglKnapsackCover.hpp>
+#include <CglMixedIntegerRounding2.hpp>
+#include <OsiAuxInfo.hpp>
+#include <OsiClpSolverInterface.hpp>
+#include <OsiCuts.hpp>
+#include <OsiRowCut.hpp>
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <limits>
+
+#include "solvers/bounds/formulation.hpp"
+
+namespace duet {
+
+namespace {
+
+constexpr double kInf = std::numeric_limits<double>::infinity();
+constexpr double kCutoffIncrement = 1e-6;
+
+class GsecGenerator : public CglCutGenerator {
+ public:
+  explicit GsecGenerator(const RoutingFormulation& f) : f_(&f) {}
+  void generateCuts(const OsiSolverInterface& si, OsiCuts& cs,
+                    const CglTreeInfo /*info*/ = CglTreeInfo()) override {
+    for (auto& cut : f_->separate(si.getColSolution(), 1e-6)) cs.insert(cut);
+  }
+  CglCutGenerator* clone() const override { return new GsecGenerator(*this); }
+  bool mayGenerateRowCutsInTree() const override { return true; }
+
+ private:
+  const RoutingFormulation* f_;
+};
+
+// CBC accepts integer solutions found inside strong branching without calling the cut
+// generators; refusing them (as CBC's own lazy-constraint example does) keeps every
+// incumbent checked against the GSECs.
+class NoStrongSolutions : public CbcFeasibilityBase {
+ public:
+  int feasible(CbcModel* /*model*/, int mode) override { return mode; }
+  CbcFeasibilityBase* clone() const override { return new NoStrongSolutions(*this); }
+};
+
+class StopOnTermination : public CbcEventHandler {
+ public:
+  explicit StopOnTermination(const Termination& termination) : stop_(termination) {}
+  CbcAction event(CbcEvent) override { return stop_.should_stop() ? stop : noAction; }
+  CbcEventHandler* clone() const override { return new StopOnTermination(*this); }
+
+ private:
+  Termination stop_;
+};
+
+}  // namespace
+
+BranchCutResult branch_and_cut(const RoutingProblem& p,
+                               const std::optional<RoutingSolution>& initial,
+                               const BranchCutOptions& options, const Termination& stop) {
+  const auto start = std::chrono::steady_clock::now();
+  BranchCutResult r;
+  double ub = kInf;
+  if (initial) {
+    r.solution = initial;
+    ub = evaluate(p, *initial).makespan;
+  }
+  if (!std::isfinite(ub)) {
+    // Bounding z needs some feasible makespan: serve each task by its first eligible vehicle.
+    RoutingSolution trivial;
+    trivial.tours.resize(static_cast<std::size_t>(p.num_vehicles()));
+    for (int t = 0; t < p.num_tasks(); ++t)
+      for (int k = 0; k < p.num_vehicles(); ++k)
+        if (p.eligible(k, t)) {
+          trivial.tours[static_cast<std::size_t>(k)].push_back(t);
+          break;
+        }
+    ub = evaluate(p, trivial).makespan;
+    r.solution = trivial;
+  }
+  r.upper_bound = ub;
+
+  RoutingFormulation f(p, ub * (1 + 1e-9) + 1e-9, options.symmetry_breaking);
+  OsiClpSolverInterface si;
+  si.messageHandler()->setLogLevel(0);
+  si.getModelPtr()->messageHandler()->setLogLevel(0);
+  si.setHintParam(OsiDoReducePrint, true, OsiHintTry);
+  f.load(si, true);
+  // Root: separate GSECs on the LP to convergence so CBC starts from the strong relaxation.
+  si.initialSolve();
+  for (int round = 0; round < 1000 && si.isProvenOptimal() && !stop.should_stop(); ++round) {
+    const auto cuts = f.separate(si.getColSolution(), 1e-6);
+    if (cuts.empty()) break;
+    std::vector<const OsiRowCut*> ptrs;
+    for (const auto& c : cuts) ptrs.push_back(&c);
+    si.applyRowCuts(static_cast<int>(ptrs.size()), ptrs.data());
+    si.resolve();
+  }
+
+  CbcModel model(si);
+  model.setLogLevel(options.log_level);
+  model.messageHandler()->setLogLevel(options.log_level);
+  model.solver()->messageHandler()->setLogLevel(0);
+  GsecGenerator gsec(f);
+  model.addCutGenerator(&gsec, 1, "GSEC", true, true);
+  model.cutGenerator(0)->setMustCallAgain(true);
+  model.cutGenerator(0)->setGlobalCuts(true);
+  CglGomory gomory;
+  CglMixedIntegerRounding2 mir;
+  CglKnapsackCover knapsack;
+  if (options.cbc_cuts) {
+    model.addCutGenerator(&gomory, -1, "Gomory");
+    model.addCutGenerator(&mir, -1, "MIR2");
+    model.addCutGenerator(&knapsack, -1, "Knapsack");
+  }
+  // The matrix alone does not define the problem: cuts are needed even at integer points.
+  OsiBabSolver characteristics;
+  characteristics.setSolverType(4);
+  model.passInSolverCharacteristics(&characteristics);
+  NoStrongSolutions no_strong;
+  model.setProblemFeasibility(no_strong);
+  model.setSpecialOptions(model.specialOptions() | 4);
+  StopOnTermination handler(stop);
+  model.passInEventHandler(&handler);
+
+  // Branch on who serves what before on edges.
+  model.findIntegers(false);
+  std::vector<int> priority(static_cast<std::size_t>(model.numberIntegers()), 1000);
+  const int* which = model.integerVariable();
+  for (int i = 0; i < model.numberIntegers(); ++i)
+    priority[static_cast<std::size_t>(i)] = f.is_assignment_column(which[i]) ? 1 : 10;
+  model.passInPriorities(priority.data(), false);
+
+  if (options.number_strong >= 0) model.setNumberStrong(options.number_strong);
+  model.setCutoffIncrement(kCutoffIncrement);
+  model.setAllowableGap(1e-9);
+  model.setAllowableFractionGap(0.0);
+  model.setAllowablePercentageGap(0.0);
+  const double spent =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  model.setMaximumSeconds(std::max(0.1, options.time_limit - spent));
+  if (r.solution) {
+    const auto x = f.encode(*r.solution);
+    model.setBestSolution(x.data(), f.num_cols(), x[0], false);
+  }
+  model.branchAndBound();
+  r.nodes = model.getNodeCount();
+
+  if (model.bestSolution() != nullptr) {
+    if (auto tours = f.decode(model.bestSolution())) {
+      try {
+        const double mk = evaluate(p, *tours).makespan;
+        if (mk < r.upper_bound) {
+          r.upper_bound = mk;
+          r.solution = std::move(tours);
+        }
+      } catch (const std::invalid_argument&) {
+        // not a valid solution: keep the previous one
+      }
+    }
+  }
+  // CBC prunes a node when its LP bound reaches incumbent - cutoff increment, so every
+  // pruned subtree has optimum >= incumbent - increment; open nodes are covered by the
+  // best possible value. The relative 1e-6 covers LP tolerances (primal/dual 1e-7).
+  double best_possible = model.getBestPossibleObjValue();
+  if (model.bestSolution() != nullptr) best_possible = std::min(best_possible, model.getObjValue());
+  best_possible = std::min(best_possible, r.upper_bound);
+  const bool proven = model.isProvenOptimal() || model.isProvenInfeasible();
+  if (proven && model.bestSolution() == nullptr) best_possible = r.upper_bound;
+  r.lower_bound = std::max(
+      0.0, best_possible - kCutoffIncrement - 1e-6 * std::abs(best_possible) - f.bound_slack());
+  const bool closed = r.upper_bound - r.lower_bound <= 1e-5 * std::max(1.0, r.upper_bound);
+  r.status = closed && proven ? SolveStatus::Optimal : SolveStatus::TimeLimit;
+  r.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  return r;
+}
+
+}  // namespace duet

@@ -1,0 +1,131 @@
+#include "solvers/bounds/lower_bounds.hpp"
+
+#include <OsiClpSolverInterface.hpp>
+#include <OsiRowCut.hpp>
+
+#include <algorithm>
+#include <limits>
+#include <vector>
+
+#include "solvers/bounds/formulation.hpp"
+
+namespace duet {
+
+namespace {
+
+// All-pairs shortest paths (Floyd-Warshall) of vehicle k over depot + all tasks.
+std::vector<std::vector<double>> closure(const RoutingProblem& p, int k) {
+  const int m = p.num_tasks() + 1;
+  std::vector<std::vector<double>> d(static_cast<std::size_t>(m),
+                                     std::vector<double>(static_cast<std::size_t>(m)));
+  for (int a = 0; a < m; ++a)
+    for (int b = 0; b < m; ++b)
+      d[static_cast<std::size_t>(a)][static_cast<std::size_t>(b)] =
+          a == b ? 0.0 : std::min(p.travel(k, a, b), p.travel(k, b, a));
+  for (int c = 0; c < m; ++c)
+    for (int a = 0; a < m; ++a)
+      for (int b = 0; b < m; ++b) {
+        auto& ab = d[static_cast<std::size_t>(a)][static_cast<std::size_t>(b)];
+        ab = std::min(ab, d[static_cast<std::size_t>(a)][static_cast<std::size_t>(c)] +
+                              d[static_cast<std::size_t>(c)][static_cast<std::size_t>(b)]);
+      }
+  return d;
+}
+
+void quiet(OsiClpSolverInterface& si) {
+  si.messageHandler()->setLogLevel(0);
+  si.getModelPtr()->messageHandler()->setLogLevel(0);
+  si.setHintParam(OsiDoReducePrint, true, OsiHintTry);
+}
+
+}  // namespace
+
+double round_trip_bound(const RoutingProblem& p) {
+  const int K = p.num_vehicles(), n = p.num_tasks();
+  std::vector<std::vector<std::vector<double>>> sp;
+  for (int k = 0; k < K; ++k) sp.push_back(closure(p, k));
+  double bound = 0.0;
+  for (int t = 0; t < n; ++t) {
+    double best = std::numeric_limits<double>::infinity();
+    for (int k = 0; k < K; ++k)
+      if (p.eligible(k, t))
+        best = std::min(best,
+                        2.0 * sp[static_cast<std::size_t>(k)][0][static_cast<std::size_t>(t + 1)]);
+    bound = std::max(bound, best + p.work(t));
+  }
+  // The closure is summed in floating point; take off a relative hair for its rounding.
+  return bound * (1.0 - 1e-12);
+}
+
+double dedicated_tasks_bound(const RoutingProblem& p, const Termination& stop) {
+  const int K = p.num_vehicles(), n = p.num_tasks();
+  if (K == 1) return 0.0;  // the whole problem; the LP bound covers it
+  double bound = 0.0;
+  for (int k = 0; k < K; ++k) {
+    std::vector<int> mine;
+    for (int t = 0; t < n; ++t) {
+      bool only = p.eligible(k, t);
+      for (int j = 0; j < K && only; ++j) only = j == k || !p.eligible(j, t);
+      if (only) mine.push_back(t);
+    }
+    if (mine.empty()) continue;
+    const auto sp = closure(p, k);
+    const std::size_t m = mine.size() + 1;
+    VehicleData v;
+    v.travel.assign(m, std::vector<double>(m, 0.0));
+    std::vector<int> node{0};
+    for (int t : mine) node.push_back(t + 1);
+    double work = 0.0;
+    for (int t : mine) work += p.work(t);
+    for (std::size_t a = 0; a < m; ++a)
+      for (std::size_t b = 0; b < m; ++b)
+        v.travel[a][b] = sp[static_cast<std::size_t>(node[a])][static_cast<std::size_t>(node[b])];
+    RoutingProblem single({v}, std::vector<double>(mine.size(), 0.0), false);
+    // Any tour of `single` is an upper bound for its z.
+    std::vector<int> all(mine.size());
+    for (std::size_t i = 0; i < all.size(); ++i) all[i] = static_cast<int>(i);
+    const double z_upper = vehicle_time(single, 0, all);
+    const LpBoundResult lp = lp_bound(single, z_upper * (1 + 1e-9) + 1e-9, {}, stop);
+    bound = std::max(bound, lp.bound + work * (1.0 - 1e-12));
+  }
+  return bound;
+}
+
+LpBoundResult lp_bound(const RoutingProblem& p, double z_upper, const LpBoundOptions& options,
+                       const Termination& stop) {
+  LpBoundResult r;
+  RoutingFormulation f(p, z_upper, options.symmetry_breaking);
+  OsiClpSolverInterface si;
+  quiet(si);
+  f.load(si, false);
+  si.initialSolve();
+  r.status = SolveStatus::Optimal;
+  while (si.isProvenOptimal()) {
+    if (!options.separate) break;
+    if (r.rounds >= options.max_rounds || stop.should_stop()) {
+      r.status = SolveStatus::TimeLimit;
+      break;
+    }
+    const auto cuts = f.separate(si.getColSolution(), options.violation);
+    if (cuts.empty()) break;
+    ++r.rounds;
+    r.cuts += static_cast<int>(cuts.size());
+    std::vector<const OsiRowCut*> ptrs;
+    for (const auto& c : cuts) ptrs.push_back(&c);
+    si.applyRowCuts(static_cast<int>(ptrs.size()), ptrs.data());
+    si.resolve();
+  }
+  if (si.isProvenPrimalInfeasible()) {
+    // z <= z_upper cut off every solution: z_upper was below the optimum, a caller error.
+    r.status = SolveStatus::Infeasible;
+    r.bound = z_upper;
+    return r;
+  }
+  if (!si.isProvenOptimal()) r.status = SolveStatus::Error;
+  r.lp_value = si.getObjValue();
+  // Valid for any multipliers, so even for an unconverged or inaccurate solve.
+  r.bound = std::max(0.0, safe_dual_bound(si) - f.bound_slack());
+  return r;
+}
+
+}  // namespace duet

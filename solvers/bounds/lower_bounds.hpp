@@ -1,0 +1,41 @@
+#pragma once
+// Proven lower bounds on the optimal makespan of the routing relaxation.
+#include <string>
+
+#include "model/routing.hpp"
+#include "model/status.hpp"
+#include "solvers/core/termination.hpp"
+
+namespace duet {
+
+// max over tasks of min over eligible vehicles of (shortest-path round trip from the
+// vehicle's depot + work): the vehicle serving a task drives a closed walk through it.
+double round_trip_bound(const RoutingProblem& p);
+
+// max over vehicles k of the LP bound of the tour through k's dedicated tasks (those only
+// k may serve), on the shortest-path closure of k's matrix, + their work: k's tour visits
+// them all, and shortcutting it in the (metric) closure gives a tour of just them.
+// 0 if no task is dedicated.
+double dedicated_tasks_bound(const RoutingProblem& p, const Termination& stop = {});
+
+struct LpBoundOptions {
+  bool separate = true;     // false: degree constraints only (to show what the cuts add)
+  int max_rounds = 1000;    // separation rounds
+  double violation = 1e-6;  // minimum violation of a separated cut
+  bool symmetry_breaking = true;
+};
+
+struct LpBoundResult {
+  double bound = 0.0;     // proven: safe dual bound - formulation slack
+  double lp_value = 0.0;  // CLP's objective (not itself a proof)
+  int rounds = 0, cuts = 0;
+  SolveStatus status = SolveStatus::Error;  // Optimal: separation converged
+};
+
+// LP relaxation of the three-index formulation (see formulation.hpp), GSECs separated
+// exactly by min cut until none is violated by more than `violation`. `z_upper` must be
+// at least the optimum (a heuristic makespan).
+LpBoundResult lp_bound(const RoutingProblem& p, double z_upper, const LpBoundOptions& options = {},
+                       const Termination& stop = {});
+
+}  // namespace duet

@@ -1,0 +1,301 @@
+// Bounds of the routing relaxation against exhaustive enumeration, and the TSPLIB reader.
+#include <catch2/catch.hpp>
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <string>
+#include <vector>
+
+#include "model/rng.hpp"
+#include "model/routing.hpp"
+#include "model/tsplib.hpp"
+#include "solvers/bounds/bounds.hpp"
+#include "solvers/bounds/branch_and_cut.hpp"
+#include "solvers/bounds/heuristic.hpp"
+#include "solvers/bounds/lower_bounds.hpp"
+
+using namespace duet;
+
+namespace {
+
+const std::string kTsplib = std::string(DUET_SOURCE_DIR) + "/instances/tsplib/";
+
+// Optimal makespan by enumeration: Held-Karp per vehicle and subset, then every assignment.
+double enumerate_optimum(const RoutingProblem& p) {
+  const int n = p.num_tasks(), K = p.num_vehicles();
+  const int full = 1 << n;
+  const double inf = std::numeric_limits<double>::infinity();
+  std::vector<std::vector<double>> time(static_cast<std::size_t>(K),
+                                        std::vector<double>(static_cast<std::size_t>(full), inf));
+  for (int k = 0; k < K; ++k) {
+    std::vector<double> dp(static_cast<std::size_t>(full * n), inf);
+    for (int t = 0; t < n; ++t)
+      dp[static_cast<std::size_t>((1 << t) * n + t)] = p.travel(k, 0, t + 1);
+    for (int mask = 1; mask < full; ++mask)
+      for (int last = 0; last < n; ++last) {
+        const double v = dp[static_cast<std::size_t>(mask * n + last)];
+        if (!(mask >> last & 1) || v == inf) continue;
+        for (int nx = 0; nx < n; ++nx) {
+          if (mask >> nx & 1) continue;
+          auto& w = dp[static_cast<std::size_t>((mask | 1 << nx) * n + nx)];
+          w = std::min(w, v + p.travel(k, last + 1, nx + 1));
+        }
+      }
+    time[static_cast<std::size_t>(k)][0] = 0.0;
+    for (int mask = 1; mask < full; ++mask) {
+      bool ok = true;
+      double work = 0.0;
+      for (int t = 0; t < n; ++t)
+        if (mask >> t & 1) {
+          ok = ok && p.eligible(k, t);
+          work += p.work(t);
+        }
+      if (!ok) continue;
+      double best = inf;
+      for (int last = 0; last < n; ++last)
+        if (mask >> last & 1)
+          best = std::min(best,
+                          dp[static_cast<std::size_t>(mask * n + last)] + p.travel(k, last + 1, 0));
+      time[static_cast<std::size_t>(k)][static_cast<std::size_t>(mask)] = best + work;
+    }
+  }
+  double opt = inf;
+  std::vector<int> masks(static_cast<std::size_t>(K), 0);
+  auto rec = [&](auto&& self, int t) -> void {
+    if (t == n) {
+      double mk = 0.0;
+      for (int k = 0; k < K; ++k)
+        mk = std::max(mk, time[static_cast<std::size_t>(k)]
+                              [static_cast<std::size_t>(masks[static_cast<std::size_t>(k)])]);
+      opt = std::min(opt, mk);
+      return;
+    }
+    for (int k = 0; k < K; ++k) {
+      if (!p.eligible(k, t)) continue;
+      masks[static_cast<std::size_t>(k)] |= 1 << t;
+      self(self, t + 1);
+      masks[static_cast<std::size_t>(k)] &= ~(1 << t);
+    }
+  };
+  rec(rec, 0);
+  return opt;
+}
+
+// Distinct symmetric non-metric matrices, random eligibility and work.
+RoutingProblem random_general(Rng& rng, int n, int K) {
+  std::vector<VehicleData> vs(static_cast<std::size_t>(K));
+  for (auto& v : vs) {
+    v.travel.assign(static_cast<std::size_t>(n + 1),
+                    std::vector<double>(static_cast<std::size_t>(n + 1), 0.0));
+    for (int a = 0; a <= n; ++a)
+      for (int b = a + 1; b <= n; ++b) {
+        double d = rng.uniform(1.0, 30.0);
+        if (rng.chance(0.3)) d *= 6.0;  // long edges break the triangle inequality
+        v.travel[static_cast<std::size_t>(a)][static_cast<std::size_t>(b)] =
+            v.travel[static_cast<std::size_t>(b)][static_cast<std::size_t>(a)] = d;
+      }
+    v.eligible.assign(static_cast<std::size_t>(n), true);
+  }
+  for (int t = 0; t < n; ++t) {
+    if (!rng.chance(0.5)) continue;
+    const int keep = rng.index(K);  // restrict the task to a random nonempty subset
+    for (int k = 0; k < K; ++k)
+      if (k != keep && rng.chance(0.6))
+        vs[static_cast<std::size_t>(k)].eligible[static_cast<std::size_t>(t)] = false;
+  }
+  std::vector<double> work(static_cast<std::size_t>(n));
+  for (auto& w : work) w = rng.chance(0.3) ? 0.0 : rng.uniform(0.0, 20.0);
+  return RoutingProblem(std::move(vs), std::move(work), false);
+}
+
+// Identical vehicles on random Euclidean points (exercises symmetry breaking and u = 1).
+RoutingProblem random_identical(Rng& rng, int n, int K) {
+  TsplibInstance inst;
+  for (int i = 0; i <= n; ++i) {
+    inst.x.push_back(rng.uniform(0.0, 100.0));
+    inst.y.push_back(rng.uniform(0.0, 100.0));
+  }
+  return routing_from_tsplib(inst, K);
+}
+
+void check_against_enumeration(const RoutingProblem& p) {
+  const double opt = enumerate_optimum(p);
+  const double tol = 1e-7 * std::max(1.0, opt);
+  INFO("optimum " << opt << ", n " << p.num_tasks() << ", K " << p.num_vehicles());
+  CHECK(round_trip_bound(p) <= opt + tol);
+  CHECK(dedicated_tasks_bound(p) <= opt + tol);
+  const HeuristicResult h = solve_heuristic(p, {.seed = 7, .iterations = 200});
+  CHECK(h.evaluation.makespan >= opt - tol);
+  CHECK(evaluate(p, h.solution).makespan == h.evaluation.makespan);
+  const LpBoundResult lp = lp_bound(p, h.evaluation.makespan * (1 + 1e-9) + 1e-9);
+  CHECK(lp.status == SolveStatus::Optimal);
+  CHECK(lp.bound <= opt + tol);
+  CHECK(lp.bound >= lp.lp_value - 1e-5 * std::max(1.0, lp.lp_value));  // safe bound is tight
+  BranchCutOptions bo;
+  bo.time_limit = 20;
+  const BranchCutResult bc = branch_and_cut(p, h.solution, bo);
+  REQUIRE(bc.status == SolveStatus::Optimal);
+  REQUIRE(bc.solution.has_value());
+  CHECK(bc.lower_bound <= opt + tol);
+  CHECK(bc.lower_bound >= opt - 1e-4 * std::max(1.0, opt));
+  CHECK(std::abs(evaluate(p, *bc.solution).makespan - opt) <= tol);
+  // From a poor start too: B&C must find the optimum itself.
+  const BranchCutResult cold = branch_and_cut(p, std::nullopt, bo);
+  REQUIRE(cold.status == SolveStatus::Optimal);
+  CHECK(std::abs(cold.upper_bound - opt) <= tol);
+}
+
+}  // namespace
+
+TEST_CASE("general instances: bounds agree with enumeration", "[bounds]") {
+  Rng rng(2024);
+  for (int rep = 0; rep < 24; ++rep) {
+    const int K = 2 + rep % 2;
+    const int n = 3 + rep % 5;  // 3..7 tasks
+    check_against_enumeration(random_general(rng, n, K));
+  }
+}
+
+TEST_CASE("identical vehicles: symmetry breaking keeps the optimum", "[bounds]") {
+  Rng rng(99);
+  for (int rep = 0; rep < 12; ++rep) {
+    const int K = 2 + rep % 2;
+    const int n = 3 + rep % 6;  // 3..8 tasks
+    check_against_enumeration(random_identical(rng, n, K));
+  }
+}
+
+TEST_CASE("a vehicle may stay home and a dedicated task bounds its vehicle", "[bounds]") {
+  // Two vehicles; vehicle 1 is very slow, so the optimum leaves it unused. Task 2 is only
+  // for vehicle 0.
+  const int n = 4;
+  VehicleData fast, slow;
+  fast.travel.assign(n + 1, std::vector<double>(n + 1, 0.0));
+  slow.travel = fast.travel;
+  for (int a = 0; a <= n; ++a)
+    for (int b = 0; b <= n; ++b)
+      if (a != b) {
+        fast.travel[static_cast<std::size_t>(a)][static_cast<std::size_t>(b)] = 1.0;
+        slow.travel[static_cast<std::size_t>(a)][static_cast<std::size_t>(b)] = 100.0;
+      }
+  slow.eligible = {true, true, false, true};
+  const RoutingProblem p({fast, slow}, {0.0, 0.0, 3.0, 0.0}, false);
+  CHECK(enumerate_optimum(p) == Approx(8.0));
+  CHECK(dedicated_tasks_bound(p) == Approx(5.0).margin(1e-6));
+  CHECK(dedicated_tasks_bound(p) <= 5.0);
+  check_against_enumeration(p);
+}
+
+TEST_CASE("eil51 with 2 vehicles: LP, heuristic, separation", "[bounds]") {
+  const RoutingProblem p = routing_from_tsplib(read_tsplib(kTsplib + "eil51.tsp"), 2);
+  constexpr double published = 222.73;  // proven optimal, rounded to 0.01
+  const HeuristicResult h = solve_heuristic(p, {.seed = 1, .iterations = 1500});
+  CHECK(h.evaluation.makespan >= published - 0.005);
+  CHECK(h.evaluation.makespan <= published * 1.02);
+  const LpBoundResult with = lp_bound(p, h.evaluation.makespan);
+  LpBoundOptions no_cuts;
+  no_cuts.separate = false;
+  const LpBoundResult without = lp_bound(p, h.evaluation.makespan, no_cuts);
+  CHECK(with.status == SolveStatus::Optimal);
+  CHECK(with.cuts > 0);
+  CHECK(with.bound <= published + 0.005);
+  CHECK(with.bound >= 0.95 * published);
+  // Without subtour elimination the LP is much weaker: separation does real work.
+  CHECK(without.cuts == 0);
+  CHECK(without.bound < 0.9 * with.bound);
+  CHECK(round_trip_bound(p) < with.bound);
+}
+
+TEST_CASE("eil51: branch and cut bound stays below the published optimum", "[bounds]") {
+  const RoutingProblem p = routing_from_tsplib(read_tsplib(kTsplib + "eil51.tsp"), 2);
+  BoundOptions o;
+  o.time_limit = 25;
+  o.heuristic_iterations = 1500;
+  o.heuristic_runs = 1;
+  const BoundReport r = compute_bounds(p, o);
+  CHECK(r.lower_bound <= 222.73 + 0.005);
+  CHECK(r.upper_bound >= 222.73 - 0.005);
+  CHECK(r.lower_bound <= r.upper_bound);
+  CHECK(evaluate(p, r.tours).makespan == r.upper_bound);
+  CHECK(r.lower_bound >= 0.97 * r.upper_bound);
+}
+
+TEST_CASE("heuristic is deterministic per seed", "[bounds]") {
+  Rng rng(5);
+  const RoutingProblem p = random_general(rng, 12, 3);
+  const auto a = solve_heuristic(p, {.seed = 3, .iterations = 300});
+  const auto b = solve_heuristic(p, {.seed = 3, .iterations = 300});
+  CHECK(a.solution.tours == b.solution.tours);
+  CHECK(a.evaluation.makespan == b.evaluation.makespan);
+  CHECK(a.iterations == 300);
+}
+
+TEST_CASE("evaluate and the problem reject invalid input", "[bounds]") {
+  VehicleData v;
+  v.travel = {{0, 1, 2}, {1, 0, 3}, {2, 3, 0}};
+  const RoutingProblem p({v, v}, {1.0, 0.0}, true);
+  CHECK(evaluate(p, {{{0, 1}, {}}}).makespan == Approx(2 + 3 + 1 + 1));
+  CHECK(evaluate(p, {{{1}, {0}}}).makespan == Approx(4.0));
+  CHECK_THROWS_WITH(evaluate(p, {{{0}, {}}}), Catch::Contains("task 1 not served"));
+  CHECK_THROWS_WITH(evaluate(p, {{{0, 1}, {1}}}), Catch::Contains("served twice"));
+  CHECK_THROWS_WITH(evaluate(p, {{{0, 1}}}), Catch::Contains("1 tours for 2 vehicles"));
+  VehicleData asym = v;
+  asym.travel[0][1] = 5;
+  CHECK_THROWS_WITH(RoutingProblem({asym}, {0, 0}, false), Catch::Contains("not symmetric"));
+  CHECK_THROWS_WITH(RoutingProblem({v, asym}, {0, 0}, true), Catch::Contains("not symmetric"));
+  VehicleData other = v;
+  other.travel[1][2] = other.travel[2][1] = 4;
+  CHECK_THROWS_WITH(RoutingProblem({v, other}, {0, 0}, true), Catch::Contains("identical"));
+  VehicleData none = v;
+  none.eligible = {true, false};
+  CHECK_THROWS_WITH(RoutingProblem({none}, {0, 0}, false),
+                    Catch::Contains("task 1 has no eligible"));
+  CHECK_THROWS_WITH(RoutingProblem({v}, {0, 0, 0}, false), Catch::Contains("expected 4"));
+  CHECK_THROWS_WITH(RoutingProblem({v}, {-1, 0}, false), Catch::Contains("negative"));
+  const RoutingProblem q({v, none}, {0, 0}, false);
+  CHECK_THROWS_WITH(evaluate(q, {{{}, {1, 0}}}), Catch::Contains("ineligible"));
+}
+
+TEST_CASE("TSPLIB reader: shipped files", "[bounds]") {
+  const TsplibInstance eil = read_tsplib(kTsplib + "eil51.tsp");
+  CHECK(eil.name == "eil51");
+  REQUIRE(eil.x.size() == 51);
+  CHECK(eil.x[0] == 37);
+  CHECK(eil.y[0] == 52);
+  const TsplibInstance berlin = read_tsplib(kTsplib + "berlin52.tsp");
+  CHECK(berlin.name == "berlin52");
+  REQUIRE(berlin.x.size() == 52);
+  CHECK(berlin.x[51] == 1740);
+  const RoutingProblem p = routing_from_tsplib(berlin, 3);
+  CHECK(p.num_tasks() == 51);
+  CHECK(p.num_vehicles() == 3);
+  CHECK(p.identical());
+  CHECK(p.travel(0, 0, 1) == Approx(std::hypot(565.0 - 25.0, 575.0 - 185.0)));  // not rounded
+}
+
+TEST_CASE("TSPLIB reader: malformed input", "[bounds]") {
+  const std::string head = "NAME: t\nTYPE: TSP\nDIMENSION: 3\nEDGE_WEIGHT_TYPE: EUC_2D\n";
+  CHECK_NOTHROW(parse_tsplib(head + "NODE_COORD_SECTION\n1 0 0\n2 1 0\n3 0 1\nEOF\n", "t"));
+  CHECK_THROWS_WITH(parse_tsplib(head + "EOF\n", "t"),
+                    Catch::Contains("missing NODE_COORD_SECTION"));
+  CHECK_THROWS_WITH(parse_tsplib("NAME: t\nDIMENSION: three\n", "t"),
+                    Catch::Contains("bad DIMENSION"));
+  CHECK_THROWS_WITH(parse_tsplib("NAME: t\nDIMENSION: 0\n", "t"), Catch::Contains("bad DIMENSION"));
+  CHECK_THROWS_WITH(
+      parse_tsplib("NAME: t\nEDGE_WEIGHT_TYPE: EUC_2D\nNODE_COORD_SECTION\n1 0 0\n", "t"),
+      Catch::Contains("before DIMENSION"));
+  CHECK_THROWS_WITH(parse_tsplib("NAME: t\nEDGE_WEIGHT_TYPE: EUC_2D\n", "t"),
+                    Catch::Contains("missing DIMENSION"));
+  CHECK_THROWS_WITH(parse_tsplib(head + "NODE_COORD_SECTION\n1 0 0\n2 1 0\n", "t"),
+                    Catch::Contains("truncated NODE_COORD_SECTION: 2 of 3"));
+  CHECK_THROWS_WITH(parse_tsplib(head + "NODE_COORD_SECTION\n1 0 0\n2 1\n3 0 1\n", "t"),
+                    Catch::Contains("t:7: malformed node line"));
+  CHECK_THROWS_WITH(parse_tsplib(head + "NODE_COORD_SECTION\n1 0 0\n1 1 0\n3 0 1\n", "t"),
+                    Catch::Contains("listed twice"));
+  CHECK_THROWS_WITH(parse_tsplib(head + "NODE_COORD_SECTION\n1 0 0\n7 1 0\n3 0 1\n", "t"),
+                    Catch::Contains("outside 1..3"));
+  CHECK_THROWS_WITH(parse_tsplib("NAME: t\nDIMENSION: 3\nEDGE_WEIGHT_TYPE: GEO\n", "t"),
+                    Catch::Contains("unsupported EDGE_WEIGHT_TYPE"));
+  CHECK_THROWS_WITH(read_tsplib(kTsplib + "no_such_file.tsp"), Catch::Contains("cannot read"));
+}
