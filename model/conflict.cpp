@@ -17,9 +17,16 @@ struct Shapes {
   std::array<Vec2, 3> q;  // segment ends:   base, elbow, tool
 };
 
-Shapes shapes_at(const ArmModel& arm, const StateSweep& w, double s) {
-  const Config q{w.q0.q1 + s * w.dq.q1, w.q0.q2 + s * w.dq.q2};
-  const ArmPose pose = forward(arm, q);
+// Shapes at path parameter s, the centre of a box of half-width h (a dyadic rational).
+Shapes shapes_at(const ArmModel& arm, const StateSweep& w, double s, double h) {
+  ArmPose pose;
+  if (w.table.size() == 1) {
+    pose = w.table[0];
+  } else if (!w.table.empty() && h * static_cast<double>(1 << w.table_depth) >= 1.0) {
+    pose = w.table[static_cast<std::size_t>(s * static_cast<double>(1 << w.table_depth))];
+  } else {
+    pose = forward(arm, {w.q0.q1 + s * w.dq.q1, w.q0.q2 + s * w.dq.q2});
+  }
   return {{arm.base, arm.base, pose.elbow}, {arm.base, pose.elbow, pose.tool}};
 }
 
@@ -62,17 +69,30 @@ std::vector<ArmState> all_states(int nodes) {
   return states;
 }
 
-StateSweep make_sweep(const ArmModel& arm, const Config& from, const Config& to, double margin) {
+StateSweep make_sweep(const ArmModel& arm, const Config& from, const Config& to, double margin,
+                      int table_depth) {
   StateSweep w;
   w.q0 = from;
   w.dq = {to.q1 - from.q1, to.q2 - from.q2};
+  w.table_depth = table_depth;
+  if (from == to) {
+    w.table.push_back(forward(arm, from));
+  } else if (table_depth > 0) {
+    const int n = 1 << table_depth;
+    for (int i = 0; i <= n; ++i) {
+      const double s = static_cast<double>(i) / n;
+      w.table.push_back(forward(arm, {from.q1 + s * w.dq.q1, from.q2 + s * w.dq.q2}));
+    }
+  }
   const double v1 = arm.link1.value() * std::abs(w.dq.q1);
   w.speed = {0.0, v1, v1 + arm.link2.value() * std::abs(w.dq.q1 + w.dq.q2)};
   // Samples every <= 10 mm of axis travel; any s is within 1/(2K) of a sample.
   const int k = std::max(1, static_cast<int>(std::ceil(w.speed[2] / 10.0)));
   const auto r = radii(arm);
   for (int i = 0; i <= k; ++i) {
-    const Shapes sh = shapes_at(arm, w, static_cast<double>(i) / k);
+    const double s = static_cast<double>(i) / k;
+    const ArmPose pose = forward(arm, {from.q1 + s * w.dq.q1, from.q2 + s * w.dq.q2});
+    const Shapes sh{{arm.base, arm.base, pose.elbow}, {arm.base, pose.elbow, pose.tool}};
     for (std::size_t c = 0; c < 3; ++c) {
       const double grow = r[c] + margin + w.speed[c] / (2.0 * k) + kRoundoff;
       w.box[c].add(sh.p[c], grow);
@@ -84,7 +104,8 @@ StateSweep make_sweep(const ArmModel& arm, const Config& from, const Config& to,
 }
 
 bool sweeps_conflict(const ArmModel& arm_a, const StateSweep& a, const ArmModel& arm_b,
-                     const StateSweep& b, double margin, double tolerance) {
+                     const StateSweep& b, double margin, double tolerance,
+                     ConflictWitness* witness) {
   if (!a.all.overlaps(b.all)) return false;
   unsigned root = 0;
   for (unsigned k = 0; k < 3; ++k)
@@ -100,8 +121,8 @@ bool sweeps_conflict(const ArmModel& arm_a, const StateSweep& a, const ArmModel&
   while (!stack.empty()) {
     const Box2 box = stack.back();
     stack.pop_back();
-    const Shapes sa = shapes_at(arm_a, a, box.s);
-    const Shapes sb = shapes_at(arm_b, b, box.t);
+    const Shapes sa = shapes_at(arm_a, a, box.s, box.h);
+    const Shapes sb = shapes_at(arm_b, b, box.t, box.g);
     unsigned keep = 0;
     double slack_a = 0.0;
     double slack_b = 0.0;
@@ -110,11 +131,15 @@ bool sweeps_conflict(const ArmModel& arm_a, const StateSweep& a, const ArmModel&
         if (!(box.mask >> (3 * k + l) & 1u)) continue;
         const double gap =
             segment_distance(sa.p[k], sa.q[k], sb.p[l], sb.q[l]) - ra[k] - rb[l] - 2.0 * margin;
-        if (gap <= 0.0) return true;  // the shapes at (s, t) touch: a true conflict
         const double da = a.speed[k] * box.h;
         const double db = b.speed[l] * box.g;
         if (gap > da + db + kRoundoff) continue;  // proven apart on the whole box
-        if (da + db <= tolerance) return true;    // within tolerance of touching
+        // The shapes at (s, t) touch (a true conflict), or the box is fine enough that
+        // they are within the tolerance of touching.
+        if (gap <= 0.0 || da + db <= tolerance) {
+          if (witness) *witness = {box.s, box.t};
+          return true;
+        }
         keep |= 1u << (3 * k + l);
         slack_a = std::max(slack_a, da);
         slack_b = std::max(slack_b, db);
@@ -139,18 +164,27 @@ ConflictRelation::ConflictRelation(const Instance& instance, const ConflictOptio
     : instance_(&instance), options_(options) {
   if (!(options_.tolerance_mm > 0.0) || !std::isfinite(options_.tolerance_mm))
     throw std::invalid_argument("tolerance: must be a finite number > 0 mm");
-  const double margin = instance.safety_margin().value();
+  for (int arm = 0; arm < kArms; ++arm) count_[arm] = state_count(instance.nodes(arm).size());
+  dense_ = static_cast<std::uint64_t>(count_[0]) * count_[1] <= options_.dense_limit;
+  row_words_ = (count_[1] + 63) / 64;
+  if (!dense_) {
+    const auto start = std::chrono::steady_clock::now();
+    make_sweeps(0);
+    build_seconds_ =
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  }
+}
+
+void ConflictRelation::make_sweeps(int table_depth) {
+  const double margin = instance_->safety_margin().value();
   for (int arm = 0; arm < kArms; ++arm) {
-    const auto& nodes = instance.nodes(arm);
-    count_[arm] = state_count(nodes.size());
+    const auto& nodes = instance_->nodes(arm);
     auto& sweeps = sweeps_[arm];
     sweeps.resize(count_[arm]);
     for (const ArmState st : all_states(nodes.size()))
-      sweeps[state_index(st)] =
-          make_sweep(instance.arm(arm), nodes.config[st.u], nodes.config[st.v], margin);
+      sweeps[state_index(st)] = make_sweep(instance_->arm(arm), nodes.config[st.u],
+                                           nodes.config[st.v], margin, table_depth);
   }
-  dense_ = static_cast<std::uint64_t>(count_[0]) * count_[1] <= options_.dense_limit;
-  row_words_ = (count_[1] + 63) / 64;
 }
 
 ConflictRelation::ConflictRelation(const Instance& instance, const ConflictOptions& options)
@@ -166,6 +200,9 @@ bool ConflictRelation::compute(std::uint32_t ia, std::uint32_t ib) const {
 
 void ConflictRelation::build_dense() {
   const auto start = std::chrono::steady_clock::now();
+  // Every pair test visits the coarse levels of both paths: tabulate them (2^6 + 1 poses a
+  // state). Only the dense build tests every pair; the sweeps are dropped after it.
+  make_sweeps(6);
   bits_.assign(row_words_ * count_[0], 0);
   auto set = [&](std::uint32_t ia, std::uint32_t ib) {
     bits_[ia * row_words_ + ib / 64] |= 1ULL << (ib % 64);
@@ -212,6 +249,7 @@ void ConflictRelation::build_dense() {
       if (implied || compute(ia, ib)) set(ia, ib);
     }
   });
+  for (auto& sweeps : sweeps_) std::vector<StateSweep>().swap(sweeps);
   build_seconds_ = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
 }
 

@@ -59,13 +59,26 @@ struct StateSweep {
   std::array<double, 3> speed;  // bound on axis-point speed per unit s: base, link 1, link 2
   std::array<Box, 3> box;       // bounding box of each shape's sweep (radius and margin included)
   Box all;
+  // Forward kinematics at s = i / 2^table_depth, i = 0..2^table_depth (one entry for a
+  // pose): the coarse levels of every pair test look up instead of evaluating sin/cos.
+  int table_depth = 0;
+  std::vector<ArmPose> table;
 };
 
-StateSweep make_sweep(const ArmModel& arm, const Config& from, const Config& to, double margin);
+StateSweep make_sweep(const ArmModel& arm, const Config& from, const Config& to, double margin,
+                      int table_depth = 0);
+
+// Where a conflict was found: the path parameters (s of A, t of B) whose shapes touch or
+// are within the tolerance of touching. Lets tests check each answer independently.
+struct ConflictWitness {
+  double s = 0.0;
+  double t = 0.0;
+};
 
 // The pair test itself, on two sweeps. Pure: no caching.
 bool sweeps_conflict(const ArmModel& arm_a, const StateSweep& a, const ArmModel& arm_b,
-                     const StateSweep& b, double margin, double tolerance);
+                     const StateSweep& b, double margin, double tolerance,
+                     ConflictWitness* witness = nullptr);
 
 class ConflictRelation {
  public:
@@ -77,6 +90,7 @@ class ConflictRelation {
   [[nodiscard]] bool dense() const { return dense_; }
   [[nodiscard]] std::uint32_t states(int arm) const { return count_[arm]; }
   [[nodiscard]] double tolerance() const { return options_.tolerance_mm; }
+  // Seconds spent on the sweeps and, when dense, the full relation (or the cache load).
   [[nodiscard]] double build_seconds() const { return build_seconds_; }
   [[nodiscard]] bool loaded_from_cache() const { return from_cache_; }
   // Pair tests run so far (build plus on-demand), for statistics.
@@ -100,11 +114,12 @@ class ConflictRelation {
 
  private:
   bool compute(std::uint32_t ia, std::uint32_t ib) const;
+  void make_sweeps(int table_depth);
 
   const Instance* instance_;
   ConflictOptions options_;
   std::array<std::uint32_t, kArms> count_{};
-  std::array<std::vector<StateSweep>, kArms> sweeps_;
+  std::array<std::vector<StateSweep>, kArms> sweeps_;  // on demand, or during the dense build
   bool dense_ = true;
   std::size_t row_words_ = 0;
   std::vector<std::uint64_t> bits_;

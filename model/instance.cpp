@@ -279,7 +279,7 @@ Instance Instance::from_text(const std::string& text) {
   json j;
   try {
     j = json::parse(text);
-  } catch (const json::parse_error& e) {
+  } catch (const json::exception& e) {  // parse errors and number overflow (1e999)
     // nlohmann's message carries the byte position; keep it on one line.
     std::string what = e.what();
     throw InstanceError("instance: malformed JSON (" + what + ")");

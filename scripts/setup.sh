@@ -1,0 +1,20 @@
+#!/usr/bin/env bash
+# Installs duet's build and test dependencies from the Debian archive (Debian 12, root).
+set -euo pipefail
+packages=(
+  g++ cmake make pkg-config   # toolchain
+  libeigen3-dev               # 2-D vector algebra in the cell model
+  nlohmann-json3-dev          # instance, plan and problem files
+  libcli11-dev                # the duet command line
+  catch2                      # the test suite (Catch2 v2)
+  coinor-libcbc-dev coinor-libcgl-dev coinor-libclp-dev coinor-libosi-dev  # MILP, LP, cuts
+)
+missing=()
+for p in "${packages[@]}"; do
+  dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")
+done
+if ((${#missing[@]})); then
+  export DEBIAN_FRONTEND=noninteractive
+  apt-get update -qq
+  apt-get install -y -qq "${missing[@]}"
+fi
