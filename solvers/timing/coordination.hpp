@@ -1,0 +1,57 @@
+#pragma once
+// Exact polynomial solver of the timed-event problem (model.md 4a): a shortest path in the
+// coordination diagram (Akers 1956; Brucker 1988; O'Donnell & Lozano-Perez 1989) extended to
+// point conflicts and zero durations. See papers/exact_timing.md for the algorithm and proof.
+//
+// States are the grid points (i, j) "A at point i and B at point j at the same instant", each
+// with a small mode (who has just arrived, who must leave at once). Grid points are processed
+// in index order; from each one the solver shoots one diagonal (both arms move) and, on the way,
+// the pieces in which one arm waits once (at its next point, or one operation before the next
+// grid point), plus the single-operation steps. Everything is deterministic.
+//
+// Reuse one solver object for many solves: its buffers are kept between calls.
+#include <cstdint>
+#include <vector>
+
+#include "model/timed_event.hpp"
+
+namespace duet {
+
+class CoordinationSolver {
+ public:
+  // Optimal schedule (status Optimal) or status Infeasible.
+  TimedEventSchedule solve(const TimedEventProblem& problem);
+  // Optimal makespan only (+infinity when infeasible); skips the schedule bookkeeping.
+  double makespan(const TimedEventProblem& problem);
+
+ private:
+  struct Pred {
+    std::int32_t source = -1;  // state index (cell * kModes + mode) the piece starts from
+    std::int8_t who = 0;       // 0: no wait inside; 1: A's last op starts at `release`; 2: B's
+    double release = 0.0;
+  };
+  static constexpr int kModes = 5;
+
+  template <bool Record>
+  double run(const TimedEventProblem& problem);
+  template <bool Record>
+  void relax(int cell, int mode, double t, int source, int who, double release);
+  template <bool Record>
+  void steps(int i, int j, int mode, double t, int source);
+  template <bool Record>
+  void ray(int i0, int j0, double t0, int source);
+  template <bool Record, bool FollowerB>
+  void follower_stop(int i0, int j0, double t0, int source, int lop, double rs, double re,
+                     int fpoint, double rq, bool allow_t2);
+
+  int n_ = 0, m_ = 0, stride_ = 1;
+  const std::uint8_t* mask_ = nullptr;
+  std::vector<double> x_, y_;  // prefix sums: x_[i] = a_1 + ... + a_i
+  std::vector<double> time_;   // earliest time per state, +inf when unreached
+  std::vector<Pred> pred_;
+};
+
+// Convenience wrapper (one solve, fresh buffers).
+TimedEventSchedule solve_timed_event_exact(const TimedEventProblem& problem);
+
+}  // namespace duet

@@ -1,0 +1,141 @@
+// Random cross-checks of the exact coordination-diagram solver against the brute-force
+// references and the CBC MILP.
+#include <catch2/catch.hpp>
+#include <cmath>
+#include <sstream>
+
+#include "model/rng.hpp"
+#include "solvers/timing/brute_force.hpp"
+#include "solvers/timing/coordination.hpp"
+#include "solvers/timing/milp.hpp"
+#include "solvers/timing/random_problem.hpp"
+
+using namespace duet;
+
+namespace {
+
+bool close(double x, double y, double rel) {
+  return std::abs(x - y) <= rel * std::max(1.0, std::abs(y));
+}
+
+std::string describe(const TimedEventProblem& p) {
+  return p.to_json().dump();
+}
+
+const double kDensities[] = {0.0, 0.02, 0.05, 0.1, 0.2, 0.35, 0.5, 0.75, 1.0};
+
+}  // namespace
+
+TEST_CASE("exact solver agrees with the brute-force search on random problems", "[timing]") {
+  CoordinationSolver solver;
+  Rng rng(20240601);
+  int compared = 0, skipped = 0, infeasible = 0;
+  for (int trial = 0; trial < 6000; ++trial) {
+    RandomTimingSpec spec;
+    spec.n = 1 + rng.index(trial < 3000 ? 6 : 12);
+    spec.m = 1 + rng.index(trial < 3000 ? 6 : 12);
+    spec.density = kDensities[rng.index(9)];
+    // Dense problems of the larger sizes are nearly all infeasible; keep them sparse enough
+    // that the brute force stays fast while every density is still drawn for small sizes.
+    if (spec.n * spec.m > 40) spec.density = std::min(spec.density, 0.2);
+    spec.zero_share = rng.chance(0.5) ? 0.0 : rng.uniform(0.1, 0.6);
+    spec.dyadic = rng.chance(0.5);
+    spec.end_conflicts = rng.chance(0.3);
+    const auto p = random_timing_problem(rng, spec);
+    const auto ref = brute_force(p, 200000);
+    if (ref.status == SolveStatus::Error) {
+      ++skipped;
+      continue;
+    }
+    const auto got = solver.solve(p);
+    INFO(describe(p));
+    REQUIRE(got.status == ref.status);
+    if (ref.status == SolveStatus::Infeasible) {
+      ++infeasible;
+      REQUIRE(std::isinf(solver.makespan(p)));
+      continue;
+    }
+    REQUIRE(close(got.makespan, ref.makespan, 1e-9));
+    REQUIRE(solver.makespan(p) == got.makespan);
+    const auto err = check_schedule(p, got, 1e-9);
+    INFO((err ? *err : std::string("ok")));
+    REQUIRE(!err);
+    REQUIRE(!check_schedule(p, ref, 1e-9));
+    ++compared;
+  }
+  WARN("feasible " << compared << ", infeasible " << infeasible << ", skipped " << skipped);
+  CHECK(compared + infeasible > 5500);
+  CHECK(infeasible > 200);
+  CHECK(compared > 2500);
+}
+
+TEST_CASE("brute-force search agrees with full enumeration of orientations", "[timing]") {
+  Rng rng(77);
+  int compared = 0;
+  for (int trial = 0; trial < 600; ++trial) {
+    RandomTimingSpec spec;
+    spec.n = 1 + rng.index(4);
+    spec.m = 1 + rng.index(4);
+    spec.density = kDensities[rng.index(9)];
+    spec.zero_share = rng.uniform(0.0, 0.5);
+    spec.dyadic = rng.chance(0.5);
+    const auto p = random_timing_problem(rng, spec);
+    const auto all = enumerate_orientations(p, 11);
+    if (all.status == SolveStatus::Error) continue;
+    const auto bb = brute_force(p);
+    INFO(describe(p));
+    REQUIRE(bb.status == all.status);
+    if (all.status == SolveStatus::Optimal) REQUIRE(close(bb.makespan, all.makespan, 1e-12));
+    ++compared;
+  }
+  CHECK(compared > 300);
+}
+
+TEST_CASE("exact solver agrees with the CBC MILP on small random problems", "[timing]") {
+  CoordinationSolver solver;
+  Rng rng(4242);
+  int optimal = 0;
+  for (int trial = 0; trial < 300; ++trial) {
+    RandomTimingSpec spec;
+    spec.n = 1 + rng.index(7);
+    spec.m = 1 + rng.index(7);
+    spec.density = kDensities[rng.index(7)];
+    spec.zero_share = rng.uniform(0.0, 0.4);
+    spec.dyadic = rng.chance(0.3);
+    const auto p = random_timing_problem(rng, spec);
+    const auto exact = solver.solve(p);
+    TimingMilpOptions opt;
+    opt.time_limit = 20.0;
+    const auto milp = solve_timed_event_milp(p, opt);
+    INFO(describe(p));
+    REQUIRE(milp.status != SolveStatus::TimeLimit);
+    REQUIRE(milp.status == exact.status);
+    if (exact.status != SolveStatus::Optimal) continue;
+    REQUIRE(close(milp.makespan, exact.makespan, 1e-6));
+    const auto err = check_schedule(p, milp, 1e-6);
+    INFO((err ? *err : std::string("ok")));
+    REQUIRE(!err);
+    ++optimal;
+  }
+  CHECK(optimal > 150);
+}
+
+TEST_CASE("exact solver is consistent on larger cell-like problems", "[timing]") {
+  CoordinationSolver solver;
+  Rng rng(99);
+  for (int trial = 0; trial < 200; ++trial) {
+    const auto p = random_cell_like_problem(rng, 9 + 2 * rng.index(20));
+    const auto s = solver.solve(p);
+    INFO(describe(p));
+    if (s.status == SolveStatus::Infeasible) continue;
+    REQUIRE(s.status == SolveStatus::Optimal);
+    const auto err = check_schedule(p, s, 1e-9);
+    INFO((err ? *err : std::string("ok")));
+    REQUIRE(!err);
+    // Never better than the conflict-free bound.
+    double xa = 0, yb = 0;
+    for (double v : p.a()) xa += v;
+    for (double v : p.b()) yb += v;
+    REQUIRE(s.makespan >= std::max(xa, yb) - 1e-9);
+  }
+}
