@@ -52,7 +52,7 @@ BoundReport compute_bounds(const RoutingProblem& p, const BoundOptions& options,
   if (options.branch_and_cut && !deadline.should_stop()) {
     BranchCutOptions bo;
     bo.time_limit = std::max(0.1, options.time_limit - elapsed());
-    const BranchCutResult bc = branch_and_cut(p, rep.tours, bo, stop);
+    const BranchCutResult bc = branch_and_cut(p, rep.tours, bo, deadline);
     offer("branch_and_cut", bc.lower_bound);
     rep.bc_nodes = bc.nodes;
     bc_proven = bc.status == SolveStatus::Optimal;

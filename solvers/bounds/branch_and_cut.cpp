@@ -68,6 +68,8 @@ BranchCutResult branch_and_cut(const RoutingProblem& p,
                                const BranchCutOptions& options, const Termination& stop) {
   const auto start = std::chrono::steady_clock::now();
   BranchCutResult r;
+  // The time limit covers the root separation and CBC itself.
+  const Termination halt = Termination::after_seconds(options.time_limit) || stop;
   double ub = kInf;
   if (initial) {
     r.solution = initial;
@@ -96,7 +98,7 @@ BranchCutResult branch_and_cut(const RoutingProblem& p,
   f.load(si, true);
   // Root: separate GSECs on the LP to convergence so CBC starts from the strong relaxation.
   si.initialSolve();
-  for (int round = 0; round < 1000 && si.isProvenOptimal() && !stop.should_stop(); ++round) {
+  for (int round = 0; round < 1000 && si.isProvenOptimal() && !halt.should_stop(); ++round) {
     const auto cuts = f.separate(si.getColSolution(), 1e-6);
     if (cuts.empty()) break;
     std::vector<const OsiRowCut*> ptrs;
@@ -128,7 +130,7 @@ BranchCutResult branch_and_cut(const RoutingProblem& p,
   NoStrongSolutions no_strong;
   model.setProblemFeasibility(no_strong);
   model.setSpecialOptions(model.specialOptions() | 4);
-  StopOnTermination handler(stop);
+  StopOnTermination handler(halt);
   model.passInEventHandler(&handler);
 
   // Branch on who serves what before on edges.
@@ -146,6 +148,7 @@ BranchCutResult branch_and_cut(const RoutingProblem& p,
   model.setAllowablePercentageGap(0.0);
   const double spent =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  model.setUseElapsedTime(true);  // wall clock, like Termination
   model.setMaximumSeconds(std::max(0.1, options.time_limit - spent));
   if (r.solution) {
     const auto x = f.encode(*r.solution);

@@ -1,6 +1,7 @@
 #include "solvers/bounds/heuristic.hpp"
 
 #include <algorithm>
+#include <functional>
 #include <limits>
 #include <numeric>
 #include <vector>
@@ -13,14 +14,25 @@ namespace {
 
 constexpr double kEps = 1e-9;
 
+// Leximax: the vehicle times sorted in decreasing order, compared lexicographically, so
+// that with the makespan tied a move that shortens the next-longest tour still counts.
 struct Objective {
-  double makespan;
-  double total;
+  double makespan = 0.0;
+  std::vector<double> sorted;
 };
 bool better(const Objective& a, const Objective& b) {
-  if (a.makespan < b.makespan - kEps) return true;
-  if (a.makespan > b.makespan + kEps) return false;
-  return a.total < b.total - kEps;
+  for (std::size_t i = 0; i < a.sorted.size() && i < b.sorted.size(); ++i) {
+    if (a.sorted[i] < b.sorted[i] - kEps) return true;
+    if (a.sorted[i] > b.sorted[i] + kEps) return false;
+  }
+  return false;
+}
+Objective make_objective(std::vector<double> times) {
+  std::sort(times.begin(), times.end(), std::greater<>());
+  Objective o;
+  o.makespan = times.empty() ? 0.0 : times.front();
+  o.sorted = std::move(times);
+  return o;
 }
 
 class Search {
@@ -38,23 +50,13 @@ class Search {
     return (i < 0 || i >= static_cast<int>(r.size())) ? 0 : r[static_cast<std::size_t>(i)] + 1;
   }
 
-  Objective objective() const {
-    Objective o{0.0, 0.0};
-    for (double t : times_) {
-      o.makespan = std::max(o.makespan, t);
-      o.total += t;
-    }
-    return o;
-  }
-  // Objective if the times of vehicles a and b (b may equal a or be -1) were replaced.
+  Objective objective() const { return make_objective(times_); }
+  // Objective if the times of vehicles a and b (b may be -1) were replaced.
   Objective objective_with(int a, double ta, int b, double tb) const {
-    Objective o{0.0, 0.0};
-    for (int k = 0; k < K_; ++k) {
-      const double t = k == a ? ta : (k == b ? tb : times_[static_cast<std::size_t>(k)]);
-      o.makespan = std::max(o.makespan, t);
-      o.total += t;
-    }
-    return o;
+    std::vector<double> t = times_;
+    t[static_cast<std::size_t>(a)] = ta;
+    if (b >= 0) t[static_cast<std::size_t>(b)] = tb;
+    return make_objective(std::move(t));
   }
   void recompute(int k) {
     times_[static_cast<std::size_t>(k)] = vehicle_time(p_, k, routes_[static_cast<std::size_t>(k)]);
@@ -62,7 +64,7 @@ class Search {
 
   // Best (vehicle, position) to insert task t by the resulting objective.
   void insert_best(int t) {
-    Objective best{std::numeric_limits<double>::infinity(), 0.0};
+    Objective best;
     int bk = -1, bpos = 0;
     for (int k = 0; k < K_; ++k) {
       if (!p_.eligible(k, t)) continue;
@@ -223,6 +225,75 @@ class Search {
     return true;
   }
 
+  // 2-opt* between vehicles: a keeps its head a[0..i) and takes b's tail b[j..), and vice
+  // versa; tails are costed with the receiving vehicle's matrix.
+  bool tail_exchange() {
+    Objective best = objective();
+    int ba = -1, bb = 0, bi = 0, bj = 0;
+    for (int a = 0; a < K_; ++a) {
+      for (int b = a + 1; b < K_; ++b) {
+        const auto& ra = routes_[static_cast<std::size_t>(a)];
+        const auto& rb = routes_[static_cast<std::size_t>(b)];
+        const auto ha = heads(a, ra), hb = heads(b, rb);
+        const auto ta_own = tails(b, ra), tb_own = tails(a, rb);  // tail of ra driven by b, ...
+        const auto ea = tail_eligible(b, ra), eb = tail_eligible(a, rb);
+        const int ma = static_cast<int>(ra.size()), mb = static_cast<int>(rb.size());
+        for (int i = 0; i <= ma; ++i) {
+          if (!ea[static_cast<std::size_t>(i)]) continue;
+          for (int j = 0; j <= mb; ++j) {
+            if (!eb[static_cast<std::size_t>(j)] || (i == ma && j == mb)) continue;
+            const double na = ha[static_cast<std::size_t>(i)] +
+                              link(a, node_at(ra, i - 1), node_at(rb, j)) +
+                              tb_own[static_cast<std::size_t>(j)];
+            const double nb = hb[static_cast<std::size_t>(j)] +
+                              link(b, node_at(rb, j - 1), node_at(ra, i)) +
+                              ta_own[static_cast<std::size_t>(i)];
+            const Objective o = objective_with(a, na, b, nb);
+            if (better(o, best)) {
+              best = o;
+              ba = a;
+              bb = b;
+              bi = i;
+              bj = j;
+            }
+          }
+        }
+      }
+    }
+    if (ba < 0) return false;
+    auto& ra = routes_[static_cast<std::size_t>(ba)];
+    auto& rb = routes_[static_cast<std::size_t>(bb)];
+    std::vector<int> na(ra.begin(), ra.begin() + bi), nb(rb.begin(), rb.begin() + bj);
+    na.insert(na.end(), rb.begin() + bj, rb.end());
+    nb.insert(nb.end(), ra.begin() + bi, ra.end());
+    ra = std::move(na);
+    rb = std::move(nb);
+    recompute(ba);
+    recompute(bb);
+    return true;
+  }
+  // Edge cost for vehicle k, 0 for the depot-to-depot "edge" of an empty tour.
+  double link(int k, int u, int v) const { return (u == 0 && v == 0) ? 0.0 : d(k, u, v); }
+  // heads[i]: time of r[0..i) from the depot, with work, ending at r[i-1].
+  std::vector<double> heads(int k, const std::vector<int>& r) const {
+    std::vector<double> h(r.size() + 1, 0.0);
+    for (std::size_t i = 0; i < r.size(); ++i)
+      h[i + 1] = h[i] + d(k, node_at(r, static_cast<int>(i) - 1), r[i] + 1) + p_.work(r[i]);
+    return h;
+  }
+  // tails[i]: time of r[i..) driven by vehicle k from r[i] back to the depot, with work.
+  std::vector<double> tails(int k, const std::vector<int>& r) const {
+    std::vector<double> t(r.size() + 1, 0.0);
+    for (std::size_t i = r.size(); i-- > 0;)
+      t[i] = t[i + 1] + d(k, r[i] + 1, node_at(r, static_cast<int>(i) + 1)) + p_.work(r[i]);
+    return t;
+  }
+  std::vector<char> tail_eligible(int k, const std::vector<int>& r) const {
+    std::vector<char> e(r.size() + 1, 1);
+    for (std::size_t i = r.size(); i-- > 0;) e[i] = e[i + 1] && p_.eligible(k, r[i]);
+    return e;
+  }
+
   void local_search() {
     bool improved = true;
     while (improved && !stop_.should_stop()) {
@@ -238,7 +309,9 @@ class Search {
   // Removes q tasks (random ones, or the ones closest to a random task) and reinserts them.
   void ruin_and_recreate(Rng& rng) {
     if (n_ == 0) return;
-    const int q = std::min(n_, 2 + rng.index(std::max(1, n_ / 6)));
+    // Mostly small ruins, now and then a large one.
+    const int span = rng.chance(0.1) ? std::max(1, n_ / 3) : std::max(1, n_ / 6);
+    const int q = std::min(n_, 2 + rng.index(span));
     std::vector<int> removed;
     if (rng.chance(0.5)) {
       std::vector<int> all(static_cast<std::size_t>(n_));
