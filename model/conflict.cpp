@@ -268,7 +268,12 @@ bool ConflictRelation::conflict(ArmState a, ArmState b) const {
     std::lock_guard lock(memo_mutex_);
     if (const auto it = memo_.find(key); it != memo_.end()) return it->second;
   }
-  const bool c = compute(ia, ib);
+  // As in the dense build: a move conflicts whenever one of its end poses does, which
+  // keeps the relation monotone under containment also inside the tolerance band.
+  const bool c = (!a.is_pose() && !b.is_pose() &&
+                  (conflict({a.u, a.u}, b) || conflict({a.v, a.v}, b) || conflict(a, {b.u, b.u}) ||
+                   conflict(a, {b.v, b.v}))) ||
+                 compute(ia, ib);
   std::lock_guard lock(memo_mutex_);
   memo_.emplace(key, c);
   return c;

@@ -13,7 +13,10 @@
 // the forward kinematics). A box is discarded when the centre shapes are farther apart
 // than their radii plus V_A*h + V_B*g (a proof that no shapes in it touch); a conflict is
 // proven when the centre shapes touch, and declared when V_A*h + V_B*g <= tolerance with
-// the centre shapes within that slack.
+// the centre shapes within that slack. A move-move pair also conflicts when an end pose of
+// either move conflicts with the other move (the sweep contains its end poses), so the
+// relation is monotone under containment even inside the tolerance band: a schedule that
+// is conflict-free move by move is conflict-free pose by pose too.
 #include <atomic>
 #include <cstdint>
 #include <memory>
