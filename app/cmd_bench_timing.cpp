@@ -25,7 +25,7 @@ struct BenchFlags {
   int milp_problems = 10;
   double milp_time_limit = 30.0;
   std::uint64_t seed = 1;
-  double threshold = 1.1;
+  double threshold = 1.5;
 };
 
 using Clock = std::chrono::steady_clock;

@@ -116,6 +116,8 @@ void CoordinationSolver::follower_stop(int i0, int j0, double t0, int source, in
   for (; k <= nl && lrel(k) <= re + d; ++k) {
     const double w = lrel(k) - d, we = lrel(k);
     const int fop = fpoint + 1;
+    // Check the piece only when it would improve its end state (the checks cost more).
+    if (!(t0 + we < time_[static_cast<std::size_t>(cell_of(k, fop) * kModes + D)])) continue;
     bool ok = !(rs < we && w < re && (at(lop, fop) & kOO));
     for (int p = lop; ok && p < k; ++p) {  // leader points passed strictly inside the op
       const double tp = lrel(p);
@@ -225,6 +227,17 @@ double CoordinationSolver::run(const TimedEventProblem& p) {
         if (t[ma] < kInf && tb > 0)
           follower_stop<Record, false>(i, j, t[ma], cell * kModes + ma, j + 1, 0.0, tb, i, 0.0,
                                        false);
+      }
+      // A ray that starts with a zero-duration op is the ray of the next grid point (same line,
+      // same instant) plus that point's own waits; skip it once that point is reached as early
+      // in a mode that lets the arm which did the zero op wait there.
+      if (i < n_ && x_[static_cast<std::size_t>(i + 1)] == x_[static_cast<std::size_t>(i)]) {
+        const double* u = &time_[static_cast<std::size_t>((cell + stride_) * kModes)];
+        if (std::min({u[D], u[H], u[Hm]}) <= best) continue;
+      }
+      if (j < m_ && y_[static_cast<std::size_t>(j + 1)] == y_[static_cast<std::size_t>(j)]) {
+        const double* u = &time_[static_cast<std::size_t>((cell + 1) * kModes)];
+        if (std::min({u[D], u[V], u[Vm]}) <= best) continue;
       }
       ray<Record>(i, j, best, cell * kModes + best_mode);
     }

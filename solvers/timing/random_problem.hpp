@@ -42,7 +42,7 @@ inline TimedEventProblem random_timing_problem(Rng& rng, const RandomTimingSpec&
 // both are deep enough. Points take the depth of the pose they stand at (the end of the move
 // into them), so conflicts come in the clustered blocks a real cell shows.
 inline TimedEventProblem random_cell_like_problem(Rng& rng, int ops_per_arm,
-                                                  double threshold = 1.1) {
+                                                  double threshold = 1.5) {
   auto chain = [&](std::vector<double>& dur, std::vector<double>& op_depth,
                    std::vector<double>& pt_depth) {
     const double home = rng.uniform(0.0, 0.3);

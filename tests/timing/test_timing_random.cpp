@@ -30,14 +30,14 @@ TEST_CASE("exact solver agrees with the brute-force search on random problems", 
   CoordinationSolver solver;
   Rng rng(20240601);
   int compared = 0, skipped = 0, infeasible = 0;
-  for (int trial = 0; trial < 6000; ++trial) {
+  for (int trial = 0; trial < 20000; ++trial) {
     RandomTimingSpec spec;
-    spec.n = 1 + rng.index(trial < 3000 ? 6 : 12);
-    spec.m = 1 + rng.index(trial < 3000 ? 6 : 12);
+    spec.n = 1 + rng.index(trial < 8000 ? 6 : 12);
+    spec.m = 1 + rng.index(trial < 8000 ? 6 : 12);
     spec.density = kDensities[rng.index(9)];
     // Dense problems of the larger sizes are nearly all infeasible; keep them sparse enough
     // that the brute force stays fast while every density is still drawn for small sizes.
-    if (spec.n * spec.m > 40) spec.density = std::min(spec.density, 0.2);
+    if (spec.n * spec.m > 40) spec.density = std::min(spec.density, 0.3);
     spec.zero_share = rng.chance(0.5) ? 0.0 : rng.uniform(0.1, 0.6);
     spec.dyadic = rng.chance(0.5);
     spec.end_conflicts = rng.chance(0.3);
@@ -64,9 +64,9 @@ TEST_CASE("exact solver agrees with the brute-force search on random problems", 
     ++compared;
   }
   WARN("feasible " << compared << ", infeasible " << infeasible << ", skipped " << skipped);
-  CHECK(compared + infeasible > 5500);
+  CHECK(compared + infeasible > 19000);
   CHECK(infeasible > 200);
-  CHECK(compared > 2500);
+  CHECK(compared > 9000);
 }
 
 TEST_CASE("brute-force search agrees with full enumeration of orientations", "[timing]") {
