@@ -1,0 +1,65 @@
+// duet verify INSTANCE PLAN: the independent check of a plan file's schedule.
+#include <iostream>
+
+#include "app/command.hpp"
+#include "app/common.hpp"
+#include "model/hash.hpp"
+#include "model/verify.hpp"
+
+namespace duet::app {
+namespace {
+
+struct VerifyFlags {
+  std::string instance;
+  std::string plan;
+  bool json = false;
+  RelationFlags relation;
+};
+
+void run(const VerifyFlags& f) {
+  const Instance instance = Instance::load(f.instance);
+  nlohmann::json j;
+  try {
+    j = nlohmann::json::parse(read_file(f.plan));
+  } catch (const nlohmann::json::exception& e) {
+    throw std::runtime_error(f.plan + ": malformed JSON (" + std::string(e.what()) + ")");
+  }
+  PlanFile file;
+  try {
+    file = plan_from_json(instance, j);
+  } catch (const std::invalid_argument& e) {
+    throw std::runtime_error(f.plan + ": " + e.what());
+  }
+  std::vector<std::string> errors;
+  if (j.contains("instance_fingerprint") &&
+      j["instance_fingerprint"] != to_hex(instance.fingerprint()))
+    errors.push_back("the plan was made for another instance (fingerprint " +
+                     j["instance_fingerprint"].dump() + ")");
+  const LoadedRelation rel = load_relation(instance, f.relation);
+  const VerifyReport rep = verify_schedule(instance, *rel.relation, file.plan, file.schedule);
+  errors.insert(errors.end(), rep.errors.begin(), rep.errors.end());
+  if (f.json) {
+    print_json(
+        {{"valid", errors.empty()}, {"makespan", file.schedule.makespan}, {"errors", errors}});
+  } else if (errors.empty()) {
+    std::cout << "valid: makespan " << file.schedule.makespan << " s (" << file.timing << ")\n";
+  } else {
+    for (const auto& e : errors) std::cout << "invalid: " << e << "\n";
+  }
+  if (!errors.empty()) throw std::runtime_error(f.plan + ": invalid plan: " + errors.front());
+}
+
+const CommandRegistrar reg{
+    35, [](CLI::App& app) {
+      auto f = std::make_shared<VerifyFlags>();
+      auto* sub = app.add_subcommand(
+          "verify", "check a plan file's schedule against the instance (independent verifier)");
+      sub->add_option("instance", f->instance, "instance JSON file")->required();
+      sub->add_option("plan", f->plan, "plan JSON file")->required();
+      sub->add_flag("--json", f->json, "machine-readable output");
+      add_relation_flags(sub, f->relation);
+      sub->callback([f] { run(*f); });
+    }};
+
+}  // namespace
+}  // namespace duet::app

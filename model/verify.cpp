@@ -1,0 +1,137 @@
+#include "model/verify.hpp"
+
+#include <cmath>
+#include <limits>
+#include <sstream>
+
+namespace duet {
+namespace {
+
+constexpr double kInf = std::numeric_limits<double>::infinity();
+
+struct Stay {
+  ArmState state;
+  double t0;
+  double t1;
+  std::string what;
+};
+
+std::string name(const Instance& inst, int arm, int node) {
+  return node == 0 ? "home" : std::to_string(inst.tasks()[inst.nodes(arm).task[node]].id);
+}
+
+}  // namespace
+
+VerifyReport verify_schedule(const Instance& inst, const ConflictRelation& relation,
+                             const Plan& plan, const Schedule& schedule, double tol) {
+  VerifyReport rep;
+  auto error = [&](const std::string& e) {
+    if (rep.errors.size() < 20) rep.errors.push_back(e);
+  };
+
+  // Each task exactly once, by an arm that may serve it.
+  std::vector<int> done(static_cast<std::size_t>(inst.num_tasks()), 0);
+  for (int a = 0; a < kArms; ++a)
+    for (const int t : plan.tasks[a]) {
+      if (t < 0 || t >= inst.num_tasks()) {
+        error("sequence of arm " + std::string(1, arm_name(a)) + " names an unknown task");
+        continue;
+      }
+      ++done[t];
+      if (inst.nodes(a).node_of_task[t] < 0)
+        error("arm " + std::string(1, arm_name(a)) + " cannot serve task " +
+              std::to_string(inst.tasks()[t].id));
+    }
+  for (int t = 0; t < inst.num_tasks(); ++t)
+    if (done[t] != 1)
+      error("task " + std::to_string(inst.tasks()[t].id) + " is done " + std::to_string(done[t]) +
+            " times");
+  if (!rep.ok()) return rep;
+
+  // Each arm's schedule must be exactly its chain: move to each task in order, work there
+  // when the task has a work time, and move home at the end when the instance says so.
+  std::array<std::vector<Stay>, kArms> timeline;
+  double last_end = 0.0;
+  for (int a = 0; a < kArms; ++a) {
+    const std::string arm(1, arm_name(a));
+    const ArmNodes& nodes = inst.nodes(a);
+    const auto& ops = schedule.ops[a];
+    struct Expected {
+      bool move;
+      int to;
+      double duration;
+    };
+    std::vector<Expected> expected;
+    int at = 0;
+    for (const int t : plan.tasks[a]) {
+      const int node = nodes.node_of_task[t];
+      expected.push_back(
+          {true, node, travel_time(inst.arm(a), nodes.config[at], nodes.config[node]).value()});
+      if (inst.tasks()[t].work.value() > 0.0)
+        expected.push_back({false, node, inst.tasks()[t].work.value()});
+      at = node;
+    }
+    if (inst.return_home() && !plan.tasks[a].empty())
+      expected.push_back(
+          {true, 0, travel_time(inst.arm(a), nodes.config[at], nodes.config[0]).value()});
+    if (ops.size() != expected.size()) {
+      error("arm " + arm + ": " + std::to_string(ops.size()) + " operations, its sequence needs " +
+            std::to_string(expected.size()));
+      continue;
+    }
+    int pos = 0;
+    double free_at = 0.0;  // when the previous operation ended
+    timeline[a].push_back({{0, 0}, 0.0, ops.empty() ? kInf : ops[0].start, "at home"});
+    for (std::size_t k = 0; k < ops.size(); ++k) {
+      const Operation& op = ops[k];
+      const Expected& ex = expected[k];
+      const std::string where = "arm " + arm + " operation " + std::to_string(k + 1);
+      if ((op.kind == OpKind::Move) != ex.move || op.from != pos || op.to != ex.to) {
+        error(where + ": expected " + (ex.move ? "a move " : "work ") + name(inst, a, pos) +
+              " -> " + name(inst, a, ex.to));
+        break;
+      }
+      if (!(std::isfinite(op.start) && std::isfinite(op.end))) error(where + ": non-finite time");
+      if (std::abs((op.end - op.start) - ex.duration) > tol * (1.0 + ex.duration)) {
+        std::ostringstream os;
+        os << where << ": lasts " << op.end - op.start << " s, the instance gives " << ex.duration
+           << " s";
+        error(os.str());
+      }
+      if (op.start < free_at - tol) {
+        std::ostringstream os;
+        os << where << ": starts at " << op.start << " s, before the previous one ends (" << free_at
+           << " s)";
+        error(os.str());
+      }
+      timeline[a].push_back({op.state(), op.start, op.end, where});
+      const double next = k + 1 < ops.size() ? ops[k + 1].start : kInf;
+      timeline[a].push_back(
+          {{op.to, op.to}, op.end, next, "arm " + arm + " at " + name(inst, a, op.to)});
+      pos = op.to;
+      free_at = op.end;
+      last_end = std::max(last_end, op.end);
+    }
+  }
+  if (!rep.ok()) return rep;
+  if (std::abs(schedule.makespan - last_end) > tol * (1.0 + last_end)) {
+    std::ostringstream os;
+    os << "makespan " << schedule.makespan << " s, the schedule ends at " << last_end << " s";
+    error(os.str());
+  }
+
+  // Every pair of states whose time intervals overlap (non-strictly: touching is allowed,
+  // and a zero-length stay conflicts only strictly inside the other interval).
+  for (const Stay& x : timeline[0])
+    for (const Stay& y : timeline[1]) {
+      if (!(x.t1 > y.t0 + tol && y.t1 > x.t0 + tol)) continue;
+      if (!relation.conflict(x.state, y.state)) continue;
+      std::ostringstream os;
+      os << "collision: " << x.what << " [" << x.t0 << ", " << x.t1 << "] with " << y.what << " ["
+         << y.t0 << ", " << y.t1 << "]";
+      error(os.str());
+    }
+  return rep;
+}
+
+}  // namespace duet

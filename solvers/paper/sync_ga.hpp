@@ -1,0 +1,44 @@
+#pragma once
+// The synchronized genetic algorithm (the seed's baseline, after Yoon et al. 2019), built to
+// be strong: a (mu + lambda) population of synchronized plans; order crossover on each arm's
+// task sequence (shared tasks follow the parent they come from); the child's idle steps laid
+// out optimally by SyncEvaluator::align; then a local search on the step layout (swap,
+// relocate, reverse within an arm, hand a shared task to the other arm, move idle steps) with
+// one O(M) evaluation per move. Fitness = sum of step durations + a penalty per conflicting
+// step. Its own RNG: the same seed and generation limit give the same plans everywhere.
+#include <cstdint>
+#include <iosfwd>
+#include <limits>
+#include <vector>
+
+#include "model/status.hpp"
+#include "solvers/core/termination.hpp"
+#include "solvers/paper/sync_plan.hpp"
+
+namespace duet {
+
+struct SyncGaOptions {
+  std::uint64_t seed = 1;
+  int population = 30;             // mu
+  int offspring = 30;              // lambda, per generation
+  long generations = 200;          // limit (deterministic)
+  int local_search_moves = 3000;   // evaluations per child
+  int keep_best = 80;              // distinct feasible plans returned
+  double conflict_penalty = 10.0;  // seconds per conflicting step
+  double immigrant_share = 0.1;    // children built from scratch
+};
+
+struct SyncGaResult {
+  SolveStatus status = SolveStatus::Infeasible;  // Feasible, TimeLimit (stopped early), Infeasible
+  std::vector<SyncPlan> best;                    // distinct, feasible, best first
+  std::vector<double> makespans;                 // of `best`
+  long generations = 0;
+  std::uint64_t evaluations = 0;  // O(M) fitness evaluations
+  double seconds = 0.0;
+};
+
+// `progress` (may be null) receives a line every few generations.
+SyncGaResult run_sync_ga(const SyncEvaluator& eval, const SyncGaOptions& options,
+                         const Termination& stop, std::ostream* progress);
+
+}  // namespace duet
