@@ -1,14 +1,16 @@
 // duet bound: proven lower and heuristic upper bounds for the collision-free relaxation
-// (min-max multi-vehicle routing). For now the relaxation is read from a TSPLIB file
-// (--tsplib, node 1 the shared depot, mTSPLib reading); the positional cell INSTANCE is
-// reserved for the cell layer, which will build the RoutingProblem from the cell.
+// (min-max multi-vehicle routing), of a cell INSTANCE (each arm a vehicle with its own
+// travel times) or of a TSPLIB file (--tsplib, node 1 the shared depot, mTSPLib reading).
 #include <cstdio>
 #include <memory>
 #include <stdexcept>
 #include <string>
 
+#include <optional>
 #include "app/command.hpp"
 #include "app/common.hpp"
+
+#include "model/relaxation.hpp"
 #include "model/tsplib.hpp"
 #include "solvers/bounds/bounds.hpp"
 
@@ -43,16 +45,27 @@ nlohmann::json report_json(const BoundReport& r) {
 }
 
 void run(const BoundFlags& f) {
-  if (f.tsplib.empty()) {
-    if (!f.instance.empty())
-      throw std::runtime_error("bound: cell instances are not wired yet; use --tsplib FILE");
-    throw std::runtime_error("bound: give --tsplib FILE");
-  }
-  if (f.vehicles < 2) throw std::runtime_error("bound: --vehicles must be >= 2");
+  if (f.tsplib.empty() == f.instance.empty())
+    throw std::runtime_error("bound: give a cell INSTANCE or --tsplib FILE (one of them)");
   if (!(f.time_limit > 0)) throw std::runtime_error("bound: --time-limit must be > 0");
-  const TsplibInstance inst = read_tsplib(f.tsplib);
-  if (inst.x.size() < 2) throw std::runtime_error("bound: " + f.tsplib + " has no task");
-  const RoutingProblem p = routing_from_tsplib(inst, f.vehicles);
+  std::optional<Instance> cell;
+  std::optional<TsplibInstance> tsp;
+  std::optional<RoutingProblem> problem;
+  std::string name;
+  int vehicles = kArms;
+  if (!f.instance.empty()) {
+    cell = Instance::load(f.instance);
+    problem = relaxation_of(*cell);
+    name = cell->name();
+  } else {
+    if (f.vehicles < 2) throw std::runtime_error("bound: --vehicles must be >= 2");
+    tsp = read_tsplib(f.tsplib);
+    if (tsp->x.size() < 2) throw std::runtime_error("bound: " + f.tsplib + " has no task");
+    problem = routing_from_tsplib(*tsp, f.vehicles);
+    name = tsp->name;
+    vehicles = f.vehicles;
+  }
+  const RoutingProblem& p = *problem;
   BoundOptions o;
   o.time_limit = f.time_limit;
   o.seed = f.seed;
@@ -60,19 +73,25 @@ void run(const BoundFlags& f) {
   o.branch_and_cut = !f.no_branch_and_cut;
   const BoundReport r = compute_bounds(p, o, Termination::interrupted());
   nlohmann::json j = report_json(r);
-  j["instance"] = inst.name;
-  j["vehicles"] = f.vehicles;
+  j["instance"] = name;
+  j["vehicles"] = vehicles;
   if (!f.out.empty()) {
     nlohmann::json t = j;
-    t["tours"] = r.tours.tours;  // task indices: task i is TSPLIB node i + 2
-    nlohmann::json nodes = nlohmann::json::array();
-    for (const auto& tour : r.tours.tours) {
-      nlohmann::json seq = nlohmann::json::array({1});
-      for (int task : tour) seq.push_back(task + 2);
-      seq.push_back(1);
-      nodes.push_back(seq);
+    t["tours"] = r.tours.tours;  // task indices (0-based)
+    nlohmann::json named = nlohmann::json::array();
+    for (std::size_t k = 0; k < r.tours.tours.size(); ++k) {
+      nlohmann::json seq = nlohmann::json::array();
+      if (cell) {  // the arm's tour as task ids, home implicit at both ends
+        for (int task : r.tours.tours[k])
+          seq.push_back(cell->tasks()[static_cast<std::size_t>(task)].id);
+      } else {  // TSPLIB nodes: task i is node i + 2, the depot node 1
+        seq.push_back(1);
+        for (int task : r.tours.tours[k]) seq.push_back(task + 2);
+        seq.push_back(1);
+      }
+      named.push_back(seq);
     }
-    t["tsplib_node_tours"] = nodes;
+    t[cell ? "task_id_tours" : "tsplib_node_tours"] = named;
     write_file_atomic(f.out, t.dump(2) + "\n");
   }
   if (f.json) {
@@ -80,7 +99,7 @@ void run(const BoundFlags& f) {
     return;
   }
   std::printf("%s, %d vehicles: lower bound %.4f (%s), upper bound %.4f, gap %.3f %%, %s, %.1f s\n",
-              inst.name.c_str(), f.vehicles, r.lower_bound, r.lower_method.c_str(), r.upper_bound,
+              name.c_str(), vehicles, r.lower_bound, r.lower_method.c_str(), r.upper_bound,
               100.0 * r.gap, std::string(to_string(r.status)).c_str(), r.seconds);
   for (const auto& b : r.lower_bounds) std::printf("  %-16s %.4f\n", b.method.c_str(), b.value);
 }
@@ -90,7 +109,8 @@ const CommandRegistrar reg{
       auto f = std::make_shared<BoundFlags>();
       auto* sub = app.add_subcommand(
           "bound", "proven lower / heuristic upper bounds of the collision-free relaxation");
-      sub->add_option("instance", f->instance, "cell instance (not wired yet; use --tsplib)");
+      sub->add_option("instance", f->instance,
+                      "cell instance: its collision-free relaxation (model.md section 5)");
       sub->add_option("--tsplib", f->tsplib, "TSPLIB file (EUC_2D; node 1 = shared depot)");
       sub->add_option("--vehicles", f->vehicles, "number of identical vehicles (>= 2)")
           ->capture_default_str();

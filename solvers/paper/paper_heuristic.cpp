@@ -28,7 +28,7 @@ PaperTiming partially_asynchronous(const std::array<std::vector<double>, kArms>&
   r.shifted.assign(m, false);
   // STEP 3.
   for (std::size_t k = 0; k + 1 < m; ++k) {
-    const double cond = d[0][k] * d[1][k + 1] + d[1][k] * d[0][k + 1];  // Eq. (3)
+    const double cond = saving_condition(d[0][k], d[1][k], d[0][k + 1], d[1][k + 1]);
     if (!(cond > 0.0)) continue;
     const int pi = d[0][k] > 0.0 ? 0 : 1;  // the arm that waited at k
     const int other = 1 - pi;

@@ -21,6 +21,11 @@ struct PaperTiming {
   [[nodiscard]] int desynchronized() const;
 };
 
+// Eq. (3): time can be saved at k when one arm waits at k and the other at k+1.
+inline double saving_condition(double da_k, double db_k, double da_k1, double db_k1) {
+  return da_k * db_k1 + db_k * da_k1;
+}
+
 // The numeric core, on step durations t[arm][k] (k = 0..M-1; the paper's k = 1..M).
 // `early_ok(k, pi)` answers whether arm pi's step k+1 may overlap the other arm's step k.
 PaperTiming partially_asynchronous(const std::array<std::vector<double>, kArms>& t,
