@@ -1,0 +1,106 @@
+// duet plot INSTANCE PLAN --out FILE.svg: standalone SVG figures of a plan file: the cell
+// with the tool paths, the Gantt chart of the schedule, or the coordination diagram of the
+// plan's timed-event problem with the schedule's path.
+#include <memory>
+#include <stdexcept>
+#include <string>
+
+#include "app/command.hpp"
+#include "app/common.hpp"
+#include "app/plot/figures.hpp"
+#include "model/plan.hpp"
+
+namespace duet::app {
+namespace {
+
+struct PlotFlags {
+  std::string instance;
+  std::string plan;
+  std::string out;
+  std::string kind = "all";
+  RelationFlags relation;
+};
+
+std::string one_line(std::string s) {
+  for (char& c : s)
+    if (c == '\n' || c == '\r') c = ' ';
+  return s;
+}
+
+PlanFile load_plan(const Instance& instance, const std::string& path) {
+  const std::string text = read_file(path);
+  nlohmann::json j;
+  try {
+    j = nlohmann::json::parse(text);
+  } catch (const nlohmann::json::exception& e) {
+    throw std::runtime_error(path + ": invalid JSON: " + one_line(e.what()));
+  }
+  try {
+    return plan_from_json(instance, j);
+  } catch (const std::exception& e) {
+    throw std::runtime_error(path + ": " + one_line(e.what()));
+  }
+}
+
+// The plan file's schedule as start times of the plan's operation chains; the schedule
+// must list the chains' operations in order.
+TimedEventSchedule timed_schedule(const Instance& instance, const PlanFile& file,
+                                  const std::string& path) {
+  TimedEventSchedule s;
+  s.status = SolveStatus::Feasible;
+  s.makespan = file.schedule.makespan;
+  for (int a = 0; a < kArms; ++a) {
+    const auto chain = operation_chain(instance, a, file.plan.tasks[a]);
+    const auto& ops = file.schedule.ops[a];
+    if (ops.size() != chain.size())
+      throw std::runtime_error(path + ": schedule." + std::string(1, arm_name(a)) + " has " +
+                               std::to_string(ops.size()) + " operations, the sequence's chain " +
+                               std::to_string(chain.size()));
+    for (std::size_t k = 0; k < ops.size(); ++k) {
+      if (ops[k].kind != chain[k].kind || ops[k].from != chain[k].from || ops[k].to != chain[k].to)
+        throw std::runtime_error(path + ": schedule." + std::string(1, arm_name(a)) + "[" +
+                                 std::to_string(k) + "]: not the operation the sequence implies");
+      (a == 0 ? s.start_a : s.start_b).push_back(ops[k].start);
+    }
+  }
+  return s;
+}
+
+void run(const PlotFlags& f) {
+  const Instance instance = Instance::load(f.instance);
+  const PlanFile file = load_plan(instance, f.plan);
+  std::string svg;
+  if (f.kind == "cell") {
+    svg = plot::cell_figure(instance, &file.plan);
+  } else if (f.kind == "gantt") {
+    svg = plot::gantt_figure(instance, file.schedule);
+  } else if (f.kind == "coordination") {
+    const TimedEventSchedule schedule = timed_schedule(instance, file, f.plan);
+    const LoadedRelation loaded = load_relation(instance, f.relation);
+    const TimedEventProblem problem = timed_event_problem(instance, *loaded.relation, file.plan);
+    svg = plot::coordination_figure(problem, &schedule);
+  } else {
+    svg = plot::stack_figures(
+        {plot::cell_svg(instance, &file.plan), plot::gantt_svg(instance, file.schedule)});
+  }
+  write_file_atomic(f.out, svg);
+}
+
+const CommandRegistrar reg{
+    60, [](CLI::App& app) {
+      auto f = std::make_shared<PlotFlags>();
+      auto* sub = app.add_subcommand("plot", "draw a plan as a standalone SVG figure");
+      sub->add_option("instance", f->instance, "instance JSON file")->required();
+      sub->add_option("plan", f->plan, "plan JSON file")->required();
+      sub->add_option("--out", f->out, "SVG file to write")->required();
+      sub->add_option("--kind", f->kind,
+                      "cell (reach and tool paths), gantt, coordination (diagram of the "
+                      "plan's timed-event problem), all (cell above gantt)")
+          ->check(CLI::IsMember({"cell", "gantt", "coordination", "all"}))
+          ->capture_default_str();
+      add_relation_flags(sub, f->relation);
+      sub->callback([f] { run(*f); });
+    }};
+
+}  // namespace
+}  // namespace duet::app

@@ -1,0 +1,562 @@
+#include "app/plot/figures.hpp"
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <cstdio>
+#include <stdexcept>
+
+namespace duet::plot {
+namespace {
+
+using Pt = std::pair<double, double>;
+
+constexpr const char* kArmColour[kArms] = {"#1f5fbf", "#d9480f"};
+constexpr const char* kArmLight[kArms] = {"#9dbcec", "#f5b38c"};
+constexpr const char* kArmPale[kArms] = {"#dde8f8", "#fce3d3"};
+constexpr const char* kBothPale = "#e4dcef";
+constexpr const char* kGrid = "#d9d9d9";
+constexpr const char* kInk = "#222222";
+constexpr const char* kObstacle = "#c92a2a";
+
+std::string arm_str(int a) {
+  return std::string(1, arm_name(a));
+}
+
+// Rough width in px of a text in a sans-serif font of size `size`.
+double text_width(std::string_view s, double size) {
+  std::size_t glyphs = 0;
+  for (const char c : s)
+    if ((static_cast<unsigned char>(c) & 0xC0) != 0x80) ++glyphs;  // UTF-8 lead bytes
+  return 0.6 * size * static_cast<double>(glyphs);
+}
+
+std::string fixed(double v, int digits) {
+  char buf[64];
+  std::snprintf(buf, sizeof buf, "%.*f", digits, v);
+  return buf;
+}
+
+// Tick values k * step within [lo, hi].
+std::vector<double> ticks(double lo, double hi, double step) {
+  std::vector<double> out;
+  if (!(step > 0.0) || !(hi >= lo)) return out;
+  for (double k = std::ceil(lo / step - 1e-9); k * step <= hi + 1e-9 * step; k += 1.0)
+    out.push_back(k * step);
+  return out;
+}
+
+std::string node_label(const Instance& instance, int arm, int node) {
+  if (node == 0) return "home";
+  return std::to_string(instance.tasks()[instance.nodes(arm).task[node]].id);
+}
+
+// Legend swatches in one row from (x, y); returns the x after the last entry.
+struct LegendEntry {
+  std::string label;
+  Attrs swatch;  // attributes of a 14 x 10 rect
+  bool as_line = false;
+};
+double legend(Svg& svg, double x, double y, const std::vector<LegendEntry>& entries) {
+  svg.open_group({{"class", "legend"}, {"font-size", "11"}, {"fill", kInk}});
+  for (const auto& e : entries) {
+    if (e.as_line)
+      svg.line(x, y + 5, x + 18, y + 5, e.swatch);
+    else
+      svg.rect(x, y, 18, 10, e.swatch);
+    svg.text(x + 22, y + 9.5, e.label);
+    x += 22 + text_width(e.label, 11) + 14;
+  }
+  svg.close_group();
+  return x;
+}
+
+}  // namespace
+
+int reach_mask(const Instance& instance, const Vec2& point) {
+  int mask = 0;
+  for (int a = 0; a < kArms; ++a)
+    if (inverse(instance.arm(a), point)) mask |= 1 << a;
+  return mask;
+}
+
+// ---------------------------------------------------------------------------------------
+// Cell and paths
+
+Svg cell_svg(const Instance& instance, const Plan* plan) {
+  // World box: both arms' full reach discs and every task point.
+  Box world;
+  for (int a = 0; a < kArms; ++a) {
+    const ArmModel& arm = instance.arm(a);
+    const double reach = arm.link1.value() + arm.link2.value() + arm.link2_radius.value();
+    world.add(arm.base, std::max(reach, arm.base_radius.value()));
+  }
+  for (const auto& t : instance.tasks()) world.add(t.point, 20.0);
+  const double ww = std::max(world.xmax - world.xmin, 1.0);
+  const double wh = std::max(world.ymax - world.ymin, 1.0);
+  const double scale = std::min(860.0 / ww, 620.0 / wh);  // px per mm
+  const double left = 64, top = 58, right = 20, bottom = 46;
+  const double pw = ww * scale, ph = wh * scale;
+  Svg svg(left + pw + right, top + ph + bottom);
+  auto X = [&](double x) { return left + (x - world.xmin) * scale; };
+  auto Y = [&](double y) { return top + (world.ymax - y) * scale; };  // y up
+  auto P = [&](const Vec2& p) { return Pt{X(p.x()), Y(p.y())}; };
+
+  svg.rect(0, 0, svg.width(), svg.height(), {{"fill", "white"}});
+  svg.text(
+      left, 20,
+      "cell " + instance.name() + ": reach regions, arms at home" + (plan ? ", tool paths" : ""),
+      {{"font-size", "14"}, {"font-weight", "bold"}, {"fill", kInk}});
+
+  // Reach regions on a grid of cells (10 mm, coarser for huge cells), merged into row runs.
+  const double cell = std::max(10.0, std::max(ww, wh) / 240.0);
+  const int cols = static_cast<int>(std::ceil(ww / cell));
+  const int rows = static_cast<int>(std::ceil(wh / cell));
+  svg.open_group({{"class", "reach"}, {"shape-rendering", "crispEdges"}, {"stroke", "none"}});
+  const char* fills[4] = {nullptr, kArmPale[0], kArmPale[1], kBothPale};
+  for (int r = 0; r < rows; ++r) {
+    const double y0 = world.ymin + r * cell;
+    const double y1 = std::min(y0 + cell, world.ymax);
+    int run_mask = 0, run_start = 0;
+    auto flush = [&](int end) {
+      if (run_mask == 0 || end <= run_start) return;
+      const double x0 = world.xmin + run_start * cell;
+      const double x1 = std::min(world.xmin + end * cell, world.xmax);
+      svg.rect(X(x0), Y(y1), X(x1) - X(x0), Y(y0) - Y(y1), {{"fill", fills[run_mask]}});
+    };
+    for (int c = 0; c <= cols; ++c) {
+      const int mask =
+          c == cols ? 0
+                    : reach_mask(instance, Vec2(world.xmin + (c + 0.5) * cell, y0 + 0.5 * cell));
+      if (c == cols || mask != run_mask) {
+        flush(c);
+        run_mask = mask;
+        run_start = c;
+      }
+    }
+  }
+  svg.close_group();
+
+  // Axes: frame, grid and ticks in mm.
+  const double step = nice_step(std::max(ww, wh), 8);
+  svg.open_group({{"class", "axes"}, {"font-size", "10"}, {"fill", kInk}});
+  for (const double x : ticks(world.xmin, world.xmax, step)) {
+    svg.line(X(x), top, X(x), top + ph, {{"stroke", kGrid}, {"stroke-width", "0.6"}});
+    svg.line(X(x), top + ph, X(x), top + ph + 4, {{"stroke", kInk}});
+    svg.text(X(x), top + ph + 15, num(x, 0), {{"text-anchor", "middle"}});
+  }
+  for (const double y : ticks(world.ymin, world.ymax, step)) {
+    svg.line(left, Y(y), left + pw, Y(y), {{"stroke", kGrid}, {"stroke-width", "0.6"}});
+    svg.line(left - 4, Y(y), left, Y(y), {{"stroke", kInk}});
+    svg.text(left - 6, Y(y) + 3.5, num(y, 0), {{"text-anchor", "end"}});
+  }
+  svg.rect(left, top, pw, ph, {{"fill", "none"}, {"stroke", kInk}});
+  svg.text(left + pw / 2, top + ph + 32, "x (mm)", {{"text-anchor", "middle"}});
+  svg.text(14, top + ph / 2, "y (mm)",
+           {{"text-anchor", "middle"}, {"transform", "rotate(-90 14 " + num(top + ph / 2) + ")"}});
+  svg.close_group();
+
+  // Arms at home: base disc r0, link capsules r1 and r2 (round-capped strokes), outlined.
+  for (int a = 0; a < kArms; ++a) {
+    const ArmModel& arm = instance.arm(a);
+    const auto caps = shapes(arm, arm.home, 0.0);
+    svg.open_group({{"class", "arm-home"}, {"data-arm", arm_str(a)}, {"opacity", "0.6"}});
+    svg.title("arm " + arm_str(a) + " at home");
+    for (int pass = 0; pass < 2; ++pass) {
+      const char* colour = pass == 0 ? kArmColour[a] : kArmLight[a];
+      const double extra = pass == 0 ? 2.0 : 0.0;
+      for (const Capsule& cap : caps) {
+        const double w = 2.0 * cap.radius * scale + extra;
+        if ((cap.p - cap.q).norm() < 1e-9)
+          svg.circle(X(cap.p.x()), Y(cap.p.y()), w / 2, {{"fill", colour}});
+        else
+          svg.line(X(cap.p.x()), Y(cap.p.y()), X(cap.q.x()), Y(cap.q.y()),
+                   {{"stroke", colour}, {"stroke-width", num(w)}, {"stroke-linecap", "round"}});
+      }
+    }
+    svg.close_group();
+    const ArmPose pose = forward(arm, arm.home);
+    svg.circle(X(arm.base.x()), Y(arm.base.y()), 2.5, {{"fill", kInk}});
+    svg.text(X(arm.base.x()), Y(arm.base.y()) + 4 + arm.base_radius.value() * scale + 10,
+             "base " + arm_str(a),
+             {{"font-size", "11"},
+              {"font-weight", "bold"},
+              {"text-anchor", "middle"},
+              {"fill", kArmColour[a]}});
+    svg.circle(X(pose.tool.x()), Y(pose.tool.y()), 3, {{"fill", "white"}, {"stroke", kInk}});
+    svg.text(X(pose.tool.x()), Y(pose.tool.y()) - 7, "home " + arm_str(a),
+             {{"font-size", "9"}, {"text-anchor", "middle"}, {"fill", kInk}});
+  }
+
+  // Which arm serves each task in the plan, and its step number.
+  std::vector<int> served(static_cast<std::size_t>(instance.num_tasks()), -1);
+  std::vector<int> step_of(served.size(), 0);
+  if (plan)
+    for (int a = 0; a < kArms; ++a)
+      for (std::size_t k = 0; k < plan->tasks[a].size(); ++k) {
+        const int t = plan->tasks[a][k];
+        if (t < 0 || t >= instance.num_tasks()) continue;
+        served[static_cast<std::size_t>(t)] = a;
+        step_of[static_cast<std::size_t>(t)] = static_cast<int>(k) + 1;
+      }
+
+  // Tool paths: each joint-interpolated move sampled through forward(); an arrowhead at
+  // the middle of each move.
+  if (plan) {
+    constexpr int kSamples = 16;
+    for (int a = 0; a < kArms; ++a) {
+      const ArmModel& arm = instance.arm(a);
+      const ArmNodes& nodes = instance.nodes(a);
+      std::vector<int> seq{0};
+      for (const int t : plan->tasks[a])
+        if (t >= 0 && t < instance.num_tasks() && nodes.node_of_task[t] >= 0)
+          seq.push_back(nodes.node_of_task[t]);
+      if (instance.return_home() && seq.size() > 1) seq.push_back(0);
+      std::vector<Pt> pts;
+      std::vector<std::array<Pt, 3>> arrows;
+      for (std::size_t k = 0; k + 1 < seq.size(); ++k) {
+        const Config q0 = nodes.config[seq[k]], q1 = nodes.config[seq[k + 1]];
+        auto at = [&](double s) {
+          const Config q{q0.q1 + s * (q1.q1 - q0.q1), q0.q2 + s * (q1.q2 - q0.q2)};
+          return forward(arm, q).tool;
+        };
+        for (int i = (k == 0 ? 0 : 1); i <= kSamples; ++i)
+          pts.push_back(P(at(i / double(kSamples))));
+        // At s = 0.6, so that a move and its reverse show two arrows.
+        const Pt m0 = P(at(0.55)), m1 = P(at(0.65)), mid = P(at(0.6));
+        const double dx = m1.first - m0.first, dy = m1.second - m0.second;
+        const double len = std::hypot(dx, dy);
+        if (len > 1e-6) {
+          const double ux = dx / len, uy = dy / len, L = 8.0, W = 3.5;
+          arrows.push_back({Pt{mid.first + ux * L / 2, mid.second + uy * L / 2},
+                            Pt{mid.first - ux * L / 2 - uy * W, mid.second - uy * L / 2 + ux * W},
+                            Pt{mid.first - ux * L / 2 + uy * W, mid.second - uy * L / 2 - ux * W}});
+        }
+      }
+      if (pts.empty()) pts.push_back(P(forward(arm, nodes.config[0]).tool));
+      svg.path(path_data(pts), {{"fill", "none"},
+                                {"stroke", kArmColour[a]},
+                                {"stroke-width", "1.8"},
+                                {"stroke-linejoin", "round"},
+                                {"class", "toolpath"},
+                                {"data-arm", arm_str(a)}});
+      svg.open_group({{"class", "arrows"}, {"fill", kArmColour[a]}});
+      for (const auto& tri : arrows) svg.polygon({tri[0], tri[1], tri[2]});
+      svg.close_group();
+    }
+  }
+
+  // Tasks: a dot (in the serving arm's colour), the id above right, the step number below.
+  svg.open_group({{"class", "tasks"}});
+  for (std::size_t t = 0; t < served.size(); ++t) {
+    const Task& task = instance.tasks()[t];
+    const Pt p = P(task.point);
+    const int a = served[t];
+    svg.circle(p.first, p.second, 3,
+               {{"fill", a < 0 ? "#777777" : kArmColour[a]},
+                {"stroke", "white"},
+                {"stroke-width", "0.8"}});
+    svg.text(p.first + 4, p.second - 4, std::to_string(task.id),
+             {{"font-size", "9"}, {"fill", kInk}, {"class", "task-id"}});
+    if (a >= 0)
+      svg.text(p.first - 4, p.second + 11, std::to_string(step_of[t]),
+               {{"font-size", "9"},
+                {"font-weight", "bold"},
+                {"text-anchor", "end"},
+                {"fill", kArmColour[a]},
+                {"class", "step"}});
+  }
+  svg.close_group();
+
+  std::vector<LegendEntry> entries{{"reach A", {{"fill", kArmPale[0]}, {"stroke", "#999999"}}},
+                                   {"reach B", {{"fill", kArmPale[1]}, {"stroke", "#999999"}}},
+                                   {"reach both", {{"fill", kBothPale}, {"stroke", "#999999"}}}};
+  if (plan) {
+    entries.push_back(
+        {"tool path A (step no.)", {{"stroke", kArmColour[0]}, {"stroke-width", "2"}}, true});
+    entries.push_back(
+        {"tool path B (step no.)", {{"stroke", kArmColour[1]}, {"stroke-width", "2"}}, true});
+  }
+  legend(svg, left, 34, entries);
+  return svg;
+}
+
+// ---------------------------------------------------------------------------------------
+// Gantt chart
+
+Svg gantt_svg(const Instance& instance, const Schedule& schedule) {
+  double horizon = std::max(schedule.makespan, 0.0);
+  for (int a = 0; a < kArms; ++a)
+    for (const auto& op : schedule.ops[a]) horizon = std::max(horizon, op.end);
+  if (!(horizon > 0.0)) horizon = 1.0;
+  const double left = 40, right = 30, top = 56, lane_h = 34, lane_gap = 16, plot_w = 860;
+  const double lanes_h = kArms * lane_h + (kArms - 1) * lane_gap;
+  Svg svg(left + plot_w + right, top + lanes_h + 76);
+  const double scale = plot_w / horizon;
+  auto X = [&](double t) { return left + t * scale; };
+  auto lane_y = [&](int a) { return top + a * (lane_h + lane_gap); };
+
+  svg.rect(0, 0, svg.width(), svg.height(), {{"fill", "white"}});
+  svg.text(left, 20,
+           "schedule of " + instance.name() + ": makespan " + fixed(schedule.makespan, 3) + " s",
+           {{"font-size", "14"}, {"font-weight", "bold"}, {"fill", kInk}});
+
+  // Time axis with grid.
+  const double bottom = top + lanes_h;
+  svg.open_group({{"class", "axes"}, {"font-size", "10"}, {"fill", kInk}});
+  for (const double t : ticks(0.0, horizon, nice_step(horizon, 12))) {
+    svg.line(X(t), top - 4, X(t), bottom + 4, {{"stroke", kGrid}, {"stroke-width", "0.6"}});
+    svg.text(X(t), bottom + 16, num(t, 2), {{"text-anchor", "middle"}});
+  }
+  svg.line(left, bottom + 4, left + plot_w, bottom + 4, {{"stroke", kInk}});
+  svg.text(left + plot_w / 2, bottom + 32, "time (s)", {{"text-anchor", "middle"}});
+  svg.close_group();
+
+  for (int a = 0; a < kArms; ++a) {
+    const double y = lane_y(a);
+    svg.text(left - 10, y + lane_h / 2 + 5, arm_str(a),
+             {{"font-size", "14"},
+              {"font-weight", "bold"},
+              {"text-anchor", "end"},
+              {"fill", kArmColour[a]}});
+    svg.open_group({{"class", "lane"}, {"data-arm", arm_str(a)}, {"font-size", "10"}});
+    // Waits: before the first operation, between operations, after the last one.
+    std::vector<std::pair<double, double>> waits;
+    double t = 0.0;
+    for (const auto& op : schedule.ops[a]) {
+      if (op.start > t + 1e-9) waits.emplace_back(t, op.start);
+      t = std::max(t, op.end);
+    }
+    if (horizon > t + 1e-9 && schedule.makespan > t + 1e-9)
+      waits.emplace_back(t, schedule.makespan);
+    for (const auto& [w0, w1] : waits) {
+      const double w = X(w1) - X(w0);
+      svg.rect(X(w0), y + lane_h * 0.3, w, lane_h * 0.4,
+               {{"fill", "#eeeeee"},
+                {"stroke", "#aaaaaa"},
+                {"stroke-dasharray", "3 2"},
+                {"class", "wait"}});
+      if (w > text_width("wait", 9) + 4)
+        svg.text(X(w0) + w / 2, y + lane_h / 2 + 3, "wait",
+                 {{"font-size", "9"}, {"text-anchor", "middle"}, {"fill", "#777777"}});
+    }
+    for (const auto& op : schedule.ops[a]) {
+      const bool move = op.kind == OpKind::Move;
+      const double x0 = X(op.start), w = X(op.end) - X(op.start);
+      const std::string label =
+          move ? node_label(instance, a, op.from) + "\u2192" + node_label(instance, a, op.to)
+               : node_label(instance, a, op.to);
+      svg.open_group({{"class", move ? "op move" : "op work"}});
+      svg.title(std::string(move ? "move " : "work at ") + label + ": " + fixed(op.start, 3) +
+                " - " + fixed(op.end, 3) + " s");
+      svg.rect(x0, y, w, lane_h,
+               {{"fill", move ? kArmLight[a] : kArmColour[a]},
+                {"stroke", kArmColour[a]},
+                {"stroke-width", "0.8"}});
+      if (w > text_width(label, 10) + 4)
+        svg.text(x0 + w / 2, y + lane_h / 2 + 3.5, label,
+                 {{"text-anchor", "middle"}, {"fill", move ? kInk : "white"}});
+      svg.close_group();
+    }
+    svg.close_group();
+  }
+
+  // Makespan.
+  const double xm = X(schedule.makespan);
+  svg.open_group({{"class", "makespan"}});
+  svg.line(xm, top - 10, xm, bottom + 4,
+           {{"stroke", kObstacle}, {"stroke-width", "1.5"}, {"stroke-dasharray", "5 3"}});
+  svg.text(xm, top - 13, "makespan " + fixed(schedule.makespan, 3) + " s",
+           {{"font-size", "11"},
+            {"text-anchor", xm > left + plot_w - 60 ? "end" : "middle"},
+            {"fill", kObstacle}});
+  svg.close_group();
+
+  legend(svg, left, bottom + 44,
+         {{"move (from\u2192to)", {{"fill", kArmLight[0]}, {"stroke", kArmColour[0]}}},
+          {"work", {{"fill", kArmColour[0]}}},
+          {"wait", {{"fill", "#eeeeee"}, {"stroke", "#aaaaaa"}, {"stroke-dasharray", "3 2"}}}});
+  return svg;
+}
+
+// ---------------------------------------------------------------------------------------
+// Coordination diagram
+
+std::vector<Pt> coordination_path(const TimedEventProblem& problem,
+                                  const TimedEventSchedule& schedule) {
+  if (schedule.start_a.size() != problem.a().size() ||
+      schedule.start_b.size() != problem.b().size())
+    throw std::invalid_argument(
+        "coordination path: the schedule has " + std::to_string(schedule.start_a.size()) + " + " +
+        std::to_string(schedule.start_b.size()) + " start times, the problem " +
+        std::to_string(problem.n()) + " + " + std::to_string(problem.m()) + " operations");
+  std::vector<double> times{0.0};
+  for (std::size_t i = 0; i < problem.a().size(); ++i) {
+    times.push_back(schedule.start_a[i]);
+    times.push_back(schedule.start_a[i] + problem.a()[i]);
+  }
+  for (std::size_t j = 0; j < problem.b().size(); ++j) {
+    times.push_back(schedule.start_b[j]);
+    times.push_back(schedule.start_b[j] + problem.b()[j]);
+  }
+  std::sort(times.begin(), times.end());
+  times.erase(std::unique(times.begin(), times.end()), times.end());
+  auto elapsed = [](const std::vector<double>& dur, const std::vector<double>& start, double t) {
+    double sum = 0.0;
+    for (std::size_t k = 0; k < dur.size(); ++k) sum += std::clamp(t - start[k], 0.0, dur[k]);
+    return sum;
+  };
+  std::vector<Pt> out;
+  for (const double t : times) {
+    if (t < 0.0) continue;
+    const Pt p{elapsed(problem.a(), schedule.start_a, t),
+               elapsed(problem.b(), schedule.start_b, t)};
+    if (out.empty() || std::abs(out.back().first - p.first) > 1e-12 ||
+        std::abs(out.back().second - p.second) > 1e-12)
+      out.push_back(p);
+  }
+  if (out.empty()) out.push_back({0.0, 0.0});
+  return out;
+}
+
+Svg coordination_svg(const TimedEventProblem& problem, const TimedEventSchedule* schedule) {
+  // Grid coordinates: x_i = a_1 + ... + a_i, y_j likewise.
+  std::vector<double> xs{0.0}, ys{0.0};
+  for (const double v : problem.a()) xs.push_back(xs.back() + v);
+  for (const double v : problem.b()) ys.push_back(ys.back() + v);
+  const double tx = xs.back(), ty = ys.back();
+  const double span = std::max({tx, ty, 1e-9});
+  // One scale for both axes (a diagonal is simultaneous progress), at least 60 px a side.
+  const double scale = 600.0 / span;
+  const double pw = std::max(tx * scale, 60.0), ph = std::max(ty * scale, 60.0);
+  const double sx = tx > 0 ? pw / tx : scale, sy = ty > 0 ? ph / ty : scale;
+  const double left = 66, top = 84, right = 40, bottom = 52;
+  std::string title = "coordination diagram: " + std::to_string(problem.n()) + " + " +
+                      std::to_string(problem.m()) + " operations, " +
+                      std::to_string(problem.conflicts().size()) + " conflicts";
+  if (schedule && schedule->has_schedule())
+    title += ", makespan " + fixed(schedule->makespan, 3) + " s";
+  Svg svg(std::max({left + pw + right, left + text_width(title, 14) + 30, 520.0}),
+          top + ph + bottom);
+  auto X = [&](double x) { return left + x * sx; };
+  auto Y = [&](double y) { return top + ph - y * sy; };  // y up
+
+  svg.rect(0, 0, svg.width(), svg.height(), {{"fill", "white"}});
+  svg.text(left, 20, title, {{"font-size", "14"}, {"font-weight", "bold"}, {"fill", kInk}});
+
+  // Grid lines of the points, with point indices on the top and right edges.
+  svg.open_group({{"class", "grid"}, {"font-size", "8"}, {"fill", "#888888"}});
+  const double gap_x = problem.n() > 0 ? pw / problem.n() : pw;
+  const double gap_y = problem.m() > 0 ? ph / problem.m() : ph;
+  const int every_x = std::max(1, static_cast<int>(std::ceil(14.0 / gap_x)));
+  const int every_y = std::max(1, static_cast<int>(std::ceil(12.0 / gap_y)));
+  for (std::size_t i = 0; i < xs.size(); ++i) {
+    svg.line(X(xs[i]), top, X(xs[i]), top + ph, {{"stroke", kGrid}, {"stroke-width", "0.7"}});
+    if (static_cast<int>(i) % every_x == 0)
+      svg.text(X(xs[i]), top - 4, std::to_string(i), {{"text-anchor", "middle"}});
+  }
+  for (std::size_t j = 0; j < ys.size(); ++j) {
+    svg.line(left, Y(ys[j]), left + pw, Y(ys[j]), {{"stroke", kGrid}, {"stroke-width", "0.7"}});
+    if (static_cast<int>(j) % every_y == 0)
+      svg.text(left + pw + 4, Y(ys[j]) + 3, std::to_string(j));
+  }
+  svg.text(left + pw / 2, top - 16, "A's points", {{"text-anchor", "middle"}, {"font-size", "9"}});
+  const double bx = left + pw + 26, by = top + ph / 2;
+  svg.text(bx, by, "B's points",
+           {{"text-anchor", "middle"},
+            {"font-size", "9"},
+            {"transform", "rotate(90 " + num(bx) + " " + num(by) + ")"}});
+  svg.close_group();
+
+  // Obstacles, one element per listed conflict.
+  const auto& c = problem.conflicts();
+  svg.open_group({{"class", "obstacles"}, {"fill", kObstacle}, {"stroke", kObstacle}});
+  for (const auto& [i, j] : c.op_op) {
+    const double x0 = X(xs[i - 1]), x1 = X(xs[i]), y0 = Y(ys[j]), y1 = Y(ys[j - 1]);
+    svg.rect(x0, y0, x1 - x0, y1 - y0,
+             {{"fill-opacity", "0.45"}, {"stroke-width", "0.6"}, {"class", "obstacle op_op"}});
+  }
+  for (const auto& [i, j] : c.point_op)
+    svg.line(X(xs[i]), Y(ys[j - 1]), X(xs[i]), Y(ys[j]),
+             {{"stroke-width", "3"}, {"class", "obstacle point_op"}});
+  for (const auto& [i, j] : c.op_point)
+    svg.line(X(xs[i - 1]), Y(ys[j]), X(xs[i]), Y(ys[j]),
+             {{"stroke-width", "3"}, {"class", "obstacle op_point"}});
+  for (const auto& [i, j] : c.point_point)
+    svg.circle(X(xs[i]), Y(ys[j]), 3.2,
+               {{"stroke", "white"}, {"stroke-width", "1"}, {"class", "obstacle point_point"}});
+  svg.close_group();
+
+  // Axes in seconds.
+  const double step = nice_step(span, 8);
+  svg.open_group({{"class", "axes"}, {"font-size", "10"}, {"fill", kInk}});
+  for (const double x : ticks(0.0, tx, step)) {
+    svg.line(X(x), top + ph, X(x), top + ph + 4, {{"stroke", kInk}});
+    svg.text(X(x), top + ph + 15, num(x, 2), {{"text-anchor", "middle"}});
+  }
+  for (const double y : ticks(0.0, ty, step)) {
+    svg.line(left - 4, Y(y), left, Y(y), {{"stroke", kInk}});
+    svg.text(left - 6, Y(y) + 3.5, num(y, 2), {{"text-anchor", "end"}});
+  }
+  svg.rect(left, top, pw, ph, {{"fill", "none"}, {"stroke", kInk}});
+  svg.text(left + pw / 2, top + ph + 32, "A's elapsed busy time (s)",
+           {{"text-anchor", "middle"}, {"fill", kArmColour[0]}});
+  svg.text(16, top + ph / 2, "B's elapsed busy time (s)",
+           {{"text-anchor", "middle"},
+            {"fill", kArmColour[1]},
+            {"transform", "rotate(-90 16 " + num(top + ph / 2) + ")"}});
+  svg.close_group();
+
+  if (schedule && schedule->has_schedule()) {
+    std::vector<Pt> pts;
+    for (const auto& [x, y] : coordination_path(problem, *schedule)) pts.push_back({X(x), Y(y)});
+    svg.polyline(pts, {{"fill", "none"},
+                       {"stroke", kInk},
+                       {"stroke-width", "2"},
+                       {"stroke-linejoin", "round"},
+                       {"class", "schedule-path"}});
+    svg.circle(pts.front().first, pts.front().second, 3.5, {{"fill", kInk}});
+    svg.circle(pts.back().first, pts.back().second, 3.5, {{"fill", "white"}, {"stroke", kInk}});
+  }
+
+  std::vector<LegendEntry> entries{
+      {"op-op", {{"fill", kObstacle}, {"fill-opacity", "0.45"}, {"stroke", kObstacle}}},
+      {"point-op / op-point", {{"stroke", kObstacle}, {"stroke-width", "3"}}, true}};
+  if (schedule && schedule->has_schedule())
+    entries.push_back({"schedule", {{"stroke", kInk}, {"stroke-width", "2"}}, true});
+  const double x = legend(svg, left, 36, entries);
+  svg.circle(x + 4, 41, 3.2, {{"fill", kObstacle}});
+  svg.text(x + 12, 45.5, "point-point", {{"font-size", "11"}, {"fill", kInk}});
+  return svg;
+}
+
+// ---------------------------------------------------------------------------------------
+
+std::string cell_figure(const Instance& instance, const Plan* plan) {
+  return cell_svg(instance, plan).str();
+}
+std::string gantt_figure(const Instance& instance, const Schedule& schedule) {
+  return gantt_svg(instance, schedule).str();
+}
+std::string coordination_figure(const TimedEventProblem& problem,
+                                const TimedEventSchedule* schedule) {
+  return coordination_svg(problem, schedule).str();
+}
+
+std::string stack_figures(const std::vector<Svg>& figures) {
+  double w = 0.0, h = 0.0;
+  for (const auto& f : figures) {
+    w = std::max(w, f.width());
+    h += f.height();
+  }
+  Svg out(w, h);
+  out.rect(0, 0, w, h, {{"fill", "white"}});
+  double y = 0.0;
+  for (const auto& f : figures) {
+    out.embed(f, 0.0, y);
+    y += f.height();
+  }
+  return out.str();
+}
+
+}  // namespace duet::plot

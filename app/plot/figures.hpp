@@ -1,0 +1,46 @@
+#pragma once
+// Standalone SVG figures (duet plot):
+//  - the cell from above (mm, y up): bases, both arms at home as capsules, the reach regions
+//    of A, B and both, every task with its id and, for a plan, each arm's tool path with
+//    the step number of every visited task;
+//  - the Gantt chart of a schedule: one lane per arm, moves, work and waits, the makespan;
+//  - the coordination diagram of a timed-event problem (x = A's elapsed busy time, y = B's),
+//    its conflicts as obstacles and, optionally, the path of a schedule.
+// Elements carry classes that tests and style sheets can find: "toolpath" (one per arm),
+// "task-id" (one label per task), "step", "op move", "op work", "wait", "makespan",
+// "obstacle op_op" / "point_op" / "op_point" / "point_point" (one per conflict),
+// "schedule-path".
+#include <string>
+#include <utility>
+#include <vector>
+
+#include "app/plot/svg.hpp"
+#include "model/instance.hpp"
+#include "model/plan.hpp"
+#include "model/timed_event.hpp"
+
+namespace duet::plot {
+
+Svg cell_svg(const Instance& instance, const Plan* plan = nullptr);
+Svg gantt_svg(const Instance& instance, const Schedule& schedule);
+Svg coordination_svg(const TimedEventProblem& problem,
+                     const TimedEventSchedule* schedule = nullptr);
+
+// The same figures as complete SVG documents.
+std::string cell_figure(const Instance& instance, const Plan* plan = nullptr);
+std::string gantt_figure(const Instance& instance, const Schedule& schedule);
+std::string coordination_figure(const TimedEventProblem& problem,
+                                const TimedEventSchedule* schedule = nullptr);
+// Figures stacked top to bottom in one document (e.g. the cell above the Gantt chart).
+std::string stack_figures(const std::vector<Svg>& figures);
+
+// The schedule's path in the coordination diagram: (A's elapsed busy time, B's) at time 0
+// and at every start and end of an operation, in time order, consecutive duplicates removed.
+// A's elapsed busy time at wall time t is sum_i clamp(t - s_i, 0, a_i).
+std::vector<std::pair<double, double>> coordination_path(const TimedEventProblem& problem,
+                                                         const TimedEventSchedule& schedule);
+
+// Which arms reach a point (duet::inverse): bit 0 for A, bit 1 for B.
+int reach_mask(const Instance& instance, const Vec2& point);
+
+}  // namespace duet::plot
