@@ -9,6 +9,13 @@
 // the pieces in which one arm waits once (at its next point, or one operation before the next
 // grid point), plus the single-operation steps. Everything is deterministic.
 //
+// Bound pruning (papers/exact_timing.md 2.1): every state has the admissible lower bound
+// f = t + max(X_n - X_i, Y_m - Y_j) on the makespan of its completions; a run with a bound B
+// keeps only states with f <= B and is exact whenever its result is <= B (or nothing was
+// pruned). Runs are repeated with a growing B (capped by the best schedule found so far),
+// starting from the conflict-free bound max(X_n, Y_m); only a band around the diagonal of
+// the diagram is visited. State storage is initialised lazily per grid point.
+//
 // Reuse one solver object for many solves: its buffers are kept between calls.
 #include <cstdint>
 #include <vector>
@@ -31,11 +38,19 @@ class CoordinationSolver {
     double release = 0.0;
   };
   static constexpr int kModes = 5;
+  // Bound schedule: first max(X_n, Y_m), then that plus kBoundStep * it, growing by
+  // kBoundGrowth, capped by the best makespan found so far; unbounded from the horizon on.
+  static constexpr double kBoundStep = 0.15, kBoundGrowth = 2.0;
 
   template <bool Record>
-  double run(const TimedEventProblem& problem);
+  double solve_bounded(const TimedEventProblem& problem);
+  void setup(const TimedEventProblem& problem);
   template <bool Record>
-  void relax(int cell, int mode, double t, int source, int who, double release);
+  double run(double bound);
+  double* times(int cell);                // the cell's kModes times, initialised on first use
+  double peek(int cell, int mode) const;  // +inf when the cell is untouched in this run
+  template <bool Record>
+  void relax(int i, int j, int mode, double t, int source, int who, double release);
   template <bool Record>
   void steps(int i, int j, int mode, double t, int source);
   template <bool Record>
@@ -46,10 +61,17 @@ class CoordinationSolver {
 
   int n_ = 0, m_ = 0, stride_ = 1;
   const std::uint8_t* mask_ = nullptr;
-  std::vector<double> x_, y_;  // prefix sums: x_[i] = a_1 + ... + a_i
-  std::vector<double> time_;   // earliest time per state, +inf when unreached
+  std::vector<double> x_, y_;         // prefix sums: x_[i] = a_1 + ... + a_i
+  std::vector<double> time_;          // earliest time per state, valid where stamp_ == gen_
+  std::vector<std::uint32_t> stamp_;  // per grid point: the run that initialised its times
+  std::uint32_t gen_ = 0;
   std::vector<Pred> pred_;
+  double limit_ = 0.0;   // states with t + max(X_n - X_i, Y_m - Y_j) > limit_ are dropped
+  bool pruned_ = false;  // some state was dropped in this run
 };
+
+// The unpruned algorithm (every grid state processed), kept as the tests' reference.
+double reference_makespan(const TimedEventProblem& problem);
 
 // Convenience wrapper (one solve, fresh buffers).
 TimedEventSchedule solve_timed_event_exact(const TimedEventProblem& problem);
