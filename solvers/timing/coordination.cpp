@@ -576,8 +576,10 @@ double CoordinationSolver::solve_bounded(const TimedEventProblem& p) {
   double best = kInf;  // best makespan found by a pruned run (a feasible schedule)
   double step = kBoundStep * lb;
   double target = lb;
-  for (;;) {
-    const bool last = !(target < horizon);
+  for (int runs = 1;; ++runs) {
+    // Unbounded from the horizon on, and after a few runs (also guards against a result that
+    // rounding puts an ulp above a bound equal to it).
+    const bool last = !(target < horizon) || runs >= kMaxBoundedRuns;
     const double mk = run<Record>(last ? kInf : target + slack);
     if (!pruned_ || mk <= target || last) return mk;
     best = std::min(best, mk);

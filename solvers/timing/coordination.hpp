@@ -39,8 +39,10 @@ class CoordinationSolver {
   };
   static constexpr int kModes = 5;
   // Bound schedule: first max(X_n, Y_m), then that plus kBoundStep * it, growing by
-  // kBoundGrowth, capped by the best makespan found so far; unbounded from the horizon on.
+  // kBoundGrowth, capped by the best makespan found so far; unbounded from the horizon on or after
+  // kMaxBoundedRuns - 1 bounded runs.
   static constexpr double kBoundStep = 0.15, kBoundGrowth = 2.0;
+  static constexpr int kMaxBoundedRuns = 6;
 
   template <bool Record>
   double solve_bounded(const TimedEventProblem& problem);
