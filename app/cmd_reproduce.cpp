@@ -11,9 +11,11 @@
 
 #include "app/command.hpp"
 #include "app/pipeline.hpp"
+#include "app/plot/figures.hpp"
 #include "model/relaxation.hpp"
 #include "solvers/bounds/bounds.hpp"
 #include "solvers/paper/paper_heuristic.hpp"
+#include "solvers/search/memetic.hpp"
 #include "solvers/timing/coordination.hpp"
 
 namespace duet::app {
@@ -24,6 +26,7 @@ struct ReproduceFlags {
   int plans = 80;
   std::string out_dir;
   double bound_time = 30.0;
+  double memetic_time = 60.0;
   GaFlags ga;
   RelationFlags relation;
 };
@@ -109,6 +112,18 @@ void run(const ReproduceFlags& f) {
   const BoundReport bound = compute_bounds(relax, bopt, Termination::interrupted());
   const double lb = bound.lower_bound;
 
+  // duet's own search on the exact objective, started from all the GA plans.
+  std::vector<Plan> initial;
+  for (const SyncPlan& sp : ga.best) initial.push_back(plan_of(instance, sp));
+  ExactPlanTimer timer(instance, rel);
+  MemeticOptions mo;
+  mo.seed = f.ga.seed;
+  mo.lower_bound = lb;
+  const MemeticResult mem = run_memetic(timer, initial, mo, termination(f.memetic_time), nullptr);
+  const TimedEventSchedule mem_timing = timer.schedule(mem.best);
+  const Schedule mem_schedule =
+      schedule_from_starts(instance, mem.best, mem_timing.start_a, mem_timing.start_b);
+
   nlohmann::json meta = {
       {"method", "reproduce"}, {"seed", f.ga.seed}, {"settings", ga_settings(f.ga)}};
   auto with_rank = [&](std::size_t i) {
@@ -134,6 +149,27 @@ void run(const ReproduceFlags& f) {
                dir + "/best_exact.json");
   }
 
+  {
+    nlohmann::json m = meta;
+    m["method"] = "memetic";
+    m["lower_bound"] = lb;
+    m["settings"]["time_limit"] = f.memetic_time;
+    const PlanFile best_mem =
+        verified_plan(instance, rel, mem.best, mem_schedule, "exact-async", m);
+    write_plan(instance, best_mem, dir + "/best_memetic.json");
+    // Figures: the best heuristic plan and the memetic plan (cell, paths, Gantt), and the
+    // memetic plan's coordination diagram.
+    const Plan paper_plan = plan_of(instance, ga.best[best_paper]);
+    write_file_atomic(dir + "/best_paper.svg",
+                      plot::stack_figures({plot::cell_svg(instance, &paper_plan),
+                                           plot::gantt_svg(instance, paper[best_paper].schedule)}));
+    write_file_atomic(dir + "/best_memetic.svg",
+                      plot::stack_figures({plot::cell_svg(instance, &mem.best),
+                                           plot::gantt_svg(instance, mem_schedule)}));
+    write_file_atomic(
+        dir + "/best_memetic_coordination.svg",
+        plot::coordination_figure(timed_event_problem(instance, rel, mem.best), &mem_timing));
+  }
   std::vector<Row> by_paper = rows;
   std::stable_sort(by_paper.begin(), by_paper.end(),
                    [](const Row& a, const Row& b) { return a.paper < b.paper; });
@@ -171,6 +207,11 @@ void run(const ReproduceFlags& f) {
      << "| best exact timing of the same plans | " << fmt(rx.exact) << " s, from GA rank "
      << rx.rank << "; mean gain over the heuristic "
      << fmt(gain_sum / static_cast<double>(rows.size())) << " s |\n"
+     << "| memetic search on the exact makespan (" << fmt(f.memetic_time, 0)
+     << " s, from all GA plans) | " << fmt(mem.makespan) << " s ("
+     << fmt(100.0 * (mem.makespan - r1.sync) / r1.sync, 1)
+     << " % vs the best GA plan; gap to the bound " << fmt(100.0 * (mem.makespan - lb) / lb, 2)
+     << " %; " << mem.evaluations << " exact timings) |\n"
      << "| \"ideal\" (heuristic value of the collision-free relaxation, not a bound) | "
      << fmt(bound.upper_bound) << " s (" << fmt(100.0 * (bound.upper_bound - r1.sync) / r1.sync, 1)
      << " % vs the best GA plan) |\n"
@@ -201,6 +242,9 @@ const CommandRegistrar reg{
           ->check(CLI::Range(1, 100000))
           ->capture_default_str();
       sub->add_option("--out-dir", f->out_dir, "output folder (default out/NAME)");
+      sub->add_option("--memetic-time", f->memetic_time, "seconds for the memetic search")
+          ->check(CLI::PositiveNumber)
+          ->capture_default_str();
       sub->add_option("--bound-time", f->bound_time, "seconds for the relaxation's bounds")
           ->check(CLI::PositiveNumber)
           ->capture_default_str();

@@ -3,7 +3,10 @@
 
 #include "app/command.hpp"
 #include "app/pipeline.hpp"
+#include "model/relaxation.hpp"
+#include "solvers/bounds/bounds.hpp"
 #include "solvers/paper/paper_heuristic.hpp"
+#include "solvers/search/memetic.hpp"
 #include "solvers/timing/coordination.hpp"
 
 namespace duet::app {
@@ -11,7 +14,9 @@ namespace {
 
 struct SolveFlags {
   std::string instance;
-  std::string method = "paper";
+  std::string method = "memetic";
+  long children = 1000000000;
+  double bound_time = 10.0;
   std::string out;
   int plans = 80;
   bool json = false;
@@ -25,8 +30,12 @@ void run(const SolveFlags& f) {
   const ConflictRelation& rel = *loaded.relation;
   const SyncEvaluator eval(instance, rel);
   const bool many = f.method != "sync-ga";  // the heuristic and exact timing look at N plans
+  const bool memetic = f.method == "memetic";
+  // The memetic search spends the time limit itself; its GA start is bounded by generations.
+  GaFlags gaf = f.ga;
+  if (memetic) gaf.time_limit = std::numeric_limits<double>::infinity();
   const SyncGaResult ga =
-      run_sync_ga(eval, ga_options(f.ga, many ? f.plans : 1), termination(f.ga.time_limit),
+      run_sync_ga(eval, ga_options(gaf, many ? f.plans : 1), termination(gaf.time_limit),
                   f.ga.quiet ? nullptr : &std::cerr);
   if (ga.best.empty())
     throw NoSolution(std::string("no conflict-free synchronized plan found (") +
@@ -35,6 +44,8 @@ void run(const SolveFlags& f) {
       {"method", f.method}, {"seed", f.ga.seed}, {"settings", ga_settings(f.ga)}};
   meta["status"] = to_string(ga.status);
   PlanFile file;
+  nlohmann::json extra = nlohmann::json::object();  // wall-clock facts: on stdout only, so plan
+                                                    // files stay reproducible
   if (f.method == "sync-ga") {
     file = verified_plan(instance, rel, plan_of(instance, ga.best[0]),
                          sync_schedule(eval, ga.best[0]), "sync", meta);
@@ -54,6 +65,43 @@ void run(const SolveFlags& f) {
     meta["desynchronized_steps"] = best_result.timing.desynchronized();
     file = verified_plan(instance, rel, plan_of(instance, ga.best[best]), best_result.schedule,
                          "paper-async", meta);
+  } else if (memetic) {
+    // A proven lower bound of the relaxation, for the gap and an early stop.
+    BoundOptions bopt;
+    bopt.time_limit = f.bound_time;
+    bopt.seed = f.ga.seed;
+    bopt.branch_and_cut = false;
+    const double lb =
+        compute_bounds(relaxation_of(instance), bopt, Termination::interrupted()).lower_bound;
+    std::vector<Plan> initial;
+    for (const SyncPlan& sp : ga.best) initial.push_back(plan_of(instance, sp));
+    ExactPlanTimer timer(instance, rel);
+    MemeticOptions mo;
+    mo.seed = f.ga.seed;
+    mo.generations = f.children;
+    mo.lower_bound = lb;
+    const double limit =
+        f.ga.time_limit < std::numeric_limits<double>::infinity() ? f.ga.time_limit : 60.0;
+    const MemeticResult r =
+        run_memetic(timer, initial, mo, termination(limit), f.ga.quiet ? nullptr : &std::cerr);
+    const TimedEventSchedule s = timer.schedule(r.best);
+    meta["status"] = to_string(r.status);
+    meta["lower_bound"] = lb;
+    meta["gap"] = (r.makespan - lb) / lb;
+    meta["children"] = r.generations;
+    meta["timings"] = r.evaluations;
+    meta["settings"]["children"] = f.children;
+    meta["settings"]["time_limit"] = limit;
+    extra["history"] = r.history;
+    extra["seconds_to_best"] = r.seconds_to_best;
+    extra["lower_bound"] = lb;
+    file = verified_plan(instance, rel, r.best,
+                         schedule_from_starts(instance, r.best, s.start_a, s.start_b),
+                         "exact-async", meta);
+    if (!f.ga.quiet)
+      std::cerr << "memetic: " << r.generations << " children, " << r.evaluations
+                << " exact timings (" << r.skipped << " moves pruned by the bound) in " << r.seconds
+                << " s; best found after " << r.seconds_to_best << " s\n";
   } else {  // exact: the optimal timing of each of the N best GA plans' sequences
     CoordinationSolver solver;
     double best_makespan = std::numeric_limits<double>::infinity();
@@ -76,13 +124,15 @@ void run(const SolveFlags& f) {
               << static_cast<long>(static_cast<double>(ga.evaluations) / std::max(1e-9, ga.seconds))
               << "/s)\n";
   if (f.json) {
-    print_json({{"method", f.method},
-                {"timing", file.timing},
-                {"makespan", file.schedule.makespan},
-                {"status", to_string(ga.status)},
-                {"ga_best", ga.makespans[0]},
-                {"plans", ga.best.size()},
-                {"out", f.out}});
+    nlohmann::json summary = {{"method", f.method},
+                              {"timing", file.timing},
+                              {"makespan", file.schedule.makespan},
+                              {"status", to_string(ga.status)},
+                              {"ga_best", ga.makespans[0]},
+                              {"plans", ga.best.size()},
+                              {"out", f.out}};
+    summary.update(extra);
+    print_json(summary);
   } else {
     std::cout << f.method << ": makespan " << file.schedule.makespan << " s (" << file.timing
               << "; best GA plan " << ga.makespans[0] << " s)"
@@ -99,13 +149,20 @@ const CommandRegistrar reg{
                       "sync-ga: the synchronized GA; paper: GA then the partially asynchronous "
                       "heuristic on the N best "
                       "plans; exact: GA then the optimal timing of the N best plans' sequences")
-          ->check(CLI::IsMember({"sync-ga", "paper", "exact"}))
+          ->check(CLI::IsMember({"memetic", "sync-ga", "paper", "exact"}))
           ->capture_default_str();
       sub->add_option("--plans", f->plans,
                       "N: GA plans handed to the heuristic or the exact timing")
           ->check(CLI::Range(1, 100000))
           ->capture_default_str();
       sub->add_option("--out", f->out, "plan file to write");
+      sub->add_option("--children", f->children,
+                      "memetic: limit on children (deterministic with a seed)")
+          ->check(CLI::PositiveNumber);
+      sub->add_option("--bound-time", f->bound_time,
+                      "memetic: seconds for the relaxation's lower bound")
+          ->check(CLI::PositiveNumber)
+          ->capture_default_str();
       sub->add_flag("--json", f->json, "machine-readable summary on stdout");
       add_ga_flags(sub, f->ga);
       add_relation_flags(sub, f->relation);

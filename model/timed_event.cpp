@@ -117,23 +117,25 @@ TimedEventProblem::TimedEventProblem(std::vector<double> a, std::vector<double> 
   mask_.assign(static_cast<std::size_t>(n_ + 1) * static_cast<std::size_t>(m_ + 1), 0);
   for (ConflictKind kind : kKinds) {
     auto& pairs = conflicts_.list(kind);
-    const std::string name = "conflicts." + std::string(to_string(kind));
+    const int ilo = a_is_point(kind) ? 0 : 1, jlo = b_is_point(kind) ? 0 : 1;
+    // The message is built only on failure: this constructor is on the search's hot path.
+    auto where = [&](std::size_t k) {
+      return "conflicts." + std::string(to_string(kind)) + "[" + std::to_string(k) + "]: ";
+    };
     for (std::size_t k = 0; k < pairs.size(); ++k) {
       const auto [i, j] = pairs[k];
-      const int ilo = a_is_point(kind) ? 0 : 1, jlo = b_is_point(kind) ? 0 : 1;
-      const auto where = name + "[" + std::to_string(k) + "]: ";
       if (i < ilo || i > n_)
-        throw TimedEventError(where + (ilo == 0 ? "point" : "operation") + " index " +
+        throw TimedEventError(where(k) + (ilo == 0 ? "point" : "operation") + " index " +
                               std::to_string(i) + " of A out of range " + std::to_string(ilo) +
                               ".." + std::to_string(n_));
       if (j < jlo || j > m_)
-        throw TimedEventError(where + (jlo == 0 ? "point" : "operation") + " index " +
+        throw TimedEventError(where(k) + (jlo == 0 ? "point" : "operation") + " index " +
                               std::to_string(j) + " of B out of range " + std::to_string(jlo) +
                               ".." + std::to_string(m_));
       mask_[static_cast<std::size_t>(i) * static_cast<std::size_t>(m_ + 1) +
             static_cast<std::size_t>(j)] |= bit(kind);
     }
-    std::sort(pairs.begin(), pairs.end());
+    if (!std::is_sorted(pairs.begin(), pairs.end())) std::sort(pairs.begin(), pairs.end());
     pairs.erase(std::unique(pairs.begin(), pairs.end()), pairs.end());
   }
 }

@@ -1,2 +1,4 @@
-add_library(duet_solver_core INTERFACE)
-target_include_directories(duet_solver_core INTERFACE ${DUET_ROOT})
+# What every solver family shares: termination conditions, the plan crossover.
+add_library(duet_solver_core STATIC crossover.cpp)
+target_include_directories(duet_solver_core PUBLIC ${DUET_ROOT})
+target_link_libraries(duet_solver_core PUBLIC duet_model)

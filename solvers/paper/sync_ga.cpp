@@ -9,6 +9,7 @@
 
 #include "model/hash.hpp"
 #include "model/rng.hpp"
+#include "solvers/core/crossover.hpp"
 
 namespace duet {
 namespace {
@@ -108,41 +109,9 @@ class Ga {
     return out;
   }
 
-  // Order crossover on each arm's sequence: a segment of parent x kept in place, the rest
-  // in parent y's order; a task y put on the other arm follows y there.
   Individual crossover(const Individual& x, const Individual& y) {
-    const Plan px = plan_of(inst_, x.plan);
-    const Plan py = plan_of(inst_, y.plan);
-    std::vector<char> used(static_cast<std::size_t>(inst_.num_tasks()), 0);
-    std::array<std::pair<int, int>, kArms> cut{};
-    for (int a = 0; a < kArms; ++a) {
-      const int n = static_cast<int>(px.tasks[a].size());
-      if (n == 0) continue;
-      int i = rng_.index(n), j = rng_.index(n);
-      if (i > j) std::swap(i, j);
-      cut[a] = {i, j + 1};
-      for (int k = i; k <= j; ++k) used[px.tasks[a][k]] = 1;
-    }
-    Plan child;
-    for (int a = 0; a < kArms; ++a) {
-      std::vector<int> fill;
-      const auto& ys = py.tasks[a];
-      const std::size_t n = ys.size();
-      const std::size_t from = n ? static_cast<std::size_t>(cut[a].second) % n : 0;
-      for (std::size_t k = 0; k < n; ++k) {
-        const int t = ys[(from + k) % n];
-        if (!used[t]) fill.push_back(t);
-      }
-      const auto& keep = px.tasks[a];
-      auto& out = child.tasks[a];
-      // OX layout: the kept segment stays at its position when the child is long enough,
-      // the filled tasks wrap around it.
-      const std::size_t head = std::min(fill.size(), static_cast<std::size_t>(cut[a].first));
-      out.insert(out.end(), fill.begin(), fill.begin() + static_cast<std::ptrdiff_t>(head));
-      out.insert(out.end(), keep.begin() + cut[a].first, keep.begin() + cut[a].second);
-      out.insert(out.end(), fill.begin() + static_cast<std::ptrdiff_t>(head), fill.end());
-    }
-    return make(eval_.align(child));
+    return make(
+        eval_.align(order_crossover(inst_, plan_of(inst_, x.plan), plan_of(inst_, y.plan), rng_)));
   }
 
   // Local search on the step layout: random moves, kept when the cost does not rise.

@@ -1,3 +1,3 @@
-# Placeholder until the search solvers land: an empty library so that everything links.
-add_library(duet_search INTERFACE)
-target_link_libraries(duet_search INTERFACE duet_model duet_solver_core)
+# Search on the exact asynchronous makespan: the plan timer and the memetic search.
+add_library(duet_search STATIC plan_timer.cpp memetic.cpp)
+target_link_libraries(duet_search PUBLIC duet_model duet_solver_core duet_timing)

@@ -1,6 +1,8 @@
 // End-to-end: solve, verify, reproduce and bound on small runs of the command line.
 #include <catch2/catch.hpp>
 #include <chrono>
+#include <cstdlib>
+#include <filesystem>
 #include <fstream>
 #include <nlohmann/json.hpp>
 
@@ -19,15 +21,13 @@ TEST_CASE("solve writes verified plans; same seed and generations give identical
   const std::string dir = duet::test::temp_dir("solve");
   const std::string inst = source_path("instances/paper102.json");
   const std::string cache = " --cache-dir " + dir + "/cache";
-  for (const char* method : {"sync-ga", "paper", "exact"}) {
+  for (const char* method : {"sync-ga", "paper", "exact", "memetic"}) {
     INFO(method);
     const std::string a = dir + "/" + method + "-a.json", b = dir + "/" + method + "-b.json";
-    REQUIRE(run_duet("solve " + inst + " --method " + method + " --seed 7 --plans 10" + kQuick +
-                     cache + " --out " + a)
-                .exit_code == 0);
-    REQUIRE(run_duet("solve " + inst + " --method " + method + " --seed 7 --plans 10" + kQuick +
-                     cache + " --out " + b)
-                .exit_code == 0);
+    const std::string args = std::string(" --method ") + method +
+                             " --seed 7 --plans 10 --children 8 --bound-time 2" + kQuick + cache;
+    REQUIRE(run_duet("solve " + inst + args + " --out " + a).exit_code == 0);
+    REQUIRE(run_duet("solve " + inst + args + " --out " + b).exit_code == 0);
     CHECK(read_text(a) == read_text(b));
     const auto v = run_duet("verify --json " + inst + " " + a + cache);
     CHECK(v.exit_code == 0);
@@ -43,6 +43,10 @@ TEST_CASE("solve writes verified plans; same seed and generations give identical
   const auto je = nlohmann::json::parse(read_text(dir + "/exact-a.json"));
   CHECK(jp["makespan"].get<double>() <= js["makespan"].get<double>() + 1e-9);
   CHECK(je["makespan"].get<double>() <= jp["makespan"].get<double>() + 1e-9);
+  const auto jm = nlohmann::json::parse(read_text(dir + "/memetic-a.json"));
+  CHECK(jm["makespan"].get<double>() <=
+        je["makespan"].get<double>() + 1e-9);  // starts from the same plans
+  CHECK(jm["lower_bound"].get<double>() <= jm["makespan"].get<double>());
   CHECK(js["timing"] == "sync");
   CHECK(jp["timing"] == "paper-async");
   CHECK(je["timing"] == "exact-async");
@@ -77,11 +81,28 @@ TEST_CASE("a time limit is honoured and the best plan so far is written", "[app]
             .exit_code == 0);
 }
 
+TEST_CASE("SIGINT stops the search and the best plan is still written", "[app][search]") {
+  const std::string dir = duet::test::temp_dir("sigint");
+  const std::string inst = source_path("instances/paper102.json");
+  // timeout sends SIGINT after 6 s; the run would otherwise take 600 s.
+  const std::string cmd = "timeout --preserve-status -s INT 6 " + std::string(DUET_BINARY) +
+                          " solve " + inst +
+                          " --time-limit 600 --generations 3 --quiet --bound-time 1 --cache-dir " +
+                          dir + " --out " + dir + "/p.json > /dev/null 2>&1";
+  const auto t0 = std::chrono::steady_clock::now();
+  const int status = std::system(cmd.c_str());
+  CHECK(std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count() < 60.0);
+  CHECK(WEXITSTATUS(status) == 0);
+  REQUIRE(std::filesystem::exists(dir + "/p.json"));
+  CHECK(nlohmann::json::parse(read_text(dir + "/p.json"))["status"] == "time_limit");
+  CHECK(run_duet("verify " + inst + " " + dir + "/p.json --cache-dir " + dir).exit_code == 0);
+}
+
 TEST_CASE("reproduce writes the tables, the CSV and verified plans", "[app][paper]") {
   const std::string dir = duet::test::temp_dir("reproduce");
   const std::string inst = source_path("instances/paper102.json");
-  const auto r = run_duet("reproduce " + inst + " --plans 8 --bound-time 3" + kQuick +
-                          " --cache-dir " + dir + "/cache --out-dir " + dir);
+  const auto r = run_duet("reproduce " + inst + " --plans 8 --bound-time 3 --memetic-time 2" +
+                          kQuick + " --cache-dir " + dir + "/cache --out-dir " + dir);
   REQUIRE(r.exit_code == 0);
   const std::string md = read_text(dir + "/reproduce.md");
   CHECK(md.find("Table 3") != std::string::npos);
@@ -89,7 +110,10 @@ TEST_CASE("reproduce writes the tables, the CSV and verified plans", "[app][pape
   CHECK(md.find("proven lower bound") != std::string::npos);
   const std::string csv = read_text(dir + "/reproduce.csv");
   CHECK(std::count(csv.begin(), csv.end(), '\n') == 9);  // header + 8 plans
-  for (const char* p : {"best_sync.json", "best_paper.json", "best_exact.json"})
+  for (const char* svg : {"best_paper.svg", "best_memetic.svg", "best_memetic_coordination.svg"})
+    CHECK(read_text(dir + "/" + svg).rfind("<svg", 0) == 0);
+  for (const char* p :
+       {"best_sync.json", "best_paper.json", "best_exact.json", "best_memetic.json"})
     CHECK(run_duet("verify " + inst + " " + dir + "/" + p + " --cache-dir " + dir + "/cache")
               .exit_code == 0);
 }

@@ -1,0 +1,35 @@
+#pragma once
+// The search's evaluation: the exact asynchronous makespan of a plan (model.md 4d), i.e.
+// the optimum of its timed-event problem, and a cheap lower bound on it (the longer arm's
+// busy time, no waiting), used to skip moves that cannot improve.
+#include <cstdint>
+
+#include "model/plan.hpp"
+#include "solvers/timing/coordination.hpp"
+
+namespace duet {
+
+class ExactPlanTimer {
+ public:
+  ExactPlanTimer(const Instance& instance, const ConflictRelation& relation);
+
+  // +infinity when the sequences admit no collision-free timing (a deadlock).
+  double makespan(const Plan& plan);
+  TimedEventSchedule schedule(const Plan& plan);
+  // Sum of the arm's move and work times for its sequence.
+  [[nodiscard]] double busy_time(int arm, const std::vector<int>& tasks) const;
+  [[nodiscard]] double relaxed(const Plan& plan) const {
+    return std::max(busy_time(0, plan.tasks[0]), busy_time(1, plan.tasks[1]));
+  }
+  [[nodiscard]] std::uint64_t evaluations() const { return evaluations_; }
+  [[nodiscard]] const Instance& instance() const { return *instance_; }
+  [[nodiscard]] const ConflictRelation& relation() const { return *relation_; }
+
+ private:
+  const Instance* instance_;
+  const ConflictRelation* relation_;
+  CoordinationSolver solver_;
+  std::uint64_t evaluations_ = 0;
+};
+
+}  // namespace duet

@@ -1,0 +1,85 @@
+// The memetic search on exact makespans.
+#include <catch2/catch.hpp>
+
+#include "model/generators.hpp"
+#include "model/verify.hpp"
+#include "solvers/paper/sync_ga.hpp"
+#include "solvers/search/memetic.hpp"
+
+using namespace duet;
+
+namespace {
+
+struct Setup {
+  Instance instance;
+  ConflictRelation relation;
+  std::vector<Plan> initial;
+  explicit Setup(Instance inst) : instance(std::move(inst)), relation(instance, {}) {
+    const SyncEvaluator eval(instance, relation);
+    SyncGaOptions o;
+    o.generations = 3;
+    o.population = 8;
+    o.offspring = 8;
+    o.local_search_moves = 500;
+    o.keep_best = 10;
+    for (const SyncPlan& sp : run_sync_ga(eval, o, Termination::never(), nullptr).best)
+      initial.push_back(plan_of(instance, sp));
+  }
+};
+
+MemeticOptions limited(std::uint64_t seed, long children) {
+  MemeticOptions o;
+  o.seed = seed;
+  o.generations = children;
+  o.population = 6;
+  o.local_search_moves = 150;
+  return o;
+}
+
+}  // namespace
+
+TEST_CASE("memetic: reproducible, never worse than its start, every plan verified", "[search]") {
+  const Setup s(random_cell(30, 4, 0.3));
+  REQUIRE_FALSE(s.initial.empty());
+  ExactPlanTimer t1(s.instance, s.relation), t2(s.instance, s.relation);
+  double best_start = std::numeric_limits<double>::infinity();
+  for (const Plan& p : s.initial) best_start = std::min(best_start, t1.makespan(p));
+  const MemeticResult x = run_memetic(t1, s.initial, limited(5, 25), Termination::never(), nullptr);
+  const MemeticResult y = run_memetic(t2, s.initial, limited(5, 25), Termination::never(), nullptr);
+  CHECK(x.best == y.best);
+  CHECK(x.makespan == y.makespan);
+  CHECK(x.status == SolveStatus::Feasible);
+  CHECK(x.makespan <= best_start + 1e-12);
+  CHECK_NOTHROW(validate_plan(s.instance, x.best));
+  const TimedEventSchedule sched = t1.schedule(x.best);
+  REQUIRE(sched.status == SolveStatus::Optimal);
+  CHECK(sched.makespan == Approx(x.makespan).epsilon(1e-12));
+  const VerifyReport rep =
+      verify_schedule(s.instance, s.relation, x.best,
+                      schedule_from_starts(s.instance, x.best, sched.start_a, sched.start_b));
+  INFO((rep.ok() ? "" : rep.errors.front()));
+  CHECK(rep.ok());
+  // The busy-time bound holds: exact >= the longer arm's busy time.
+  CHECK(x.makespan >= t1.relaxed(x.best) - 1e-9);
+  // The history only improves.
+  for (std::size_t k = 1; k < x.history.size(); ++k)
+    CHECK(x.history[k].second < x.history[k - 1].second);
+}
+
+TEST_CASE("memetic: a stop keeps the best plan found", "[search]") {
+  const Setup s(random_cell(20, 8, 0.0));
+  ExactPlanTimer timer(s.instance, s.relation);
+  std::uint64_t polls = 0;
+  const Termination stop([&polls] { return ++polls > 40; });
+  const MemeticResult r = run_memetic(timer, s.initial, limited(1, 1000000), stop, nullptr);
+  CHECK(r.status == SolveStatus::TimeLimit);
+  CHECK(std::isfinite(r.makespan));
+  CHECK_NOTHROW(validate_plan(s.instance, r.best));
+}
+
+TEST_CASE("memetic: no feasible start is an error, not a wrong answer", "[search]") {
+  const Setup s(random_cell(10, 2, 0.0));
+  ExactPlanTimer timer(s.instance, s.relation);
+  CHECK_THROWS_AS(run_memetic(timer, {}, limited(1, 5), Termination::never(), nullptr),
+                  std::invalid_argument);
+}
