@@ -86,15 +86,16 @@ void run(const SolveFlags& f) {
         run_memetic(timer, initial, mo, termination(limit), f.ga.quiet ? nullptr : &std::cerr);
     const TimedEventSchedule s = timer.schedule(r.best);
     meta["status"] = to_string(r.status);
-    meta["lower_bound"] = lb;
-    meta["gap"] = (r.makespan - lb) / lb;
     meta["children"] = r.generations;
     meta["timings"] = r.evaluations;
     meta["settings"]["children"] = f.children;
     meta["settings"]["time_limit"] = limit;
     extra["history"] = r.history;
     extra["seconds_to_best"] = r.seconds_to_best;
+    // The bound comes from a time-limited LP: it may differ between runs, the plan does not.
     extra["lower_bound"] = lb;
+    extra["gap"] = (r.makespan - lb) / lb;
+    extra["status"] = to_string(r.status);
     file = verified_plan(instance, rel, r.best,
                          schedule_from_starts(instance, r.best, s.start_a, s.start_b),
                          "exact-async", meta);

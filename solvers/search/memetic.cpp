@@ -78,26 +78,43 @@ class Memetic {
     }
   }
 
+  // (makespan, busy time), compared lexicographically: between equal makespans the plan
+  // with less total busy time leaves more room to the next improvement.
+  using Cost = std::pair<double, double>;
+  static bool better(const Cost& x, const Cost& y) {
+    return x.first < y.first - 1e-12 || (x.first <= y.first + 1e-12 && x.second < y.second - 1e-12);
+  }
+
+  // Late-acceptance hill climbing (Burke and Bykov 2017): a move is accepted when its cost
+  // is no worse than the current one or than the current cost `late` moves ago, which lets
+  // the search leave the plateaus a makespan objective is made of. A move whose busy-time
+  // bound already exceeds that threshold is skipped without timing it. `m` ends as the best
+  // plan seen.
   void improve(Member& m, const Termination& stop) {
+    constexpr int kLate = 40;
+    Member cur = m;
+    std::vector<Cost> late(kLate, Cost{m.makespan, m.busy});
     for (int it = 0; it < opt_.local_search_moves; ++it) {
       if ((it & 31) == 0 && stop.should_stop()) return;
-      Plan cand = m.plan;
+      Cost& slot = late[static_cast<std::size_t>(it % kLate)];
+      const Cost now{cur.makespan, cur.busy};
+      const Cost threshold = better(now, slot) ? slot : now;
+      Plan cand = cur.plan;
       if (!neighbour(cand)) continue;
-      // Exact >= busy-time bound: a move that cannot reach the current makespan is skipped.
-      if (timer_.relaxed(cand) > m.makespan + 1e-12) {
+      if (timer_.relaxed(cand) > threshold.first + 1e-12) {  // exact >= busy-time bound
         ++skipped_;
         continue;
       }
       const double b = busy(cand);
-      if (timer_.relaxed(cand) >= m.makespan && b >= m.busy) {
-        ++skipped_;
-        continue;
-      }
       const double ms = timer_.makespan(cand);
-      if (ms < m.makespan - 1e-12 || (ms <= m.makespan + 1e-12 && b < m.busy)) {
-        m = {std::move(cand), ms, b};
-        note(m);
+      if (!better(threshold, Cost{ms, b})) {  // cost <= threshold
+        cur = {std::move(cand), ms, b};
+        if (better(Cost{cur.makespan, cur.busy}, Cost{m.makespan, m.busy})) {
+          m = cur;
+          note(m);
+        }
       }
+      slot = Cost{cur.makespan, cur.busy};
     }
   }
 

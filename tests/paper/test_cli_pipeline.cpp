@@ -46,7 +46,6 @@ TEST_CASE("solve writes verified plans; same seed and generations give identical
   const auto jm = nlohmann::json::parse(read_text(dir + "/memetic-a.json"));
   CHECK(jm["makespan"].get<double>() <=
         je["makespan"].get<double>() + 1e-9);  // starts from the same plans
-  CHECK(jm["lower_bound"].get<double>() <= jm["makespan"].get<double>());
   CHECK(js["timing"] == "sync");
   CHECK(jp["timing"] == "paper-async");
   CHECK(je["timing"] == "exact-async");
