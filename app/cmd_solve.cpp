@@ -1,4 +1,5 @@
 // duet solve INSTANCE --method sync-ga|paper|exact: plan, time, verify, write the plan file.
+#include <chrono>
 #include <iostream>
 
 #include "app/command.hpp"
@@ -25,18 +26,24 @@ struct SolveFlags {
 };
 
 void run(const SolveFlags& f) {
+  const auto start = std::chrono::steady_clock::now();  // the limit counts from here
   const Instance instance = Instance::load(f.instance);
   const LoadedRelation loaded = load_relation(instance, f.relation);
   const ConflictRelation& rel = *loaded.relation;
   const SyncEvaluator eval(instance, rel);
   const bool many = f.method != "sync-ga";  // the heuristic and exact timing look at N plans
   const bool memetic = f.method == "memetic";
-  // The memetic search spends the time limit itself; its GA start is bounded by generations.
-  GaFlags gaf = f.ga;
-  if (memetic) gaf.time_limit = std::numeric_limits<double>::infinity();
-  const SyncGaResult ga =
-      run_sync_ga(eval, ga_options(gaf, many ? f.plans : 1), termination(gaf.time_limit),
-                  f.ga.quiet ? nullptr : &std::cerr);
+  // The time limit covers the whole solve. For the memetic search (default limit 60 s) the GA
+  // start may use a quarter of it and the bound a tenth; the search gets what is left.
+  const double limit = memetic && !(f.ga.time_limit < std::numeric_limits<double>::infinity())
+                           ? 60.0
+                           : f.ga.time_limit;
+  auto elapsed = [&] {
+    return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  };
+  const SyncGaResult ga = run_sync_ga(eval, ga_options(f.ga, many ? f.plans : 1),
+                                      termination((memetic ? 0.25 : 1.0) * limit - elapsed()),
+                                      f.ga.quiet ? nullptr : &std::cerr);
   if (ga.best.empty())
     throw NoSolution(std::string("no conflict-free synchronized plan found (") +
                      std::string(to_string(ga.status)) + ")");
@@ -68,7 +75,7 @@ void run(const SolveFlags& f) {
   } else if (memetic) {
     // A proven lower bound of the relaxation, for the gap and an early stop.
     BoundOptions bopt;
-    bopt.time_limit = f.bound_time;
+    bopt.time_limit = std::max(0.1, std::min(f.bound_time, 0.1 * limit));
     bopt.seed = f.ga.seed;
     bopt.branch_and_cut = false;
     const double lb =
@@ -80,10 +87,9 @@ void run(const SolveFlags& f) {
     mo.seed = f.ga.seed;
     mo.generations = f.children;
     mo.lower_bound = lb;
-    const double limit =
-        f.ga.time_limit < std::numeric_limits<double>::infinity() ? f.ga.time_limit : 60.0;
     const MemeticResult r =
-        run_memetic(timer, initial, mo, termination(limit), f.ga.quiet ? nullptr : &std::cerr);
+        run_memetic(timer, initial, mo, termination(std::max(0.0, limit - elapsed())),
+                    f.ga.quiet ? nullptr : &std::cerr);
     const TimedEventSchedule s = timer.schedule(r.best);
     meta["status"] = to_string(r.status);
     meta["children"] = r.generations;

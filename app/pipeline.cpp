@@ -12,7 +12,7 @@ void add_ga_flags(CLI::App* sub, GaFlags& f) {
       ->check(CLI::NonNegativeNumber)
       ->capture_default_str();
   sub->add_option("--time-limit", f.time_limit,
-                  "wall-clock limit in seconds (the best plan so far is kept)")
+                  "wall-clock limit in seconds for the whole solve (the best plan so far is kept)")
       ->check(CLI::PositiveNumber);
   sub->add_option("--population", f.population, "GA population size")
       ->check(CLI::Range(2, 100000))

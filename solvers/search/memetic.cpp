@@ -136,6 +136,7 @@ class Memetic {
     // never worse than the best initial plan).
     std::vector<Member> pop;
     for (const Plan& p : initial) {
+      if (!pop.empty() && stop.should_stop()) break;  // large cells: timing 80 plans takes a while
       const double ms = timer_.makespan(p);
       if (std::isfinite(ms)) pop.push_back({p, ms, busy(p)});
     }
