@@ -72,9 +72,6 @@ class CoordinationSolver {
   bool pruned_ = false;  // some state was dropped in this run
 };
 
-// The unpruned algorithm (every grid state processed), kept as the tests' reference.
-double reference_makespan(const TimedEventProblem& problem);
-
 // Convenience wrapper (one solve, fresh buffers).
 TimedEventSchedule solve_timed_event_exact(const TimedEventProblem& problem);
 

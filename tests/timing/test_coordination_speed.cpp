@@ -11,6 +11,7 @@
 #include "model/plan.hpp"
 #include "model/rng.hpp"
 #include "solvers/timing/coordination.hpp"
+#include "tests/timing/reference_coordination.hpp"
 #include "solvers/timing/random_problem.hpp"
 
 using namespace duet;
