@@ -111,18 +111,24 @@ void run(const SolveFlags& f) {
                 << " s; best found after " << r.seconds_to_best << " s\n";
   } else {  // exact: the optimal timing of each of the N best GA plans' sequences
     CoordinationSolver solver;
-    double best_makespan = std::numeric_limits<double>::infinity();
+    std::size_t best = 0;
+    TimedEventSchedule best_timing;
     for (std::size_t i = 0; i < ga.best.size(); ++i) {
-      const Plan plan = plan_of(instance, ga.best[i]);
-      const TimedEventSchedule s = solver.solve(timed_event_problem(instance, rel, plan));
-      if (s.status != SolveStatus::Optimal || !(s.makespan < best_makespan)) continue;
-      best_makespan = s.makespan;
-      meta["ga_rank"] = i + 1;
-      meta["ga_makespan"] = ga.makespans[i];
-      file = verified_plan(instance, rel, plan,
-                           schedule_from_starts(instance, plan, s.start_a, s.start_b),
-                           "exact-async", meta);
+      const TimedEventSchedule s =
+          solver.solve(timed_event_problem(instance, rel, plan_of(instance, ga.best[i])));
+      if (s.status == SolveStatus::Optimal && s.makespan < best_timing.makespan) {
+        best = i;
+        best_timing = s;
+      }
     }
+    // Sync plans always have a collision-free timing, so some plan was timed.
+    const Plan plan = plan_of(instance, ga.best[best]);
+    meta["ga_rank"] = best + 1;
+    meta["ga_makespan"] = ga.makespans[best];
+    file = verified_plan(
+        instance, rel, plan,
+        schedule_from_starts(instance, plan, best_timing.start_a, best_timing.start_b),
+        "exact-async", meta);
   }
   if (!f.out.empty()) write_plan(instance, file, f.out);
   if (!f.ga.quiet)

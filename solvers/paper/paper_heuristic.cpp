@@ -70,19 +70,7 @@ PaperResult paper_heuristic(const SyncEvaluator& eval, const SyncPlan& plan) {
     const ArmState running = steps.state[1 - pi][kk];
     return pi == 0 ? !rel.conflict(early, running) : !rel.conflict(running, early);
   });
-  const Instance& inst = eval.instance();
-  for (int a = 0; a < kArms; ++a)
-    for (int k = 0; k < plan.size(); ++k) {
-      if (plan.steps[a][k] == kIdle) continue;
-      const ArmState x = steps.state[a][k];
-      const double s = out.timing.st[a][k];
-      const double move = inst.nodes(a).travel_time(x.u, x.v).value();
-      out.schedule.ops[a].push_back({OpKind::Move, x.u, x.v, s, s + move});
-      if (steps.duration[a][k] > move)
-        out.schedule.ops[a].push_back({OpKind::Work, x.v, x.v, s + move, s + steps.duration[a][k]});
-    }
-  for (const auto& ops : out.schedule.ops)
-    for (const auto& op : ops) out.schedule.makespan = std::max(out.schedule.makespan, op.end);
+  out.schedule = step_schedule(eval, plan, out.timing.st);
   return out;
 }
 

@@ -113,24 +113,34 @@ Plan plan_of(const Instance& instance, const SyncPlan& sync) {
   return plan;
 }
 
-Schedule sync_schedule(const SyncEvaluator& eval, const SyncPlan& sync) {
+Schedule step_schedule(const SyncEvaluator& eval, const SyncPlan& sync,
+                       const std::array<std::vector<double>, kArms>& start) {
   const Instance& inst = eval.instance();
-  Schedule s;
   const StepTimes st = eval.steps(sync);
-  double t = 0.0;
-  for (int k = 0; k < sync.size(); ++k) {
-    for (int a = 0; a < kArms; ++a) {
+  Schedule s;
+  for (int a = 0; a < kArms; ++a)
+    for (int k = 0; k < sync.size(); ++k) {
       if (sync.steps[a][k] == kIdle) continue;
       const ArmState x = st.state[a][k];
+      const double t = start[a][k];
       const double move = inst.nodes(a).travel_time(x.u, x.v).value();
       s.ops[a].push_back({OpKind::Move, x.u, x.v, t, t + move});
       if (st.duration[a][k] > move)
         s.ops[a].push_back({OpKind::Work, x.v, x.v, t + move, t + st.duration[a][k]});
+      s.makespan = std::max(s.makespan, t + st.duration[a][k]);
     }
+  return s;
+}
+
+Schedule sync_schedule(const SyncEvaluator& eval, const SyncPlan& sync) {
+  const StepTimes st = eval.steps(sync);
+  std::array<std::vector<double>, kArms> start;
+  double t = 0.0;
+  for (int k = 0; k < sync.size(); ++k) {
+    for (auto& s : start) s.push_back(t);
     t += std::max(st.duration[0][k], st.duration[1][k]);
   }
-  s.makespan = t;
-  return s;
+  return step_schedule(eval, sync, start);
 }
 
 }  // namespace duet

@@ -63,6 +63,11 @@ class SyncEvaluator {
 // The plan (task sequences) of a sync plan.
 Plan plan_of(const Instance& instance, const SyncPlan& sync);
 
+// The schedule of a step layout given each arm's start time of every step (idle steps
+// give no operation): a move, then work when the destination has a work time.
+Schedule step_schedule(const SyncEvaluator& eval, const SyncPlan& sync,
+                       const std::array<std::vector<double>, kArms>& start);
+
 // The synchronized schedule: step k starts for both arms when step k-1 ends.
 Schedule sync_schedule(const SyncEvaluator& eval, const SyncPlan& sync);
 

@@ -101,11 +101,13 @@ class Memetic {
       const Cost threshold = better(now, slot) ? slot : now;
       Plan cand = cur.plan;
       if (!neighbour(cand)) continue;
-      if (timer_.relaxed(cand) > threshold.first + 1e-12) {  // exact >= busy-time bound
+      const double ta = timer_.busy_time(0, cand.tasks[0]);
+      const double tb = timer_.busy_time(1, cand.tasks[1]);
+      if (std::max(ta, tb) > threshold.first + 1e-12) {  // exact >= busy-time bound
         ++skipped_;
         continue;
       }
-      const double b = busy(cand);
+      const double b = ta + tb;
       const double ms = timer_.makespan(cand);
       if (!better(threshold, Cost{ms, b})) {  // cost <= threshold
         cur = {std::move(cand), ms, b};
