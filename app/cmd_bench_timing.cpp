@@ -1,16 +1,22 @@
 // duet bench-timing: time per solve of the exact coordination-diagram algorithm on random
 // cell-like problems (moves alternating with zero-duration work, clustered conflicts), and its
-// speed against the CBC MILP of the same problems (same optimum checked). Markdown tables.
+// speed against the CBC MILP of the same problems (same optimum checked); with --instance also on
+// the plans of a cell: the sync GA's best plans, neighbours of the best one, random plans.
+// Markdown tables.
 #include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
+#include <iostream>
 #include <memory>
 #include <stdexcept>
 #include <string>
 #include <vector>
 
 #include "app/command.hpp"
+#include "app/common.hpp"
+#include "app/pipeline.hpp"
+#include "model/plan.hpp"
 #include "model/rng.hpp"
 #include "solvers/core/termination.hpp"
 #include "solvers/timing/coordination.hpp"
@@ -24,11 +30,134 @@ struct BenchFlags {
   int problems = 200;
   int milp_problems = 10;
   double milp_time_limit = 30.0;
-  std::uint64_t seed = 1;
   double threshold = 1.5;
+  std::string instance;  // optional: also time the plans of this cell
+  bool cell_only = false;
+  RelationFlags relation;
+  GaFlags ga;
 };
 
 using Clock = std::chrono::steady_clock;
+
+// Mean microseconds per makespan() over the problems (repeated for at least 0.2 s).
+double us_per_solve(CoordinationSolver& solver, const std::vector<TimedEventProblem>& ps) {
+  double sink = 0;
+  int reps = 0;
+  const auto t0 = Clock::now();
+  do {
+    for (const auto& p : ps) sink += solver.makespan(p);
+    ++reps;
+  } while (std::chrono::duration<double>(Clock::now() - t0).count() < 0.2);
+  if (sink == -1) std::printf("?");
+  return 1e6 * std::chrono::duration<double>(Clock::now() - t0).count() /
+         (reps * static_cast<double>(ps.size()));
+}
+
+struct MilpComparison {
+  int total = 0, decided = 0, same = 0;  // decided: optimal or infeasible within the limit
+  double exact_s = 0, milp_s = 0;        // summed seconds per problem
+};
+
+// The exact solver and the CBC MILP on the first `count` problems: same optimum (or both
+// infeasible), and the time of each.
+MilpComparison compare_with_milp(CoordinationSolver& solver,
+                                 const std::vector<TimedEventProblem>& ps, int count,
+                                 double milp_time_limit) {
+  MilpComparison c;
+  for (const auto& p : ps) {
+    if (c.total >= count || Termination::interrupted().should_stop()) break;
+    const TimedEventSchedule e = solver.solve(p);
+    c.exact_s += 1e-6 * us_per_solve(solver, {p});
+    TimingMilpOptions o;
+    o.time_limit = milp_time_limit;
+    const auto t1 = Clock::now();
+    const auto mi = solve_timed_event_milp(p, o);
+    c.milp_s += std::chrono::duration<double>(Clock::now() - t1).count();
+    ++c.total;
+    if (mi.status == SolveStatus::Optimal || mi.status == SolveStatus::Infeasible) ++c.decided;
+    if ((mi.status == SolveStatus::Infeasible && e.status == SolveStatus::Infeasible) ||
+        (mi.status == SolveStatus::Optimal && e.status == SolveStatus::Optimal &&
+         std::abs(mi.makespan - e.makespan) <= 1e-6 * std::max(1.0, e.makespan)))
+      ++c.same;
+  }
+  return c;
+}
+
+// The plans the pipeline and the search time: the GA's best plans, relocate/swap neighbours of
+// the best one (what the local search evaluates), and random plans (dense conflicts).
+void run_cell(const BenchFlags& f) {
+  const Instance instance = Instance::load(f.instance);
+  const LoadedRelation loaded = load_relation(instance, f.relation);
+  const ConflictRelation& rel = *loaded.relation;
+  const SyncEvaluator eval(instance, rel);
+  const SyncGaResult ga = run_sync_ga(eval, ga_options(f.ga, 80), termination(f.ga.time_limit),
+                                      f.ga.quiet ? nullptr : &std::cerr);
+  if (ga.best.empty()) throw std::runtime_error("the GA found no plan");
+  Rng rng(f.ga.seed);
+  std::vector<std::pair<std::string, std::vector<TimedEventProblem>>> rows(3);
+  rows[0].first = "sync GA's best plans";
+  for (const SyncPlan& sp : ga.best)
+    rows[0].second.push_back(timed_event_problem(instance, rel, plan_of(instance, sp)));
+  rows[1].first = "relocate/swap neighbours of the best";
+  const Plan best = plan_of(instance, ga.best[0]);
+  for (int k = 0; k < f.problems; ++k) {
+    Plan p = best;
+    auto& s = p.tasks[rng.index(2)];
+    if (s.size() < 2) continue;
+    const int size = static_cast<int>(s.size());
+    const auto a = static_cast<std::size_t>(rng.index(size)),
+               b = static_cast<std::size_t>(rng.index(size));
+    if (rng.chance(0.5)) {
+      std::swap(s[a], s[b]);
+    } else {
+      const int task = s[a];
+      s.erase(s.begin() + static_cast<std::ptrdiff_t>(a));
+      s.insert(s.begin() + static_cast<std::ptrdiff_t>(b), task);
+    }
+    rows[1].second.push_back(timed_event_problem(instance, rel, p));
+  }
+  rows[2].first = "random plans";
+  for (int k = 0; k < f.problems; ++k) {
+    Plan p;
+    for (int task = 0; task < instance.num_tasks(); ++task) {
+      const bool a = instance.nodes(0).node_of_task[static_cast<std::size_t>(task)] >= 0;
+      const bool b = instance.nodes(1).node_of_task[static_cast<std::size_t>(task)] >= 0;
+      p.tasks[a && b ? rng.index(2) : (a ? 0 : 1)].push_back(task);
+    }
+    for (auto& s : p.tasks) rng.shuffle(s.begin(), s.end());
+    rows[2].second.push_back(timed_event_problem(instance, rel, p));
+  }
+  std::printf("\nPlans of %s (one core; MILP on the first %d of each row, limit %.0f s)\n\n",
+              f.instance.c_str(), f.milp_problems, f.milp_time_limit);
+  std::printf(
+      "| plans | count | ops per arm (mean) | conflicts (mean) | us per solve | us to build the "
+      "problem | MILP optimal | same optimum | MILP ms (mean) | speed ratio |\n");
+  std::printf("|---|---|---|---|---|---|---|---|---|---|\n");
+  CoordinationSolver solver;
+  for (const auto& [name, ps] : rows) {
+    if (ps.empty()) continue;
+    double ops = 0, conflicts = 0;
+    for (const auto& p : ps) {
+      ops += 0.5 * (p.n() + p.m());
+      conflicts += static_cast<double>(p.conflicts().size());
+    }
+    const double us = us_per_solve(solver, ps);
+    // Building the problem (chains and the conflict lists from the relation), per plan.
+    const auto tb = Clock::now();
+    for (int k = 0; k < 20; ++k) {
+      TimedEventProblem q = timed_event_problem(instance, rel, best);
+      if (q.n() < 0) std::printf("?");
+    }
+    const double build_us = 1e6 * std::chrono::duration<double>(Clock::now() - tb).count() / 20;
+    const MilpComparison c = compare_with_milp(solver, ps, f.milp_problems, f.milp_time_limit);
+    const auto count = static_cast<double>(ps.size());
+    std::printf("| %s | %zu | %.1f | %.0f | %.2f | %.2f | %d/%d | %d | %.1f | %.0f |\n",
+                name.c_str(), ps.size(), ops / count, conflicts / count, us, build_us, c.decided,
+                c.total, c.same, c.total ? 1e3 * c.milp_s / c.total : 0.0,
+                c.exact_s > 0 ? c.milp_s / c.exact_s : 0.0);
+    std::fflush(stdout);
+  }
+}
 
 void run(const BenchFlags& f) {
   std::printf(
@@ -40,7 +169,7 @@ void run(const BenchFlags& f) {
   std::printf("|---|---|---|---|---|---|\n");
   CoordinationSolver solver;
   for (int ops : {25, 51, 101, 201, 1001}) {
-    Rng rng(f.seed + static_cast<std::uint64_t>(ops));
+    Rng rng(f.ga.seed + static_cast<std::uint64_t>(ops));
     const int count = ops > 500 ? std::max(3, f.problems / 40) : f.problems;
     std::vector<TimedEventProblem> ps;
     double conflicts = 0;
@@ -80,35 +209,14 @@ void run(const BenchFlags& f) {
       "ratio |\n");
   std::printf("|---|---|---|---|---|---|---|\n");
   for (int ops : {9, 15, 25, 51}) {
-    Rng rng(f.seed * 7 + static_cast<std::uint64_t>(ops));
-    int optimal = 0, same = 0, total = 0;
-    double exact_s = 0, milp_s = 0;
-    for (int k = 0; k < f.milp_problems; ++k) {
-      if (Termination::interrupted().should_stop()) return;
-      const auto p = random_cell_like_problem(rng, ops, f.threshold);
-      const auto t0 = Clock::now();
-      TimedEventSchedule e;
-      int reps = 0;
-      do {
-        e = solver.solve(p);
-        ++reps;
-      } while (std::chrono::duration<double>(Clock::now() - t0).count() < 0.01);
-      exact_s += std::chrono::duration<double>(Clock::now() - t0).count() / reps;
-      TimingMilpOptions o;
-      o.time_limit = f.milp_time_limit;
-      const auto t1 = Clock::now();
-      const auto mi = solve_timed_event_milp(p, o);
-      milp_s += std::chrono::duration<double>(Clock::now() - t1).count();
-      ++total;
-      if (mi.status == SolveStatus::Optimal || mi.status == SolveStatus::Infeasible) ++optimal;
-      const bool agree =
-          (mi.status == SolveStatus::Infeasible && e.status == SolveStatus::Infeasible) ||
-          (mi.status == SolveStatus::Optimal && e.status == SolveStatus::Optimal &&
-           std::abs(mi.makespan - e.makespan) <= 1e-6 * std::max(1.0, e.makespan));
-      if (agree) ++same;
-    }
-    std::printf("| %d | %d | %d | %d | %.2f | %.1f | %.0f |\n", ops, total, optimal, same,
-                1e6 * exact_s / total, 1e3 * milp_s / total, milp_s / exact_s);
+    Rng rng(f.ga.seed * 7 + static_cast<std::uint64_t>(ops));
+    std::vector<TimedEventProblem> ps;
+    for (int k = 0; k < f.milp_problems; ++k)
+      ps.push_back(random_cell_like_problem(rng, ops, f.threshold));
+    const MilpComparison c = compare_with_milp(solver, ps, f.milp_problems, f.milp_time_limit);
+    if (Termination::interrupted().should_stop()) return;
+    std::printf("| %d | %d | %d | %d | %.2f | %.1f | %.0f |\n", ops, c.total, c.decided, c.same,
+                1e6 * c.exact_s / c.total, 1e3 * c.milp_s / c.total, c.milp_s / c.exact_s);
     std::fflush(stdout);
   }
 }
@@ -126,8 +234,15 @@ const CommandRegistrar reg{
           ->capture_default_str();
       sub->add_option("--threshold", f->threshold, "conflict depth threshold (lower: denser)")
           ->capture_default_str();
-      sub->add_option("--seed", f->seed, "random seed")->capture_default_str();
-      sub->callback([f] { run(*f); });
+      sub->add_option("--instance", f->instance,
+                      "also time the plans of this cell (sync GA plans, neighbours, random)");
+      sub->add_flag("--cell-only", f->cell_only, "skip the random-problem tables");
+      add_relation_flags(sub, f->relation);
+      add_ga_flags(sub, f->ga);
+      sub->callback([f] {
+        if (!f->cell_only) run(*f);
+        if (!f->instance.empty()) run_cell(*f);
+      });
     }};
 
 }  // namespace

@@ -16,6 +16,7 @@
 #include "solvers/bounds/bounds.hpp"
 #include "solvers/paper/paper_heuristic.hpp"
 #include "solvers/search/memetic.hpp"
+#include "solvers/search/seeding.hpp"
 #include "solvers/timing/coordination.hpp"
 
 namespace duet::app {
@@ -112,8 +113,11 @@ void run(const ReproduceFlags& f) {
   const BoundReport bound = compute_bounds(relax, bopt, Termination::interrupted());
   const double lb = bound.lower_bound;
 
-  // duet's own search on the exact objective, started from all the GA plans.
-  std::vector<Plan> initial;
+  // duet's own search on the exact objective, started from the relaxation's tours and all the
+  // GA plans.
+  RelaxationSeedOptions so;
+  so.seed = f.ga.seed;
+  std::vector<Plan> initial = relaxation_plans(instance, so, Termination::interrupted());
   for (const SyncPlan& sp : ga.best) initial.push_back(plan_of(instance, sp));
   ExactPlanTimer timer(instance, rel);
   MemeticOptions mo;

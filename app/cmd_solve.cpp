@@ -8,6 +8,7 @@
 #include "solvers/bounds/bounds.hpp"
 #include "solvers/paper/paper_heuristic.hpp"
 #include "solvers/search/memetic.hpp"
+#include "solvers/search/seeding.hpp"
 #include "solvers/timing/coordination.hpp"
 
 namespace duet::app {
@@ -80,7 +81,10 @@ void run(const SolveFlags& f) {
     bopt.branch_and_cut = false;
     const double lb =
         compute_bounds(relaxation_of(instance), bopt, Termination::interrupted()).lower_bound;
-    std::vector<Plan> initial;
+    // Start plans: the GA's and the relaxation's (at most a tenth of the time for the latter).
+    RelaxationSeedOptions so;
+    so.seed = f.ga.seed;
+    std::vector<Plan> initial = relaxation_plans(instance, so, termination(0.1 * limit));
     for (const SyncPlan& sp : ga.best) initial.push_back(plan_of(instance, sp));
     ExactPlanTimer timer(instance, rel);
     MemeticOptions mo;

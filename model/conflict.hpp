@@ -90,6 +90,14 @@ class ConflictRelation {
   ConflictRelation(const Instance& instance, const ConflictOptions& options);
 
   [[nodiscard]] bool conflict(ArmState a, ArmState b) const;
+  // Dense relations only: the bits of A's state `a` against every B state, for callers that
+  // test one A state against many B states (`row_conflict(row, state_index(b))`).
+  [[nodiscard]] const std::uint64_t* dense_row(ArmState a) const {
+    return &bits_[state_index(a) * row_words_];
+  }
+  static bool row_conflict(const std::uint64_t* row, std::uint32_t ib) {
+    return (row[ib / 64] >> (ib % 64) & 1ULL) != 0;
+  }
   [[nodiscard]] bool dense() const { return dense_; }
   [[nodiscard]] std::uint32_t states(int arm) const { return count_[arm]; }
   [[nodiscard]] double tolerance() const { return options_.tolerance_mm; }

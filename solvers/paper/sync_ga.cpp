@@ -222,7 +222,9 @@ class Ga {
     SyncGaResult res;
     std::vector<Individual> pop;
     bool stopped = false;
-    for (int i = 0; i < opt_.population && !(stopped = stop.should_stop()); ++i) {
+    // At least one individual even when the limit has already passed (a loaded machine, a long
+    // relation build): a run cut short still returns a plan.
+    for (int i = 0; i < opt_.population && (i == 0 || !(stopped = stop.should_stop())); ++i) {
       pop.push_back(random_individual());
       remember(pop.back());
     }

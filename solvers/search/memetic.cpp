@@ -108,7 +108,8 @@ class Memetic {
         continue;
       }
       const double b = ta + tb;
-      const double ms = timer_.makespan(cand);
+      // Only whether the candidate reaches the threshold matters: time it with that cutoff.
+      const double ms = timer_.makespan(cand, threshold.first + 1e-9);
       if (!better(threshold, Cost{ms, b})) {  // cost <= threshold
         cur = {std::move(cand), ms, b};
         if (better(Cost{cur.makespan, cur.busy}, Cost{m.makespan, m.busy})) {

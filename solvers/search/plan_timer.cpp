@@ -5,9 +5,9 @@ namespace duet {
 ExactPlanTimer::ExactPlanTimer(const Instance& instance, const ConflictRelation& relation)
     : instance_(&instance), relation_(&relation) {}
 
-double ExactPlanTimer::makespan(const Plan& plan) {
+double ExactPlanTimer::makespan(const Plan& plan, double cutoff) {
   ++evaluations_;
-  return solver_.makespan(timed_event_problem(*instance_, *relation_, plan));
+  return solver_.makespan(timed_event_problem(*instance_, *relation_, plan), cutoff);
 }
 
 TimedEventSchedule ExactPlanTimer::schedule(const Plan& plan) {

@@ -3,6 +3,7 @@
 // the optimum of its timed-event problem, and a cheap lower bound on it (the longer arm's
 // busy time, no waiting), used to skip moves that cannot improve.
 #include <cstdint>
+#include <limits>
 
 #include "model/plan.hpp"
 #include "solvers/timing/coordination.hpp"
@@ -13,8 +14,9 @@ class ExactPlanTimer {
  public:
   ExactPlanTimer(const Instance& instance, const ConflictRelation& relation);
 
-  // +infinity when the sequences admit no collision-free timing (a deadlock).
-  double makespan(const Plan& plan);
+  // +infinity when the sequences admit no collision-free timing (a deadlock), or when the
+  // makespan exceeds `cutoff` (then it is not computed exactly).
+  double makespan(const Plan& plan, double cutoff = std::numeric_limits<double>::infinity());
   TimedEventSchedule schedule(const Plan& plan);
   // Sum of the arm's move and work times for its sequence.
   [[nodiscard]] double busy_time(int arm, const std::vector<int>& tasks) const;

@@ -1,6 +1,7 @@
 #include "solvers/timing/coordination.hpp"
 
 #include <algorithm>
+#include <bit>
 #include <limits>
 
 namespace duet {
@@ -32,6 +33,8 @@ double* CoordinationSolver::times(int cell) {
   double* t = &time_[c * kModes];
   if (stamp_[c] != gen_) {
     stamp_[c] = gen_;
+    const auto i = c / static_cast<std::size_t>(stride_), j = c % static_cast<std::size_t>(stride_);
+    reached_[i * row_words_ + j / 64] |= 1ULL << (j % 64);
     for (int mode = 0; mode < kModes; ++mode) t[mode] = kInf;
   }
   return t;
@@ -62,6 +65,14 @@ void CoordinationSolver::relax(int i, int j, int mode, double t, int source, int
   }
 }
 
+template <bool FollowerB>
+bool CoordinationSolver::may_wait(int fpoint, int lop) const {
+  if constexpr (FollowerB)
+    return fpoint == m_ || last_a_[static_cast<std::size_t>(fpoint + 1)] >= lop;
+  else
+    return fpoint == n_ || last_b_[static_cast<std::size_t>(fpoint + 1)] >= lop;
+}
+
 // One operation of one arm while the other stays at its point.
 template <bool Record>
 void CoordinationSolver::steps(int i, int j, int mode, double t, int source) {
@@ -69,7 +80,7 @@ void CoordinationSolver::steps(int i, int j, int mode, double t, int source) {
   if (i < n_) {  // A performs op i+1, B stays at point j
     const double a = x_[static_cast<std::size_t>(i + 1)] - x_[static_cast<std::size_t>(i)];
     const bool zero = a == 0.0;
-    bool ok = zero || mode != Hm;
+    bool ok = (zero || mode != Hm) && (zero || may_wait<true>(j, i + 1));
     bool must = zero && mode == Hm;
     if (ok && (mask_[(i + 1) * stride_ + j] & kOP)) {
       // A's op overlaps B's waiting interval unless it is instantaneous and B arrived now;
@@ -89,7 +100,7 @@ void CoordinationSolver::steps(int i, int j, int mode, double t, int source) {
   if (j < m_) {  // B performs op j+1, A stays at point i
     const double b = y_[static_cast<std::size_t>(j + 1)] - y_[static_cast<std::size_t>(j)];
     const bool zero = b == 0.0;
-    bool ok = zero || mode != Vm;
+    bool ok = (zero || mode != Vm) && (zero || may_wait<false>(i, j + 1));
     bool must = zero && mode == Vm;
     if (ok && (mask_[i * stride_ + j + 1] & kPO)) {
       if (!zero)
@@ -129,6 +140,7 @@ void CoordinationSolver::follower_stop(int i0, int j0, double t0, int source, in
   auto cell_of = [&](int l, int f) { return FollowerB ? l * stride_ + f : f * stride_ + l; };
   // The follower's waiting interval overlaps the leader's operation lop.
   if (at(lop, fpoint) & lop_fpoint) return;
+  if (!may_wait<FollowerB>(fpoint, lop)) return;  // T2 and T3 both wait a positive time
   if (allow_t2) {
     const int mode = (at(lop, fpoint) & kPP) ? (FollowerB ? Hm : Vm) : (FollowerB ? H : V);
     if constexpr (FollowerB)
@@ -212,66 +224,67 @@ double CoordinationSolver::run(double bound) {
     std::fill(stamp_.begin(), stamp_.end(), 0u);
     gen_ = 1;
   }
-  const double xn = x_[static_cast<std::size_t>(n_)], ym = y_[static_cast<std::size_t>(m_)];
+  std::fill(reached_.begin(), reached_.end(), 0ULL);
   relax<Record>(0, 0, D, 0.0, -1, 0, 0.0);  // both at their start points at 0, both "arrived"
   if constexpr (Record) pred_[D] = Pred{};
-  // Grid points whose every state is over the bound: Y_j > X_i + (limit - X_n) or
-  // Y_j < X_i - (limit - Y_m). Only the band between is visited (both ends grow with i).
-  int jlo = 0, jhi = 0;
+  // Reached grid points in index order (every piece increases i or j, so a point is final when
+  // its turn comes); a row's bits can still grow while the row is scanned.
   for (int i = 0; i <= n_; ++i) {
-    const double xi = x_[static_cast<std::size_t>(i)];
-    while (jlo <= m_ && y_[static_cast<std::size_t>(jlo)] < xi - (limit_ - ym)) ++jlo;
-    if (jhi < jlo) jhi = jlo;
-    while (jhi <= m_ && !(y_[static_cast<std::size_t>(jhi)] > xi + (limit_ - xn))) ++jhi;
-    for (int j = jlo; j < jhi; ++j) {
-      const int cell = i * stride_ + j;
-      if (stamp_[static_cast<std::size_t>(cell)] != gen_) continue;  // not reached
-      const double* t = &time_[static_cast<std::size_t>(cell * kModes)];
-      const double td = t[D];
-      const double th = std::min(t[H], td), tv = std::min(t[V], td);
-      double best = td;
-      int best_mode = D;
-      for (int mode = 0; mode < kModes; ++mode) {
-        const double tm = t[mode];
-        if (!(tm < kInf)) continue;
-        // A mode is useful only when it is earlier than every less restricted one.
-        if (mode == H && !(tm < td)) continue;
-        if (mode == V && !(tm < td)) continue;
-        if (mode == Hm && !(tm < th)) continue;
-        if (mode == Vm && !(tm < tv)) continue;
-        steps<Record>(i, j, mode, tm, cell * kModes + mode);
-        if (tm < best) best = tm, best_mode = mode;
+    const std::uint64_t* row = &reached_[static_cast<std::size_t>(i) * row_words_];
+    for (std::size_t w = 0; w < row_words_; ++w) {
+      std::uint64_t done = 0;  // bits of this word already processed
+      while (const std::uint64_t todo = row[w] & ~done) {
+        const int bit = std::countr_zero(todo);
+        done |= todo & (~todo + 1);  // the lowest pending bit
+        const int j = static_cast<int>(w * 64) + bit;
+        const int cell = i * stride_ + j;
+        const double* t = &time_[static_cast<std::size_t>(cell * kModes)];
+        const double td = t[D];
+        const double th = std::min(t[H], td), tv = std::min(t[V], td);
+        double best = td;
+        int best_mode = D;
+        for (int mode = 0; mode < kModes; ++mode) {
+          const double tm = t[mode];
+          if (!(tm < kInf)) continue;
+          // A mode is useful only when it is earlier than every less restricted one.
+          if (mode == H && !(tm < td)) continue;
+          if (mode == V && !(tm < td)) continue;
+          if (mode == Hm && !(tm < th)) continue;
+          if (mode == Vm && !(tm < tv)) continue;
+          steps<Record>(i, j, mode, tm, cell * kModes + mode);
+          if (tm < best) best = tm, best_mode = mode;
+        }
+        if (!(best < kInf)) continue;
+        // Pieces in which one arm keeps waiting here while the other starts its next op.
+        if (i < n_ && j < m_) {
+          int mb = D;  // B keeps waiting: any mode but Hm
+          for (int mode : {H, V, Vm})
+            if (t[mode] < t[mb]) mb = mode;
+          const double ta = x_[static_cast<std::size_t>(i + 1)] - x_[static_cast<std::size_t>(i)];
+          if (t[mb] < kInf && ta > 0)
+            follower_stop<Record, true>(i, j, t[mb], cell * kModes + mb, i + 1, 0.0, ta, j, 0.0,
+                                        false);
+          int ma = D;  // A keeps waiting: any mode but Vm
+          for (int mode : {V, H, Hm})
+            if (t[mode] < t[ma]) ma = mode;
+          const double tb = y_[static_cast<std::size_t>(j + 1)] - y_[static_cast<std::size_t>(j)];
+          if (t[ma] < kInf && tb > 0)
+            follower_stop<Record, false>(i, j, t[ma], cell * kModes + ma, j + 1, 0.0, tb, i, 0.0,
+                                         false);
+        }
+        // A ray that starts with a zero-duration op is the ray of the next grid point (same line,
+        // same instant) plus that point's own waits; skip it once that point is reached as early
+        // in a mode that lets the arm which did the zero op wait there.
+        if (i < n_ && x_[static_cast<std::size_t>(i + 1)] == x_[static_cast<std::size_t>(i)]) {
+          const int u = cell + stride_;
+          if (std::min({peek(u, D), peek(u, H), peek(u, Hm)}) <= best) continue;
+        }
+        if (j < m_ && y_[static_cast<std::size_t>(j + 1)] == y_[static_cast<std::size_t>(j)]) {
+          const int u = cell + 1;
+          if (std::min({peek(u, D), peek(u, V), peek(u, Vm)}) <= best) continue;
+        }
+        ray<Record>(i, j, best, cell * kModes + best_mode);
       }
-      if (!(best < kInf)) continue;
-      // Pieces in which one arm keeps waiting here while the other starts its next op.
-      if (i < n_ && j < m_) {
-        int mb = D;  // B keeps waiting: any mode but Hm
-        for (int mode : {H, V, Vm})
-          if (t[mode] < t[mb]) mb = mode;
-        const double ta = x_[static_cast<std::size_t>(i + 1)] - x_[static_cast<std::size_t>(i)];
-        if (t[mb] < kInf && ta > 0)
-          follower_stop<Record, true>(i, j, t[mb], cell * kModes + mb, i + 1, 0.0, ta, j, 0.0,
-                                      false);
-        int ma = D;  // A keeps waiting: any mode but Vm
-        for (int mode : {V, H, Hm})
-          if (t[mode] < t[ma]) ma = mode;
-        const double tb = y_[static_cast<std::size_t>(j + 1)] - y_[static_cast<std::size_t>(j)];
-        if (t[ma] < kInf && tb > 0)
-          follower_stop<Record, false>(i, j, t[ma], cell * kModes + ma, j + 1, 0.0, tb, i, 0.0,
-                                       false);
-      }
-      // A ray that starts with a zero-duration op is the ray of the next grid point (same line,
-      // same instant) plus that point's own waits; skip it once that point is reached as early
-      // in a mode that lets the arm which did the zero op wait there.
-      if (i < n_ && x_[static_cast<std::size_t>(i + 1)] == x_[static_cast<std::size_t>(i)]) {
-        const int u = cell + stride_;
-        if (std::min({peek(u, D), peek(u, H), peek(u, Hm)}) <= best) continue;
-      }
-      if (j < m_ && y_[static_cast<std::size_t>(j + 1)] == y_[static_cast<std::size_t>(j)]) {
-        const int u = cell + 1;
-        if (std::min({peek(u, D), peek(u, V), peek(u, Vm)}) <= best) continue;
-      }
-      ray<Record>(i, j, best, cell * kModes + best_mode);
     }
   }
   if (mask_[n_ * stride_ + m_] & kPP) return kInf;
@@ -296,41 +309,57 @@ void CoordinationSolver::setup(const TimedEventProblem& p) {
     time_.resize(cells * kModes);
     pred_.resize(cells * kModes);
   }
-  // The stamps are indexed by cell = i * stride + j, which changes with the shape.
-  stamp_.assign(std::max(cells, stamp_.size()), 0u);
-  gen_ = 0;
+  last_b_.assign(static_cast<std::size_t>(n_ + 2), -1);
+  last_a_.assign(static_cast<std::size_t>(m_ + 2), -1);
+  for (const auto* list : {&p.conflicts().op_op, &p.conflicts().point_op, &p.conflicts().op_point,
+                           &p.conflicts().point_point})
+    for (const ConflictPair& c : *list) {
+      auto& lb = last_b_[static_cast<std::size_t>(c.i)];
+      auto& la = last_a_[static_cast<std::size_t>(c.j)];
+      lb = std::max(lb, c.j);
+      la = std::max(la, c.i);
+    }
+  // Stamps of earlier runs are all below the next run's generation, whatever the shape was.
+  if (stamp_.size() < cells) stamp_.resize(cells, 0u);
+  row_words_ = static_cast<std::size_t>(m_ + 1 + 63) / 64;
+  reached_.resize(static_cast<std::size_t>(n_ + 1) * row_words_);
 }
 
 // Runs with a growing bound until one is exact (see the header and exact_timing.md 2.1).
 template <bool Record>
-double CoordinationSolver::solve_bounded(const TimedEventProblem& p) {
+double CoordinationSolver::solve_bounded(const TimedEventProblem& p, double cutoff) {
   setup(p);
   const double xn = x_[static_cast<std::size_t>(n_)], ym = y_[static_cast<std::size_t>(m_)];
   const double lb = std::max(xn, ym), horizon = xn + ym;
   // Slack for rounding in f: a state of an optimal path has f <= opt up to a few ulps.
   const double slack = 1e-9 * std::max(1.0, horizon);
+  if (cutoff + slack < lb) return kInf;  // no schedule is shorter than the longer chain
   double best = kInf;  // best makespan found by a pruned run (a feasible schedule)
   double step = kBoundStep * lb;
   double target = lb;
   for (int runs = 1;; ++runs) {
+    // A run bounded by the cutoff decides: its result is the optimum (<= cutoff + slack) or
+    // +infinity (the optimum is above the cutoff).
+    const bool capped = !(target < cutoff);
+    if (capped) target = cutoff;
     // Unbounded from the horizon on, and after a few runs (also guards against a result that
     // rounding puts an ulp above a bound equal to it).
-    const bool last = !(target < horizon) || runs >= kMaxBoundedRuns;
+    const bool last = !capped && (!(target < horizon) || runs >= kMaxBoundedRuns);
     const double mk = run<Record>(last ? kInf : target + slack);
-    if (!pruned_ || mk <= target || last) return mk;
+    if (!pruned_ || mk <= target || last || capped) return mk;
     best = std::min(best, mk);
     target = std::min(best, lb + step);
     step *= kBoundGrowth;
   }
 }
 
-double CoordinationSolver::makespan(const TimedEventProblem& problem) {
-  return solve_bounded<false>(problem);
+double CoordinationSolver::makespan(const TimedEventProblem& problem, double cutoff) {
+  return solve_bounded<false>(problem, cutoff);
 }
 
 TimedEventSchedule CoordinationSolver::solve(const TimedEventProblem& problem) {
   TimedEventSchedule out;
-  const double mk = solve_bounded<true>(problem);
+  const double mk = solve_bounded<true>(problem, kInf);
   if (!(mk < kInf)) {
     out.status = SolveStatus::Infeasible;
     return out;

@@ -18,6 +18,7 @@
 //
 // Reuse one solver object for many solves: its buffers are kept between calls.
 #include <cstdint>
+#include <limits>
 #include <vector>
 
 #include "model/timed_event.hpp"
@@ -29,7 +30,11 @@ class CoordinationSolver {
   // Optimal schedule (status Optimal) or status Infeasible.
   TimedEventSchedule solve(const TimedEventProblem& problem);
   // Optimal makespan only (+infinity when infeasible); skips the schedule bookkeeping.
-  double makespan(const TimedEventProblem& problem);
+  // With a cutoff: the optimum when it is <= cutoff, otherwise +infinity (the search only
+  // needs to know that a candidate is worse than its threshold; one run bounded by the cutoff
+  // decides it).
+  double makespan(const TimedEventProblem& problem,
+                  double cutoff = std::numeric_limits<double>::infinity());
 
  private:
   struct Pred {
@@ -45,7 +50,7 @@ class CoordinationSolver {
   static constexpr int kMaxBoundedRuns = 6;
 
   template <bool Record>
-  double solve_bounded(const TimedEventProblem& problem);
+  double solve_bounded(const TimedEventProblem& problem, double cutoff);
   void setup(const TimedEventProblem& problem);
   template <bool Record>
   double run(double bound);
@@ -57,16 +62,25 @@ class CoordinationSolver {
   void steps(int i, int j, int mode, double t, int source);
   template <bool Record>
   void ray(int i0, int j0, double t0, int source);
+  // May the follower (B if FollowerB) wait at its point `fpoint` while the leader is in its
+  // operation `lop` (or is at point lop - 1, about to start it)?
+  template <bool FollowerB>
+  bool may_wait(int fpoint, int lop) const;
   template <bool Record, bool FollowerB>
   void follower_stop(int i0, int j0, double t0, int source, int lop, double rs, double re,
                      int fpoint, double rq, bool allow_t2);
 
   int n_ = 0, m_ = 0, stride_ = 1;
   const std::uint8_t* mask_ = nullptr;
-  std::vector<double> x_, y_;         // prefix sums: x_[i] = a_1 + ... + a_i
+  std::vector<double> x_, y_;  // prefix sums: x_[i] = a_1 + ... + a_i
+  // Wait filter (exact_timing.md 2.2): last_b_[i] = the largest j with any conflict of A's op i
+  // or point i against B's op or point j (-1: none), i = 1..n; last_a_[j] likewise for B.
+  std::vector<int> last_b_, last_a_;
   std::vector<double> time_;          // earliest time per state, valid where stamp_ == gen_
   std::vector<std::uint32_t> stamp_;  // per grid point: the run that initialised its times
   std::uint32_t gen_ = 0;
+  std::vector<std::uint64_t> reached_;  // per row, bit j: grid point (i, j) stamped in this run
+  std::size_t row_words_ = 1;
   std::vector<Pred> pred_;
   double limit_ = 0.0;   // states with t + max(X_n - X_i, Y_m - Y_j) > limit_ are dropped
   bool pruned_ = false;  // some state was dropped in this run

@@ -11,8 +11,8 @@
 #include "model/plan.hpp"
 #include "model/rng.hpp"
 #include "solvers/timing/coordination.hpp"
-#include "tests/timing/reference_coordination.hpp"
 #include "solvers/timing/random_problem.hpp"
+#include "tests/timing/reference_coordination.hpp"
 
 using namespace duet;
 
@@ -129,4 +129,39 @@ TEST_CASE("bound-pruned solver equals the reference on paper102 plans", "[timing
   }
   WARN("paper102 random plans, " << report(random_plans));
   WARN("paper102 swap neighbours, " << report(perturbed));
+}
+
+TEST_CASE("a cutoff returns the optimum when it is below, +infinity when above", "[timing]") {
+  CoordinationSolver solver;
+  Rng rng(4242);
+  int below = 0, above = 0;
+  for (int trial = 0; trial < 2000; ++trial) {
+    RandomTimingSpec spec;
+    spec.n = 1 + static_cast<int>(rng.index(30));
+    spec.m = 1 + static_cast<int>(rng.index(30));
+    spec.density = rng.uniform(0.0, 0.2);
+    spec.zero_share = rng.chance(0.5) ? 0.0 : 0.3;
+    spec.dyadic = rng.chance(0.5);
+    const auto p = random_timing_problem(rng, spec);
+    const double ref = reference_makespan(p);
+    if (std::isinf(ref)) {
+      CHECK(std::isinf(solver.makespan(p, 1e9)));
+      continue;
+    }
+    // Cutoffs around the optimum, including exactly at it.
+    for (const double f : {0.5, 0.9, 0.999, 1.0, 1.001, 1.2, 3.0}) {
+      const double cutoff = f * ref;
+      const double mk = solver.makespan(p, cutoff);
+      INFO(" cutoff " << cutoff << " mk " << mk << " ref " << ref << " f " << f);
+      if (ref <= cutoff) {
+        ++below;
+        CHECK(same(mk, ref));
+      } else if (ref > cutoff * (1 + 1e-8)) {
+        ++above;
+        CHECK(std::isinf(mk));
+      }
+    }
+  }
+  CHECK(below > 1000);
+  CHECK(above > 1000);
 }

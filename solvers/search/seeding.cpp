@@ -1,0 +1,33 @@
+#include "solvers/search/seeding.hpp"
+
+#include <algorithm>
+
+#include "model/relaxation.hpp"
+#include "solvers/bounds/heuristic.hpp"
+
+namespace duet {
+
+std::vector<Plan> relaxation_plans(const Instance& instance, const RelaxationSeedOptions& options,
+                                   const Termination& stop) {
+  std::vector<Plan> plans;
+  if (!instance.return_home()) return plans;  // the relaxation models closed tours only
+  const RoutingProblem relaxation = relaxation_of(instance);
+  for (int run = 0; run < options.runs && !stop.should_stop(); ++run) {
+    HeuristicOptions ho;
+    ho.seed = options.seed + static_cast<std::uint64_t>(run);
+    ho.iterations = options.iterations;
+    const HeuristicResult h = solve_heuristic(relaxation, ho, stop);
+    if (h.solution.tours.size() != kArms) continue;
+    for (int dir = 0; dir < 4; ++dir) {
+      Plan p;
+      for (int a = 0; a < kArms; ++a) {
+        p.tasks[a] = h.solution.tours[static_cast<std::size_t>(a)];
+        if (dir >> a & 1) std::reverse(p.tasks[a].begin(), p.tasks[a].end());
+      }
+      if (std::find(plans.begin(), plans.end(), p) == plans.end()) plans.push_back(std::move(p));
+    }
+  }
+  return plans;
+}
+
+}  // namespace duet

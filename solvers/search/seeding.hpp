@@ -1,0 +1,26 @@
+#pragma once
+// Start plans from the collision-free relaxation (model.md 5): the routing heuristic's tours,
+// each taken in its four direction combinations. They ignore collisions, so some of them
+// deadlock or wait a lot, but they carry the balanced split of the tasks that the relaxation's
+// bound is made of; on paper102 the best of them is often collision-free as it is.
+// Deterministic: fixed seeds and iteration counts, no clock (only `stop` can cut it short).
+#include <cstdint>
+#include <vector>
+
+#include "model/instance.hpp"
+#include "model/plan.hpp"
+#include "solvers/core/termination.hpp"
+
+namespace duet {
+
+struct RelaxationSeedOptions {
+  std::uint64_t seed = 1;
+  int runs = 4;            // heuristic runs with seeds seed, seed + 1, ...
+  long iterations = 2000;  // ruin-and-recreate iterations per run
+};
+
+// Distinct plans, run by run; empty when the relaxation does not apply (return_home false).
+std::vector<Plan> relaxation_plans(const Instance& instance, const RelaxationSeedOptions& options,
+                                   const Termination& stop);
+
+}  // namespace duet
