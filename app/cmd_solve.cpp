@@ -113,6 +113,23 @@ void run(const SolveFlags& f) {
       std::cerr << "memetic: " << r.generations << " children, " << r.evaluations
                 << " exact timings (" << r.skipped << " moves pruned by the bound) in " << r.seconds
                 << " s; best found after " << r.seconds_to_best << " s\n";
+  } else if (f.method == "relaxation") {
+    // The baseline the memetic search starts from: the relaxation's tours, timed exactly.
+    RelaxationSeedOptions so;
+    so.seed = f.ga.seed;
+    ExactPlanTimer timer(instance, rel);
+    Plan best;
+    double best_ms = std::numeric_limits<double>::infinity();
+    for (const Plan& p : relaxation_plans(instance, so, termination(limit - elapsed()))) {
+      const double ms = timer.makespan(p);
+      if (ms < best_ms) best_ms = ms, best = p;
+    }
+    if (!(best_ms < std::numeric_limits<double>::infinity()))
+      throw NoSolution("every pair of relaxation tours deadlocks");
+    const TimedEventSchedule s = timer.schedule(best);
+    file = verified_plan(instance, rel, best,
+                         schedule_from_starts(instance, best, s.start_a, s.start_b), "exact-async",
+                         meta);
   } else {  // exact: the optimal timing of each of the N best GA plans' sequences
     CoordinationSolver solver;
     std::size_t best = 0;
@@ -165,8 +182,10 @@ const CommandRegistrar reg{
       sub->add_option("--method", f->method,
                       "sync-ga: the synchronized GA; paper: GA then the partially asynchronous "
                       "heuristic on the N best "
-                      "plans; exact: GA then the optimal timing of the N best plans' sequences")
-          ->check(CLI::IsMember({"memetic", "sync-ga", "paper", "exact"}))
+                      "plans; exact: GA then the optimal timing of the N best plans' sequences; "
+                      "relaxation: the collision-free relaxation's tours, timed exactly; "
+                      "memetic: search on the exact makespan from both")
+          ->check(CLI::IsMember({"memetic", "sync-ga", "paper", "exact", "relaxation"}))
           ->capture_default_str();
       sub->add_option("--plans", f->plans,
                       "N: GA plans handed to the heuristic or the exact timing")

@@ -259,14 +259,33 @@ void ConflictRelation::adopt_bits(std::vector<std::uint64_t> bits, double load_s
   from_cache_ = true;
 }
 
+std::uint64_t* ConflictRelation::memo_row(std::uint32_t ia, bool create) const {
+  if (memo_slot_.empty()) memo_slot_.assign(count_[0], -1);
+  if (memo_slot_[ia] < 0) {
+    if (!create) return nullptr;
+    const std::size_t row = 2 * row_words_;  // known bits, then value bits
+    if ((memo_used_.size() + 1) * row * sizeof(std::uint64_t) > options_.memo_bytes) {
+      for (const std::uint32_t u : memo_used_) memo_slot_[u] = -1;
+      memo_used_.clear();
+      memo_bits_.clear();
+    }
+    memo_slot_[ia] = static_cast<std::int32_t>(memo_used_.size());
+    memo_used_.push_back(ia);
+    memo_bits_.resize(memo_bits_.size() + row, 0);
+  }
+  return &memo_bits_[static_cast<std::size_t>(memo_slot_[ia]) * 2 * row_words_];
+}
+
 bool ConflictRelation::conflict(ArmState a, ArmState b) const {
   const std::uint32_t ia = state_index(a);
   const std::uint32_t ib = state_index(b);
   if (dense_) return bits_[ia * row_words_ + ib / 64] >> (ib % 64) & 1ULL;
-  const std::uint64_t key = static_cast<std::uint64_t>(ia) * count_[1] + ib;
+  const std::size_t w = ib / 64;
+  const std::uint64_t bit = 1ULL << (ib % 64);
   {
     std::lock_guard lock(memo_mutex_);
-    if (const auto it = memo_.find(key); it != memo_.end()) return it->second;
+    if (const std::uint64_t* row = memo_row(ia, false); row && (row[w] & bit))
+      return (row[row_words_ + w] & bit) != 0;
   }
   // As in the dense build: a move conflicts whenever one of its end poses does, which
   // keeps the relation monotone under containment also inside the tolerance band.
@@ -275,7 +294,9 @@ bool ConflictRelation::conflict(ArmState a, ArmState b) const {
                    conflict(a, {b.v, b.v}))) ||
                  compute(ia, ib);
   std::lock_guard lock(memo_mutex_);
-  memo_.emplace(key, c);
+  std::uint64_t* row = memo_row(ia, true);
+  row[w] |= bit;
+  if (c) row[row_words_ + w] |= bit;
   return c;
 }
 

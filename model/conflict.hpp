@@ -21,7 +21,6 @@
 #include <cstdint>
 #include <memory>
 #include <mutex>
-#include <unordered_map>
 #include <vector>
 
 #include "model/instance.hpp"
@@ -33,6 +32,8 @@ struct ConflictOptions {
   int threads = 0;            // 0: all hardware threads
   // Above this many state pairs the relation is not precomputed but computed on demand.
   std::uint64_t dense_limit = 40'000'000;
+  // On demand, computed pairs are memoized up to this many bytes (then dropped and restarted).
+  std::size_t memo_bytes = std::size_t{256} << 20;
 };
 
 // Standing at u (u == v) or moving between u and v; node indices of that arm.
@@ -138,7 +139,13 @@ class ConflictRelation {
   bool from_cache_ = false;
   mutable std::atomic<std::uint64_t> tests_{0};
   mutable std::mutex memo_mutex_;
-  mutable std::unordered_map<std::uint64_t, bool> memo_;
+  // On-demand memo: per A state a row of known bits and value bits over the B states, made on
+  // first use, so that one A state's look-ups against many B states stay in cache; all rows
+  // are dropped when they would exceed options_.memo_bytes.
+  std::uint64_t* memo_row(std::uint32_t ia, bool create) const;  // caller holds memo_mutex_
+  mutable std::vector<std::int32_t> memo_slot_;                  // per A state: row or -1
+  mutable std::vector<std::uint32_t> memo_used_;
+  mutable std::vector<std::uint64_t> memo_bits_;
 };
 
 }  // namespace duet

@@ -93,6 +93,7 @@ class Memetic {
   void improve(Member& m, const Termination& stop) {
     constexpr int kLate = 40;
     Member cur = m;
+    timer_.set_base(cur.plan);  // most moves change one arm of it
     std::vector<Cost> late(kLate, Cost{m.makespan, m.busy});
     for (int it = 0; it < opt_.local_search_moves; ++it) {
       if ((it & 31) == 0 && stop.should_stop()) return;
@@ -112,6 +113,7 @@ class Memetic {
       const double ms = timer_.makespan(cand, threshold.first + 1e-9);
       if (!better(threshold, Cost{ms, b})) {  // cost <= threshold
         cur = {std::move(cand), ms, b};
+        timer_.set_base(cur.plan);
         if (better(Cost{cur.makespan, cur.busy}, Cost{m.makespan, m.busy})) {
           m = cur;
           note(m);

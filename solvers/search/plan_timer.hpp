@@ -6,6 +6,7 @@
 #include <limits>
 
 #include "model/plan.hpp"
+#include "model/problem_builder.hpp"
 #include "solvers/timing/coordination.hpp"
 
 namespace duet {
@@ -18,6 +19,8 @@ class ExactPlanTimer {
   // makespan exceeds `cutoff` (then it is not computed exactly).
   double makespan(const Plan& plan, double cutoff = std::numeric_limits<double>::infinity());
   TimedEventSchedule schedule(const Plan& plan);
+  // Plans that differ from the base in one arm are built faster (TimedEventBuilder).
+  void set_base(const Plan& plan) { builder_.set_base(plan); }
   // Sum of the arm's move and work times for its sequence.
   [[nodiscard]] double busy_time(int arm, const std::vector<int>& tasks) const;
   [[nodiscard]] double relaxed(const Plan& plan) const {
@@ -30,6 +33,7 @@ class ExactPlanTimer {
  private:
   const Instance* instance_;
   const ConflictRelation* relation_;
+  TimedEventBuilder builder_;
   CoordinationSolver solver_;
   std::uint64_t evaluations_ = 0;
 };

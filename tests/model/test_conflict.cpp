@@ -163,14 +163,22 @@ TEST_CASE("dense and on-demand relations agree on every pair", "[model][conflict
   ConflictOptions dense_opts;
   ConflictOptions lazy_opts;
   lazy_opts.dense_limit = 0;
+  ConflictOptions flushing_opts = lazy_opts;
+  flushing_opts.memo_bytes = 1;  // the memo is dropped at every new A state
   const ConflictRelation dense(inst, dense_opts);
   const ConflictRelation lazy(inst, lazy_opts);
+  const ConflictRelation flushing(inst, flushing_opts);
   REQUIRE(dense.dense());
   REQUIRE_FALSE(lazy.dense());
   int conflicts = 0;
+  for (int pass = 0; pass < 2; ++pass)  // the second pass reads the memo
+    for (const ArmState a : all_states(inst.nodes(0).size()))
+      for (const ArmState b : all_states(inst.nodes(1).size())) {
+        CHECK(dense.conflict(a, b) == lazy.conflict(a, b));
+        CHECK(dense.conflict(a, b) == flushing.conflict(a, b));
+      }
   for (const ArmState a : all_states(inst.nodes(0).size()))
     for (const ArmState b : all_states(inst.nodes(1).size())) {
-      CHECK(dense.conflict(a, b) == lazy.conflict(a, b));
       CHECK(dense.conflict(a, b) == dense.conflict({a.v, a.u}, {b.v, b.u}));  // direction-free
       conflicts += dense.conflict(a, b);
     }

@@ -1,0 +1,114 @@
+#include "model/problem_builder.hpp"
+
+#include <bit>
+
+namespace duet {
+
+TimedEventBuilder::TimedEventBuilder(const Instance& instance, const ConflictRelation& relation)
+    : instance_(&instance), relation_(&relation) {}
+
+TimedEventBuilder::Chain TimedEventBuilder::chain(int arm, const std::vector<int>& tasks) const {
+  const std::vector<Operation> ops = operation_chain(*instance_, arm, tasks);
+  Chain c;
+  c.points.push_back({0, 0});
+  c.ops.push_back({0, 0});
+  for (const Operation& op : ops) {
+    c.durations.push_back(op.end - op.start);
+    c.points.push_back({op.to, op.to});
+    c.ops.push_back(op.state());
+  }
+  return c;
+}
+
+bool TimedEventBuilder::conflict(int side, ArmState mine, ArmState other) const {
+  const ArmState a = side == 0 ? mine : other, b = side == 0 ? other : mine;
+  if (relation_->dense())
+    return ConflictRelation::row_conflict(relation_->dense_row(a), state_index(b));
+  return relation_->conflict(a, b);
+}
+
+void TimedEventBuilder::set_base(const Plan& base) {
+  for (int side = 0; side < kArms; ++side) {
+    Rows& r = rows_[static_cast<std::size_t>(side)];
+    const auto& fixed = base.tasks[static_cast<std::size_t>(1 - side)];
+    if (r.valid && r.fixed_tasks == fixed) continue;
+    r.fixed_tasks = fixed;
+    r.fixed = chain(1 - side, fixed);
+    r.words = (r.fixed.points.size() + 63) / 64;
+    if (r.slot.empty()) r.slot.assign(relation_->states(side), -1);
+    for (const std::uint32_t s : r.used) r.slot[s] = -1;
+    r.used.clear();
+    r.pool.clear();
+    r.valid = true;
+  }
+}
+
+const std::uint64_t* TimedEventBuilder::row(int side, ArmState s) {
+  Rows& r = rows_[static_cast<std::size_t>(side)];
+  const std::uint32_t index = state_index(s);
+  if (r.slot[index] < 0) {
+    r.slot[index] = static_cast<std::int32_t>(r.used.size());
+    r.used.push_back(index);
+    const std::size_t at = r.pool.size();
+    r.pool.resize(at + 2 * r.words, 0);
+    std::uint64_t* bits = &r.pool[at];
+    for (std::size_t j = 0; j < r.fixed.points.size(); ++j) {
+      if (conflict(side, s, r.fixed.points[j])) bits[j / 64] |= 1ULL << (j % 64);
+      if (j > 0 && conflict(side, s, r.fixed.ops[j])) bits[r.words + j / 64] |= 1ULL << (j % 64);
+    }
+  }
+  return &r.pool[static_cast<std::size_t>(r.slot[index]) * 2 * r.words];
+}
+
+namespace {
+
+// Stable counting sort of pairs by their A index (0..points-1), O(pairs + points).
+void sort_by_a(std::vector<ConflictPair>& list, std::size_t points) {
+  std::vector<std::size_t> start(points + 1, 0);
+  for (const ConflictPair& c : list) ++start[static_cast<std::size_t>(c.i) + 1];
+  for (std::size_t i = 0; i < points; ++i) start[i + 1] += start[i];
+  std::vector<ConflictPair> out(list.size());
+  for (const ConflictPair& c : list) out[start[static_cast<std::size_t>(c.i)]++] = c;
+  list = std::move(out);
+}
+
+}  // namespace
+
+TimedEventProblem TimedEventBuilder::build(const Plan& plan) {
+  int side = -1;
+  for (int k = 0; k < kArms && side < 0; ++k) {
+    const Rows& r = rows_[static_cast<std::size_t>(k)];
+    if (r.valid && r.fixed_tasks == plan.tasks[static_cast<std::size_t>(1 - k)]) side = k;
+  }
+  if (side < 0) return timed_event_problem(*instance_, *relation_, plan);
+  const Chain mine = chain(side, plan.tasks[static_cast<std::size_t>(side)]);
+  const Rows& r = rows_[static_cast<std::size_t>(side)];
+  TimedEventConflicts c;
+  // Pairs are (A index, B index); `k` indexes this side's chain, `j` the fixed one.
+  auto emit = [&](std::vector<ConflictPair>& list, int k, const std::uint64_t* bits) {
+    for (std::size_t w = 0; w < r.words; ++w)
+      for (std::uint64_t x = bits[w]; x != 0; x &= x - 1) {
+        const int j = static_cast<int>(w * 64) + std::countr_zero(x);
+        list.push_back(side == 0 ? ConflictPair{k, j} : ConflictPair{j, k});
+      }
+  };
+  for (std::size_t k = 0; k < mine.points.size(); ++k) {
+    const int kk = static_cast<int>(k);
+    // Row pointers are used before the next row() call, which may grow the pool.
+    const std::uint64_t* at_point = row(side, mine.points[k]);
+    emit(c.point_point, kk, at_point);
+    emit(side == 0 ? c.point_op : c.op_point, kk, at_point + r.words);
+    if (k == 0) continue;
+    const std::uint64_t* in_op = row(side, mine.ops[k]);
+    emit(side == 0 ? c.op_point : c.point_op, kk, in_op);
+    emit(c.op_op, kk, in_op + r.words);
+  }
+  if (side == 1)  // pairs came B-index first: a stable counting sort by A index restores order
+    for (auto* list : {&c.op_op, &c.point_op, &c.op_point, &c.point_point})
+      sort_by_a(*list, r.fixed.points.size());
+  std::vector<double> a = side == 0 ? mine.durations : r.fixed.durations;
+  std::vector<double> b = side == 0 ? r.fixed.durations : mine.durations;
+  return {std::move(a), std::move(b), std::move(c)};
+}
+
+}  // namespace duet

@@ -1,0 +1,51 @@
+#pragma once
+// Builds the timed-event problems of many related plans, as a local search evaluates them.
+// timed_event_problem() looks up all 4 (n+1)(m+1) pairs in the relation; this builder keeps,
+// for a base plan set by the caller, each seen state's conflict bits against the base's chain
+// of the other arm. A plan that differs from the base in one arm's sequence then costs
+// O(n + m + conflicts) word operations, plus O(n + m) lookups per state it has not seen yet;
+// a plan that changes both arms is built from scratch. The result equals timed_event_problem().
+#include <array>
+#include <cstdint>
+#include <vector>
+
+#include "model/plan.hpp"
+
+namespace duet {
+
+class TimedEventBuilder {
+ public:
+  TimedEventBuilder(const Instance& instance, const ConflictRelation& relation);
+
+  // The plan whose sequences later plans are compared with (e.g. the search's current plan).
+  void set_base(const Plan& base);
+  TimedEventProblem build(const Plan& plan);
+
+ private:
+  struct Chain {
+    std::vector<double> durations;  // operation k (1-based) is durations[k - 1]
+    std::vector<ArmState> points;   // point k after operation k, point 0 = home
+    std::vector<ArmState> ops;      // ops[k] = state of operation k; ops[0] unused
+  };
+  // Rows of arm `side`'s states against the base chain of the other arm: bits j of the
+  // other arm's points (0..len) and operations (1..len), computed on first use.
+  struct Rows {
+    std::vector<int> fixed_tasks;  // the other arm's base sequence
+    Chain fixed;
+    bool valid = false;
+    std::size_t words = 0;            // per bit set
+    std::vector<std::int32_t> slot;   // per state index of arm `side`: row number, or -1
+    std::vector<std::uint32_t> used;  // state indices with a row, to reset `slot`
+    std::vector<std::uint64_t> pool;  // 2 * words per row: points, then operations
+  };
+
+  Chain chain(int arm, const std::vector<int>& tasks) const;
+  const std::uint64_t* row(int side, ArmState s);
+  bool conflict(int side, ArmState mine, ArmState other) const;
+
+  const Instance* instance_;
+  const ConflictRelation* relation_;
+  std::array<Rows, kArms> rows_;
+};
+
+}  // namespace duet

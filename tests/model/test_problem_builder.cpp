@@ -1,0 +1,75 @@
+// TimedEventBuilder against timed_event_problem, on chains of
+// related plans as a local search makes them (one arm changed, both changed, the base moved on),
+// dense and on-demand relations.
+#include <catch2/catch.hpp>
+
+#include "model/generators.hpp"
+#include "model/problem_builder.hpp"
+#include "model/rng.hpp"
+
+using namespace duet;
+
+namespace {
+
+Plan random_plan(const Instance& inst, Rng& rng) {
+  Plan p;
+  for (int task = 0; task < inst.num_tasks(); ++task) {
+    const bool a = inst.nodes(0).node_of_task[static_cast<std::size_t>(task)] >= 0;
+    const bool b = inst.nodes(1).node_of_task[static_cast<std::size_t>(task)] >= 0;
+    p.tasks[a && b ? static_cast<std::size_t>(rng.index(2)) : (a ? 0u : 1u)].push_back(task);
+  }
+  for (auto& s : p.tasks) rng.shuffle(s.begin(), s.end());
+  return p;
+}
+
+// A swap inside one arm, or a shared task handed to the other arm.
+Plan neighbour(const Instance& inst, const Plan& base, Rng& rng) {
+  Plan p = base;
+  const auto a = static_cast<std::size_t>(rng.index(2));
+  auto& s = p.tasks[a];
+  if (s.size() < 2) return p;
+  const auto i = static_cast<std::size_t>(rng.index(static_cast<int>(s.size())));
+  if (rng.chance(0.3) &&
+      inst.nodes(static_cast<int>(1 - a)).node_of_task[static_cast<std::size_t>(s[i])] >= 0) {
+    p.tasks[1 - a].push_back(s[i]);
+    s.erase(s.begin() + static_cast<std::ptrdiff_t>(i));
+  } else {
+    std::swap(s[i], s[static_cast<std::size_t>(rng.index(static_cast<int>(s.size())))]);
+  }
+  return p;
+}
+
+void check_chain_of_plans(const Instance& inst, const ConflictRelation& rel, int steps) {
+  TimedEventBuilder builder(inst, rel);
+  Rng rng(99);
+  Plan base = random_plan(inst, rng);
+  builder.set_base(base);
+  for (int k = 0; k < steps; ++k) {
+    const Plan p = neighbour(inst, base, rng);
+    REQUIRE(builder.build(p) == timed_event_problem(inst, rel, p));
+    if (rng.chance(0.3)) {  // accepted: the base moves on
+      base = p;
+      builder.set_base(base);
+    }
+  }
+  const Plan other = random_plan(inst, rng);  // unrelated to the base
+  CHECK(builder.build(other) == timed_event_problem(inst, rel, other));
+}
+
+}  // namespace
+
+TEST_CASE("problem builder equals the full build (dense relation)", "[model]") {
+  const Instance inst = paper102();
+  const ConflictRelation rel(inst, {});
+  REQUIRE(rel.dense());
+  check_chain_of_plans(inst, rel, 300);
+}
+
+TEST_CASE("problem builder equals the full build (on-demand relation)", "[model]") {
+  const Instance inst = random_cell(30, 5, 0.3);
+  ConflictOptions o;
+  o.dense_limit = 1000;  // force the on-demand path
+  const ConflictRelation rel(inst, o);
+  REQUIRE(!rel.dense());
+  check_chain_of_plans(inst, rel, 100);
+}
