@@ -34,23 +34,28 @@ void run(const SolveFlags& f) {
   const SyncEvaluator eval(instance, rel);
   const bool many = f.method != "sync-ga";  // the heuristic and exact timing look at N plans
   const bool memetic = f.method == "memetic";
+  const bool uses_ga = f.method != "relaxation";
   // The time limit covers the whole solve. For the memetic search (default limit 60 s) the GA
-  // start may use a quarter of it and the bound a tenth; the search gets what is left.
+  // start may use 15 % of it, the relaxation's start plans 30 % and the bound 10 %; the search
+  // gets what is left.
   const double limit = memetic && !(f.ga.time_limit < std::numeric_limits<double>::infinity())
                            ? 60.0
                            : f.ga.time_limit;
   auto elapsed = [&] {
     return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   };
-  const SyncGaResult ga = run_sync_ga(eval, ga_options(f.ga, many ? f.plans : 1),
-                                      termination((memetic ? 0.25 : 1.0) * limit - elapsed()),
-                                      f.ga.quiet ? nullptr : &std::cerr);
-  if (ga.best.empty())
-    throw NoSolution(std::string("no conflict-free synchronized plan found (") +
-                     std::string(to_string(ga.status)) + ")");
+  SyncGaResult ga;
+  if (uses_ga) {
+    ga = run_sync_ga(eval, ga_options(f.ga, many ? f.plans : 1),
+                     termination((memetic ? 0.15 : 1.0) * limit - elapsed()),
+                     f.ga.quiet ? nullptr : &std::cerr);
+    if (ga.best.empty())
+      throw NoSolution(std::string("no conflict-free synchronized plan found (") +
+                       std::string(to_string(ga.status)) + ")");
+  }
   nlohmann::json meta = {
       {"method", f.method}, {"seed", f.ga.seed}, {"settings", ga_settings(f.ga)}};
-  meta["status"] = to_string(ga.status);
+  if (uses_ga) meta["status"] = to_string(ga.status);
   PlanFile file;
   nlohmann::json extra = nlohmann::json::object();  // wall-clock facts: on stdout only, so plan
                                                     // files stay reproducible
@@ -81,10 +86,10 @@ void run(const SolveFlags& f) {
     bopt.branch_and_cut = false;
     const double lb =
         compute_bounds(relaxation_of(instance), bopt, Termination::interrupted()).lower_bound;
-    // Start plans: the GA's and the relaxation's (at most a tenth of the time for the latter).
+    // Start plans: the relaxation's and the GA's.
     RelaxationSeedOptions so;
     so.seed = f.ga.seed;
-    std::vector<Plan> initial = relaxation_plans(instance, so, termination(0.1 * limit));
+    std::vector<Plan> initial = relaxation_plans(instance, so, termination(0.3 * limit));
     for (const SyncPlan& sp : ga.best) initial.push_back(plan_of(instance, sp));
     ExactPlanTimer timer(instance, rel);
     MemeticOptions mo;
@@ -152,7 +157,7 @@ void run(const SolveFlags& f) {
         "exact-async", meta);
   }
   if (!f.out.empty()) write_plan(instance, file, f.out);
-  if (!f.ga.quiet)
+  if (!f.ga.quiet && uses_ga)
     std::cerr << "sync-ga: " << ga.generations << " generations, " << ga.evaluations
               << " evaluations in " << ga.seconds << " s ("
               << static_cast<long>(static_cast<double>(ga.evaluations) / std::max(1e-9, ga.seconds))
@@ -161,16 +166,18 @@ void run(const SolveFlags& f) {
     nlohmann::json summary = {{"method", f.method},
                               {"timing", file.timing},
                               {"makespan", file.schedule.makespan},
-                              {"status", to_string(ga.status)},
-                              {"ga_best", ga.makespans[0]},
-                              {"plans", ga.best.size()},
                               {"out", f.out}};
+    if (uses_ga) {
+      summary["status"] = to_string(ga.status);
+      summary["ga_best"] = ga.makespans[0];
+      summary["plans"] = ga.best.size();
+    }
     summary.update(extra);
     print_json(summary);
   } else {
-    std::cout << f.method << ": makespan " << file.schedule.makespan << " s (" << file.timing
-              << "; best GA plan " << ga.makespans[0] << " s)"
-              << (f.out.empty() ? "" : ", written to " + f.out) << "\n";
+    std::cout << f.method << ": makespan " << file.schedule.makespan << " s (" << file.timing;
+    if (uses_ga) std::cout << "; best GA plan " << ga.makespans[0] << " s";
+    std::cout << ")" << (f.out.empty() ? "" : ", written to " + f.out) << "\n";
   }
 }
 

@@ -1,6 +1,7 @@
 #include "solvers/search/memetic.hpp"
 
 #include <algorithm>
+#include <array>
 #include <chrono>
 #include <cmath>
 #include <ostream>
@@ -75,6 +76,61 @@ class Memetic {
         std::swap(s[i], o[j]);
         return true;
       }
+    }
+  }
+
+  // Busy time added to arm a by doing task t between positions q - 1 and q of sequence s.
+  double insertion_cost(int a, const std::vector<int>& s, std::size_t q, int t) const {
+    const ArmNodes& nodes = inst_.nodes(a);
+    auto node = [&](int task) { return nodes.node_of_task[static_cast<std::size_t>(task)]; };
+    const int prev = q == 0 ? 0 : node(s[q - 1]);
+    const int v = node(t);
+    const double work = inst_.tasks()[static_cast<std::size_t>(t)].work.value();
+    if (q == s.size() && !inst_.return_home()) return nodes.travel_time(prev, v).value() + work;
+    const int next = q == s.size() ? 0 : node(s[q]);
+    return nodes.travel_time(prev, v).value() + work + nodes.travel_time(v, next).value() -
+           nodes.travel_time(prev, next).value();
+  }
+
+  // Ruin and recreate (Schrimpf et al. 2000): remove a few tasks that lie close together
+  // (where the arms compete), then put each back where it raises the longer arm's busy time
+  // least (collision-blind; the local search that follows times it exactly).
+  void ruin_and_recreate(Plan& p) {
+    const int n = inst_.num_tasks();
+    const int k = 2 + rng_.index(std::max(1, n / 10));
+    const Vec2 centre = inst_.tasks()[static_cast<std::size_t>(rng_.index(n))].point;
+    std::vector<int> order(static_cast<std::size_t>(n));
+    for (int t = 0; t < n; ++t) order[static_cast<std::size_t>(t)] = t;
+    std::stable_sort(order.begin(), order.end(), [&](int x, int y) {
+      return (inst_.tasks()[static_cast<std::size_t>(x)].point - centre).squaredNorm() <
+             (inst_.tasks()[static_cast<std::size_t>(y)].point - centre).squaredNorm();
+    });
+    order.resize(static_cast<std::size_t>(std::min(k, n)));
+    for (auto& s : p.tasks)
+      std::erase_if(s,
+                    [&](int t) { return std::find(order.begin(), order.end(), t) != order.end(); });
+    rng_.shuffle(order.begin(), order.end());
+    std::array<double, kArms> busy{timer_.busy_time(0, p.tasks[0]),
+                                   timer_.busy_time(1, p.tasks[1])};
+    for (const int t : order) {
+      int best_arm = -1;
+      std::size_t best_q = 0;
+      double best_max = 0, best_add = 0;
+      for (int a = 0; a < kArms; ++a) {
+        if (inst_.nodes(a).node_of_task[static_cast<std::size_t>(t)] < 0) continue;
+        const auto& s = p.tasks[static_cast<std::size_t>(a)];
+        for (std::size_t q = 0; q <= s.size(); ++q) {
+          const double add = insertion_cost(a, s, q, t);
+          const double mx = std::max(busy[static_cast<std::size_t>(a)] + add,
+                                     busy[static_cast<std::size_t>(1 - a)]);
+          if (best_arm < 0 || mx < best_max - 1e-12 || (mx <= best_max + 1e-12 && add < best_add)) {
+            best_arm = a, best_q = q, best_max = mx, best_add = add;
+          }
+        }
+      }
+      auto& s = p.tasks[static_cast<std::size_t>(best_arm)];  // every task has an arm
+      s.insert(s.begin() + static_cast<std::ptrdiff_t>(best_q), t);
+      busy[static_cast<std::size_t>(best_arm)] += best_add;
     }
   }
 
@@ -170,10 +226,15 @@ class Memetic {
     bool stopped = false;
     for (; gen < opt_.generations && best_.makespan > opt_.lower_bound + 1e-9; ++gen) {
       if ((stopped = stop.should_stop())) break;
-      const Member& x = tournament(pop);
-      const Member& y = tournament(pop);
       Member child;
-      child.plan = order_crossover(inst_, x.plan, y.plan, rng_);
+      if (rng_.chance(0.5)) {  // a mutation of one member, or a crossover of two
+        child.plan = tournament(pop).plan;
+        ruin_and_recreate(child.plan);
+      } else {
+        const Member& x = tournament(pop);
+        const Member& y = tournament(pop);
+        child.plan = order_crossover(inst_, x.plan, y.plan, rng_);
+      }
       child.makespan = timer_.makespan(child.plan);
       if (!std::isfinite(child.makespan)) continue;  // deadlocked sequences
       child.busy = busy(child.plan);
