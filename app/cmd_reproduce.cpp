@@ -3,9 +3,11 @@
 // the relaxation's heuristic "ideal" value and its proven lower bound.
 #include <algorithm>
 #include <chrono>
+#include <cmath>
 #include <cstdio>
 #include <filesystem>
 #include <iostream>
+#include <limits>
 #include <numeric>
 #include <sstream>
 
@@ -118,8 +120,11 @@ void run(const ReproduceFlags& f) {
   RelaxationSeedOptions so;
   so.seed = f.ga.seed;
   std::vector<Plan> initial = relaxation_plans(instance, so, Termination::interrupted());
-  for (const SyncPlan& sp : ga.best) initial.push_back(plan_of(instance, sp));
   ExactPlanTimer timer(instance, rel);
+  // What the "ideal" tours give once collisions count: the best of them, exactly timed.
+  double tours_exact = std::numeric_limits<double>::infinity();
+  for (const Plan& p : initial) tours_exact = std::min(tours_exact, timer.makespan(p));
+  for (const SyncPlan& sp : ga.best) initial.push_back(plan_of(instance, sp));
   MemeticOptions mo;
   mo.seed = f.ga.seed;
   mo.lower_bound = lb;
@@ -212,13 +217,16 @@ void run(const ReproduceFlags& f) {
      << rx.rank << "; mean gain over the heuristic "
      << fmt(gain_sum / static_cast<double>(rows.size())) << " s |\n"
      << "| memetic search on the exact makespan (" << fmt(f.memetic_time, 0)
-     << " s, from all GA plans) | " << fmt(mem.makespan) << " s ("
+     << " s, from the relaxation's tours and all GA plans) | " << fmt(mem.makespan) << " s ("
      << fmt(100.0 * (mem.makespan - r1.sync) / r1.sync, 1)
      << " % vs the best GA plan; gap to the bound " << fmt(100.0 * (mem.makespan - lb) / lb, 2)
      << " %; " << mem.evaluations << " exact timings) |\n"
      << "| \"ideal\" (heuristic value of the collision-free relaxation, not a bound) | "
      << fmt(bound.upper_bound) << " s (" << fmt(100.0 * (bound.upper_bound - r1.sync) / r1.sync, 1)
      << " % vs the best GA plan) |\n"
+     << "| the relaxation's tours (" << so.runs << " heuristic runs), exactly timed | "
+     << (std::isfinite(tours_exact) ? fmt(tours_exact) + " s" : std::string("all deadlock"))
+     << " |\n"
      << "| proven lower bound of the relaxation | " << fmt(lb) << " s (" << bound.lower_method
      << ", " << to_string(bound.status) << ", gap " << fmt(100.0 * bound.gap, 2) << " %) |\n\n"
      << table(rows, "Table 3: by GA rank", lb)

@@ -35,19 +35,21 @@ void run(const SolveFlags& f) {
   const bool many = f.method != "sync-ga";  // the heuristic and exact timing look at N plans
   const bool memetic = f.method == "memetic";
   const bool uses_ga = f.method != "relaxation";
-  // The time limit covers the whole solve. For the memetic search (default limit 60 s) the GA
-  // start may use 15 % of it, the relaxation's start plans 30 % and the bound 10 %; the search
-  // gets what is left.
-  const double limit = memetic && !(f.ga.time_limit < std::numeric_limits<double>::infinity())
-                           ? 60.0
-                           : f.ga.time_limit;
+  // The time limit covers the whole solve. For the memetic search (default limit 60 s, none when
+  // only --children is given, so that the run is deterministic) the GA start may use 10 % of
+  // it, the relaxation's start plans 50 % and the bound 10 %; the search gets what is left.
+  const bool children_only = f.children < SolveFlags{}.children;
+  const double limit =
+      memetic && !children_only && !(f.ga.time_limit < std::numeric_limits<double>::infinity())
+          ? 60.0
+          : f.ga.time_limit;
   auto elapsed = [&] {
     return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   };
   SyncGaResult ga;
   if (uses_ga) {
     ga = run_sync_ga(eval, ga_options(f.ga, many ? f.plans : 1),
-                     termination((memetic ? 0.15 : 1.0) * limit - elapsed()),
+                     termination((memetic ? 0.1 : 1.0) * limit - elapsed()),
                      f.ga.quiet ? nullptr : &std::cerr);
     if (ga.best.empty())
       throw NoSolution(std::string("no conflict-free synchronized plan found (") +
@@ -89,7 +91,7 @@ void run(const SolveFlags& f) {
     // Start plans: the relaxation's and the GA's.
     RelaxationSeedOptions so;
     so.seed = f.ga.seed;
-    std::vector<Plan> initial = relaxation_plans(instance, so, termination(0.3 * limit));
+    std::vector<Plan> initial = relaxation_plans(instance, so, termination(0.5 * limit));
     for (const SyncPlan& sp : ga.best) initial.push_back(plan_of(instance, sp));
     ExactPlanTimer timer(instance, rel);
     MemeticOptions mo;

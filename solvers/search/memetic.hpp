@@ -1,7 +1,8 @@
 #pragma once
 // Memetic search on the real objective: the exact asynchronous makespan (model.md 4d).
-// A small population of plans (task sequences); children by order crossover; each child
-// improved by a local search whose every accepted move is exactly timed. Moves: relocate,
+// A small population of plans (task sequences); children by order crossover of two members or
+// by ruin and recreate of one (related removal, busy-time insertion); each child improved by a
+// local search whose every accepted move is exactly timed. Moves: relocate,
 // swap and reverse within an arm, hand a shared task to the other arm, exchange two shared
 // tasks between the arms. A move whose busy-time bound (no waiting) already reaches the
 // current makespan is skipped without timing it. Infeasible sequences (a deadlock: no
