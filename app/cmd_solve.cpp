@@ -1,6 +1,8 @@
-// duet solve INSTANCE --method sync-ga|paper|exact: plan, time, verify, write the plan file.
+// duet solve INSTANCE --method memetic|sync-ga|paper|exact|relaxation: plan, time, verify, write
+// the plan file.
 #include <chrono>
 #include <iostream>
+#include <stdexcept>
 
 #include "app/command.hpp"
 #include "app/pipeline.hpp"
@@ -86,8 +88,11 @@ void run(const SolveFlags& f) {
     bopt.time_limit = std::max(0.1, std::min(f.bound_time, 0.1 * limit));
     bopt.seed = f.ga.seed;
     bopt.branch_and_cut = false;
+    // (The relaxation models closed tours only: open-path cells get no bound, lb = 0.)
     const double lb =
-        compute_bounds(relaxation_of(instance), bopt, Termination::interrupted()).lower_bound;
+        instance.return_home()
+            ? compute_bounds(relaxation_of(instance), bopt, Termination::interrupted()).lower_bound
+            : 0.0;
     // Start plans: the relaxation's and the GA's.
     RelaxationSeedOptions so;
     so.seed = f.ga.seed;
@@ -110,8 +115,8 @@ void run(const SolveFlags& f) {
     extra["history"] = r.history;
     extra["seconds_to_best"] = r.seconds_to_best;
     // The bound comes from a time-limited LP: it may differ between runs, the plan does not.
-    extra["lower_bound"] = lb;
-    extra["gap"] = (r.makespan - lb) / lb;
+    extra["lower_bound"] = lb > 0 ? nlohmann::json(lb) : nlohmann::json(nullptr);
+    extra["gap"] = lb > 0 ? nlohmann::json((r.makespan - lb) / lb) : nlohmann::json(nullptr);
     extra["status"] = to_string(r.status);
     file = verified_plan(instance, rel, r.best,
                          schedule_from_starts(instance, r.best, s.start_a, s.start_b),
@@ -122,6 +127,9 @@ void run(const SolveFlags& f) {
                 << " s; best found after " << r.seconds_to_best << " s\n";
   } else if (f.method == "relaxation") {
     // The baseline the memetic search starts from: the relaxation's tours, timed exactly.
+    if (!instance.return_home())
+      throw std::invalid_argument(
+          "return_home: --method relaxation needs closed tours (return_home true)");
     RelaxationSeedOptions so;
     so.seed = f.ga.seed;
     ExactPlanTimer timer(instance, rel);

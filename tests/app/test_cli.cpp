@@ -109,3 +109,20 @@ TEST_CASE("every command has --help", "[app]") {
     CHECK(r.out.find("Usage") != std::string::npos);
   }
 }
+
+TEST_CASE("open paths (return_home false): memetic without a bound, relaxation refused",
+          "[app][search]") {
+  const std::string dir = duet::test::temp_dir("open");
+  auto j = nlohmann::json::parse(duet::test::read_text(source_path("tests/data/tiny.json")));
+  j["return_home"] = false;
+  std::ofstream(dir + "/open.json") << j.dump();
+  const std::string args = dir + "/open.json --cache-dir " + dir + " --quiet --generations 3";
+  const auto m = run_duet("solve " + args + " --children 20 --json --out " + dir + "/p.json");
+  REQUIRE(m.exit_code == 0);
+  CHECK(nlohmann::json::parse(m.out)["lower_bound"].is_null());
+  CHECK(run_duet("verify " + dir + "/open.json " + dir + "/p.json --cache-dir " + dir).exit_code ==
+        0);
+  const auto r = run_duet("solve " + args + " --method relaxation");
+  CHECK(r.exit_code == 1);
+  CHECK(r.err.find("return_home") != std::string::npos);
+}
