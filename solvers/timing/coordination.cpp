@@ -80,7 +80,8 @@ void CoordinationSolver::steps(int i, int j, int mode, double t, int source) {
   if (i < n_) {  // A performs op i+1, B stays at point j
     const double a = x_[static_cast<std::size_t>(i + 1)] - x_[static_cast<std::size_t>(i)];
     const bool zero = a == 0.0;
-    bool ok = (zero || mode != Hm) && (zero || may_wait<true>(j, i + 1));
+    // B waits a positive time unless the op is instantaneous: the wait filter applies.
+    bool ok = zero || (mode != Hm && may_wait<true>(j, i + 1));
     bool must = zero && mode == Hm;
     if (ok && (mask_[(i + 1) * stride_ + j] & kOP)) {
       // A's op overlaps B's waiting interval unless it is instantaneous and B arrived now;
@@ -100,7 +101,7 @@ void CoordinationSolver::steps(int i, int j, int mode, double t, int source) {
   if (j < m_) {  // B performs op j+1, A stays at point i
     const double b = y_[static_cast<std::size_t>(j + 1)] - y_[static_cast<std::size_t>(j)];
     const bool zero = b == 0.0;
-    bool ok = (zero || mode != Vm) && (zero || may_wait<false>(i, j + 1));
+    bool ok = zero || (mode != Vm && may_wait<false>(i, j + 1));
     bool must = zero && mode == Vm;
     if (ok && (mask_[i * stride_ + j + 1] & kPO)) {
       if (!zero)
