@@ -14,7 +14,9 @@
 // keeps only states with f <= B and is exact whenever its result is <= B (or nothing was
 // pruned). Runs are repeated with a growing B (capped by the best schedule found so far),
 // starting from the conflict-free bound max(X_n, Y_m); only a band around the diagonal of
-// the diagram is visited. State storage is initialised lazily per grid point.
+// the diagram is kept. Wait filter (exact_timing.md 2.2): an arm waits at a point only if a
+// conflict of its next operation or point lies ahead of the other arm, so on sparse problems
+// only a few grid points are reached. State storage is initialised lazily per grid point.
 //
 // Reuse one solver object for many solves: its buffers are kept between calls.
 #include <cstdint>
