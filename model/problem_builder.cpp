@@ -1,6 +1,7 @@
 #include "model/problem_builder.hpp"
 
 #include <bit>
+#include <unordered_map>
 
 namespace duet {
 
@@ -32,15 +33,72 @@ void TimedEventBuilder::set_base(const Plan& base) {
     Rows& r = rows_[static_cast<std::size_t>(side)];
     const auto& fixed = base.tasks[static_cast<std::size_t>(1 - side)];
     if (r.valid && r.fixed_tasks == fixed) continue;
-    r.fixed_tasks = fixed;
-    r.fixed = chain(1 - side, fixed);
-    r.words = (r.fixed.points.size() + 63) / 64;
+    Chain next = chain(1 - side, fixed);
     if (r.slot.empty()) r.slot.assign(relation_->states(side), -1);
-    for (const std::uint32_t s : r.used) r.slot[s] = -1;
-    r.used.clear();
-    r.pool.clear();
+    if (r.valid) {
+      rebase(side, base.tasks[static_cast<std::size_t>(side)], std::move(next));
+    } else {
+      r.fixed = std::move(next);
+      r.words = (r.fixed.points.size() + 63) / 64;
+    }
+    r.fixed_tasks = fixed;
     r.valid = true;
   }
+}
+
+// The other arm's base chain changed (an accepted move): rows are bit sets over its positions,
+// so the rows of this arm's own base states are carried over bit by bit from where each state
+// sat in the old chain (a move changes a few states and shifts the rest), looking up only the
+// new states; all other rows are dropped.
+void TimedEventBuilder::rebase(int side, const std::vector<int>& own_tasks, Chain next) {
+  Rows& r = rows_[static_cast<std::size_t>(side)];
+  constexpr std::size_t kNone = static_cast<std::size_t>(-1);
+  // Bit index, within an old row, of each state of the old chain (points first, then ops).
+  std::unordered_map<std::uint32_t, std::size_t> where;
+  for (std::size_t j = 0; j < r.fixed.points.size(); ++j)
+    where.try_emplace(state_index(r.fixed.points[j]), j);
+  for (std::size_t j = 1; j < r.fixed.ops.size(); ++j)
+    where.try_emplace(state_index(r.fixed.ops[j]), 64 * r.words + j);
+  auto old_bit = [&](ArmState st) {
+    const auto it = where.find(state_index(st));
+    return it == where.end() ? kNone : it->second;
+  };
+  const std::size_t len = next.points.size(), words = (len + 63) / 64;
+  std::vector<std::size_t> from_point(len), from_op(len, kNone);
+  for (std::size_t j = 0; j < len; ++j) {
+    from_point[j] = old_bit(next.points[j]);
+    if (j > 0) from_op[j] = old_bit(next.ops[j]);
+  }
+  std::vector<std::uint64_t> pool;
+  std::vector<std::uint32_t> used;
+  const Chain own = chain(side, own_tasks);
+  auto carry = [&](ArmState st) {
+    const std::uint32_t index = state_index(st);
+    const std::int32_t old_slot = r.slot[index];
+    if (old_slot < 0) return;  // no row, or carried already
+    const std::uint64_t* old = &r.pool[static_cast<std::size_t>(old_slot) * 2 * r.words];
+    const std::size_t at = pool.size();
+    pool.resize(at + 2 * words, 0);
+    auto bit = [&](std::size_t b, const ArmState& other) {
+      return b == kNone ? conflict(side, st, other) : ((old[b / 64] >> (b % 64)) & 1ULL) != 0;
+    };
+    for (std::size_t j = 0; j < len; ++j) {
+      if (bit(from_point[j], next.points[j])) pool[at + j / 64] |= 1ULL << (j % 64);
+      if (j > 0 && bit(from_op[j], next.ops[j])) pool[at + words + j / 64] |= 1ULL << (j % 64);
+    }
+    used.push_back(index);
+    r.slot[index] = -2;  // carried (its old row is still in r.pool, not needed again)
+  };
+  for (std::size_t k = 0; k < own.points.size(); ++k) {
+    carry(own.points[k]);
+    if (k > 0) carry(own.ops[k]);
+  }
+  for (const std::uint32_t s : r.used) r.slot[s] = -1;
+  for (std::size_t k = 0; k < used.size(); ++k) r.slot[used[k]] = static_cast<std::int32_t>(k);
+  r.used = std::move(used);
+  r.pool = std::move(pool);
+  r.fixed = std::move(next);
+  r.words = words;
 }
 
 const std::uint64_t* TimedEventBuilder::row(int side, ArmState s) {

@@ -4,7 +4,9 @@
 // for a base plan set by the caller, each seen state's conflict bits against the base's chain
 // of the other arm. A plan that differs from the base in one arm's sequence then costs
 // O(n + m + conflicts) word operations, plus O(n + m) lookups per state it has not seen yet;
-// a plan that changes both arms is built from scratch. The result equals timed_event_problem().
+// a plan that changes both arms is built from scratch. When the base changes, rows of the base's
+// own states are carried over to the other arm's new chain (rebase) rather than recomputed.
+// The result equals timed_event_problem().
 #include <array>
 #include <cstdint>
 #include <vector>
@@ -40,6 +42,7 @@ class TimedEventBuilder {
   };
 
   Chain chain(int arm, const std::vector<int>& tasks) const;
+  void rebase(int side, const std::vector<int>& own_tasks, Chain next);
   const std::uint64_t* row(int side, ArmState s);
   bool conflict(int side, ArmState mine, ArmState other) const;
 
