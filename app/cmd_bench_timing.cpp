@@ -117,16 +117,8 @@ void run_cell(const BenchFlags& f) {
     rows[1].second.push_back(timed_event_problem(instance, rel, p));
   }
   rows[2].first = "random plans";
-  for (int k = 0; k < f.problems; ++k) {
-    Plan p;
-    for (int task = 0; task < instance.num_tasks(); ++task) {
-      const bool a = instance.nodes(0).node_of_task[static_cast<std::size_t>(task)] >= 0;
-      const bool b = instance.nodes(1).node_of_task[static_cast<std::size_t>(task)] >= 0;
-      p.tasks[a && b ? rng.index(2) : (a ? 0 : 1)].push_back(task);
-    }
-    for (auto& s : p.tasks) rng.shuffle(s.begin(), s.end());
-    rows[2].second.push_back(timed_event_problem(instance, rel, p));
-  }
+  for (int k = 0; k < f.problems; ++k)
+    rows[2].second.push_back(timed_event_problem(instance, rel, random_plan(instance, rng)));
   std::printf("\nPlans of %s (one core; MILP on the first %d of each row, limit %.0f s)\n\n",
               f.instance.c_str(), f.milp_problems, f.milp_time_limit);
   std::printf(

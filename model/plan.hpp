@@ -18,6 +18,7 @@
 
 #include "model/conflict.hpp"
 #include "model/instance.hpp"
+#include "model/rng.hpp"
 #include "model/timed_event.hpp"
 
 namespace duet {
@@ -30,6 +31,10 @@ struct Plan {
 // Throws std::invalid_argument unless every task is in exactly one sequence, of an arm
 // that may serve it.
 void validate_plan(const Instance& instance, const Plan& plan);
+
+// A uniformly random valid plan: each shared task to a random arm, each sequence shuffled
+// (for benchmarks and tests: such plans have dense conflicts).
+Plan random_plan(const Instance& instance, Rng& rng);
 
 enum class OpKind { Move, Work };
 

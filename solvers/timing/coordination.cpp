@@ -28,13 +28,13 @@ constexpr std::uint8_t kOO = TimedEventProblem::kOpOp, kPO = TimedEventProblem::
 
 }  // namespace
 
-double* CoordinationSolver::times(int cell) {
-  const auto c = static_cast<std::size_t>(cell);
+double* CoordinationSolver::times(int i, int j) {
+  const auto c = static_cast<std::size_t>(i * stride_ + j);
   double* t = &time_[c * kModes];
   if (stamp_[c] != gen_) {
     stamp_[c] = gen_;
-    const auto i = c / static_cast<std::size_t>(stride_), j = c % static_cast<std::size_t>(stride_);
-    reached_[i * row_words_ + j / 64] |= 1ULL << (j % 64);
+    reached_[static_cast<std::size_t>(i) * row_words_ + static_cast<std::size_t>(j) / 64] |=
+        1ULL << (j % 64);
     for (int mode = 0; mode < kModes; ++mode) t[mode] = kInf;
   }
   return t;
@@ -56,7 +56,7 @@ void CoordinationSolver::relax(int i, int j, int mode, double t, int source, int
     return;
   }
   const int cell = i * stride_ + j;
-  double* tc = times(cell);
+  double* tc = times(i, j);
   if (t < tc[mode]) {
     tc[mode] = t;
     if constexpr (Record)

@@ -56,7 +56,7 @@ class CoordinationSolver {
   void setup(const TimedEventProblem& problem);
   template <bool Record>
   double run(double bound);
-  double* times(int cell);                // the cell's kModes times, initialised on first use
+  double* times(int i, int j);            // the point's kModes times, initialised on first use
   double peek(int cell, int mode) const;  // +inf when the cell is untouched in this run
   template <bool Record>
   void relax(int i, int j, int mode, double t, int source, int who, double release);

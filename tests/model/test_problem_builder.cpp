@@ -11,17 +11,6 @@ using namespace duet;
 
 namespace {
 
-Plan random_plan(const Instance& inst, Rng& rng) {
-  Plan p;
-  for (int task = 0; task < inst.num_tasks(); ++task) {
-    const bool a = inst.nodes(0).node_of_task[static_cast<std::size_t>(task)] >= 0;
-    const bool b = inst.nodes(1).node_of_task[static_cast<std::size_t>(task)] >= 0;
-    p.tasks[a && b ? static_cast<std::size_t>(rng.index(2)) : (a ? 0u : 1u)].push_back(task);
-  }
-  for (auto& s : p.tasks) rng.shuffle(s.begin(), s.end());
-  return p;
-}
-
 // A swap inside one arm, or a shared task handed to the other arm.
 Plan neighbour(const Instance& inst, const Plan& base, Rng& rng) {
   Plan p = base;

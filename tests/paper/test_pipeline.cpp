@@ -65,13 +65,7 @@ TEST_CASE("the DP alignment is the best synchronized layout of fixed sequences",
   Rng rng(5);
   int with_conflicts = 0;
   for (int trial = 0; trial < 60; ++trial) {
-    Plan plan;
-    for (int t = 0; t < cell.instance.num_tasks(); ++t) {
-      const bool a = cell.instance.nodes(0).node_of_task[t] >= 0,
-                 b = cell.instance.nodes(1).node_of_task[t] >= 0;
-      plan.tasks[a && b ? rng.index(2) : (a ? 0 : 1)].push_back(t);
-    }
-    for (auto& s : plan.tasks) rng.shuffle(s.begin(), s.end());
+    const Plan plan = random_plan(cell.instance, rng);
     // Keep the enumeration small: at most 4 + 4 tasks.
     if (plan.tasks[0].size() > 4 || plan.tasks[1].size() > 4) continue;
     std::array<std::vector<int>, kArms> dest;

@@ -106,13 +106,7 @@ TEST_CASE("bound-pruned solver equals the reference on paper102 plans", "[timing
   Timing random_plans, perturbed;
   Plan base;
   for (int trial = 0; trial < 150; ++trial) {
-    Plan plan;
-    for (int task = 0; task < inst.num_tasks(); ++task) {
-      const bool a = inst.nodes(0).node_of_task[static_cast<std::size_t>(task)] >= 0;
-      const bool b = inst.nodes(1).node_of_task[static_cast<std::size_t>(task)] >= 0;
-      plan.tasks[a && b ? rng.index(2) : (a ? 0 : 1)].push_back(task);
-    }
-    for (auto& s : plan.tasks) rng.shuffle(s.begin(), s.end());
+    const Plan plan = random_plan(inst, rng);
     if (trial == 0) base = plan;
     check_against_reference(solver, timed_event_problem(inst, rel, plan), random_plans);
   }
