@@ -8,6 +8,7 @@
 #include <cmath>
 #include <cstdio>
 #include <iostream>
+#include <limits>
 #include <memory>
 #include <stdexcept>
 #include <string>
@@ -15,10 +16,11 @@
 
 #include "app/command.hpp"
 #include "app/common.hpp"
-#include "app/pipeline.hpp"
 #include "model/plan.hpp"
+#include "model/problem_builder.hpp"
 #include "model/rng.hpp"
 #include "solvers/core/termination.hpp"
+#include "solvers/paper/sync_ga.hpp"
 #include "solvers/timing/coordination.hpp"
 #include "solvers/timing/milp.hpp"
 #include "solvers/timing/random_problem.hpp"
@@ -33,8 +35,11 @@ struct BenchFlags {
   double threshold = 1.5;
   std::string instance;  // optional: also time the plans of this cell
   bool cell_only = false;
-  RelationFlags relation;
-  GaFlags ga;
+  RelationOptions relation;
+  SyncGaOptions ga;
+  std::uint64_t seed = 1;
+  double time_limit = std::numeric_limits<double>::infinity();  // for the GA
+  bool quiet = false;
 };
 
 using Clock = std::chrono::steady_clock;
@@ -90,10 +95,14 @@ void run_cell(const BenchFlags& f) {
   const LoadedRelation loaded = load_relation(instance, f.relation);
   const ConflictRelation& rel = *loaded.relation;
   const SyncEvaluator eval(instance, rel);
-  const SyncGaResult ga = run_sync_ga(eval, ga_options(f.ga, 80), termination(f.ga.time_limit),
-                                      f.ga.quiet ? nullptr : &std::cerr);
+  SyncGaOptions go = f.ga;
+  go.seed = f.seed;
+  go.keep_best = 80;
+  const SyncGaResult ga =
+      run_sync_ga(eval, go, Termination::after_seconds(f.time_limit) || Termination::interrupted(),
+                  f.quiet ? nullptr : &std::cerr);
   if (ga.best.empty()) throw std::runtime_error("the GA found no plan");
-  Rng rng(f.ga.seed);
+  Rng rng(f.seed);
   std::vector<std::pair<std::string, std::vector<TimedEventProblem>>> rows(3);
   rows[0].first = "sync GA's best plans";
   for (const SyncPlan& sp : ga.best)
@@ -161,7 +170,7 @@ void run(const BenchFlags& f) {
   std::printf("|---|---|---|---|---|---|\n");
   CoordinationSolver solver;
   for (int ops : {25, 51, 101, 201, 1001}) {
-    Rng rng(f.ga.seed + static_cast<std::uint64_t>(ops));
+    Rng rng(f.seed + static_cast<std::uint64_t>(ops));
     const int count = ops > 500 ? std::max(3, f.problems / 40) : f.problems;
     std::vector<TimedEventProblem> ps;
     double conflicts = 0;
@@ -201,7 +210,7 @@ void run(const BenchFlags& f) {
       "ratio |\n");
   std::printf("|---|---|---|---|---|---|---|\n");
   for (int ops : {9, 15, 25, 51}) {
-    Rng rng(f.ga.seed * 7 + static_cast<std::uint64_t>(ops));
+    Rng rng(f.seed * 7 + static_cast<std::uint64_t>(ops));
     std::vector<TimedEventProblem> ps;
     for (int k = 0; k < f.milp_problems; ++k)
       ps.push_back(random_cell_like_problem(rng, ops, f.threshold));
@@ -229,8 +238,11 @@ const CommandRegistrar reg{
       sub->add_option("--instance", f->instance,
                       "also time the plans of this cell (sync GA plans, neighbours, random)");
       sub->add_flag("--cell-only", f->cell_only, "skip the random-problem tables");
-      add_relation_flags(sub, f->relation);
-      add_ga_flags(sub, f->ga);
+      add_options(sub, f->relation.table());
+      sub->add_option("--seed", f->seed, "random seed")->capture_default_str();
+      sub->add_option("--time-limit", f->time_limit, "seconds for the GA");
+      sub->add_flag("--quiet", f->quiet, "no progress on stderr");
+      add_options(sub, f->ga.table());
       sub->callback([f] {
         if (!f->cell_only) run(*f);
         if (!f->instance.empty()) run_cell(*f);

@@ -21,12 +21,9 @@ struct BoundFlags {
   std::string instance;
   std::string tsplib;
   int vehicles = 2;
-  double time_limit = 60.0;
-  std::uint64_t seed = 1;
-  long iterations = 4000;
-  bool no_branch_and_cut = false;
   bool json = false;
   std::string out;
+  BoundOptions options;
 };
 
 nlohmann::json report_json(const BoundReport& r) {
@@ -46,8 +43,7 @@ nlohmann::json report_json(const BoundReport& r) {
 
 void run(const BoundFlags& f) {
   if (f.tsplib.empty() == f.instance.empty())
-    throw std::runtime_error("bound: give a cell INSTANCE or --tsplib FILE (one of them)");
-  if (!(f.time_limit > 0)) throw std::runtime_error("bound: --time-limit must be > 0");
+    throw UsageError("bound", "give a cell INSTANCE or --tsplib FILE (one of them)");
   std::optional<Instance> cell;
   std::optional<TsplibInstance> tsp;
   std::optional<RoutingProblem> problem;
@@ -58,20 +54,16 @@ void run(const BoundFlags& f) {
     problem = relaxation_of(*cell);
     name = cell->name();
   } else {
-    if (f.vehicles < 2) throw std::runtime_error("bound: --vehicles must be >= 2");
+    if (f.vehicles < 2) throw UsageError("--vehicles", "must be >= 2");
     tsp = read_tsplib(f.tsplib);
-    if (tsp->x.size() < 2) throw std::runtime_error("bound: " + f.tsplib + " has no task");
+    if (tsp->x.size() < 2) throw TsplibError(f.tsplib, "has no task");
     problem = routing_from_tsplib(*tsp, f.vehicles);
     name = tsp->name;
     vehicles = f.vehicles;
   }
   const RoutingProblem& p = *problem;
-  BoundOptions o;
-  o.time_limit = f.time_limit;
-  o.seed = f.seed;
-  o.heuristic_iterations = f.iterations;
-  o.branch_and_cut = !f.no_branch_and_cut;
-  const BoundReport r = compute_bounds(p, o, Termination::interrupted());
+  validate_options(f.options);
+  const BoundReport r = compute_bounds(p, f.options, Termination::interrupted());
   nlohmann::json j = report_json(r);
   j["instance"] = name;
   j["vehicles"] = vehicles;
@@ -114,11 +106,7 @@ const CommandRegistrar reg{
       sub->add_option("--tsplib", f->tsplib, "TSPLIB file (EUC_2D; node 1 = shared depot)");
       sub->add_option("--vehicles", f->vehicles, "number of identical vehicles (>= 2)")
           ->capture_default_str();
-      sub->add_option("--time-limit", f->time_limit, "seconds in all")->capture_default_str();
-      sub->add_option("--seed", f->seed, "heuristic seed")->capture_default_str();
-      sub->add_option("--iterations", f->iterations, "heuristic iterations per run")
-          ->capture_default_str();
-      sub->add_flag("--no-branch-and-cut", f->no_branch_and_cut, "only LP and simple bounds");
+      add_options(sub, f->options.table());
       sub->add_flag("--json", f->json, "machine-readable output");
       sub->add_option("--out", f->out, "write the report and the tours (JSON) to this file");
       sub->callback([f] { run(*f); });

@@ -12,16 +12,16 @@ struct ConflictFlags {
   std::string a;
   std::string b;
   bool json = false;
-  RelationFlags relation;
+  RelationOptions relation;
 };
 
 ArmState parse_state(const Instance& instance, int arm, const std::string& text) {
+  const std::string flag = std::string("--") + static_cast<char>(arm_name(arm) + 32);
   const auto comma = text.find(',');
   if (comma == std::string::npos || text.find(',', comma + 1) != std::string::npos)
-    throw std::runtime_error(std::string("--") + static_cast<char>(arm_name(arm) + 32) +
-                             ": expected FROM,TO (nodes are task ids or 'home')");
-  return {parse_node(instance, arm, text.substr(0, comma)),
-          parse_node(instance, arm, text.substr(comma + 1))};
+    throw UsageError(flag, "expected FROM,TO (nodes are task ids or 'home')");
+  return {instance.node_of_name(arm, text.substr(0, comma), flag),
+          instance.node_of_name(arm, text.substr(comma + 1), flag)};
 }
 
 void run(const ConflictFlags& f) {
@@ -29,8 +29,8 @@ void run(const ConflictFlags& f) {
   const ArmState a = parse_state(instance, 0, f.a);
   const ArmState b = parse_state(instance, 1, f.b);
   // One look-up needs no full relation: force the on-demand mode.
-  RelationFlags flags = f.relation;
-  flags.dense_limit = 0;
+  RelationOptions flags = f.relation;
+  flags.conflict.dense_limit = 0;
   const LoadedRelation loaded = load_relation(instance, flags);
   const bool c = loaded.relation->conflict(a, b);
   if (f.json) {
@@ -51,7 +51,7 @@ const CommandRegistrar reg{
       sub->add_option("--a", f->a, "arm A's state FROM,TO")->required();
       sub->add_option("--b", f->b, "arm B's state FROM,TO")->required();
       sub->add_flag("--json", f->json, "machine-readable output");
-      add_relation_flags(sub, f->relation);
+      add_options(sub, f->relation.table());
       sub->callback([f] { run(*f); });
     }};
 

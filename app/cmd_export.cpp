@@ -14,7 +14,7 @@ nlohmann::json export_instance(const Instance& instance) {
     nlohmann::json names = nlohmann::json::array(), joints = nlohmann::json::array(),
                    matrix = nlohmann::json::array();
     for (int u = 0; u < nodes.size(); ++u) {
-      names.push_back(node_json(instance, a, u));
+      names.push_back(instance.node_name(a, u));
       joints.push_back({nodes.config[u].q1, nodes.config[u].q2});
       nlohmann::json row = nlohmann::json::array();
       for (int v = 0; v < nodes.size(); ++v) row.push_back(nodes.travel_time(u, v).value());
@@ -28,7 +28,7 @@ nlohmann::json export_instance(const Instance& instance) {
     const Task& task = instance.tasks()[t];
     nlohmann::json served = nlohmann::json::array();
     for (int a = 0; a < kArms; ++a)
-      if (instance.nodes(a).node_of_task[t] >= 0) served.push_back(std::string(1, arm_name(a)));
+      if (instance.serves(a, t)) served.push_back(std::string(1, arm_name(a)));
     tasks.push_back({{"id", task.id},
                      {"x", task.point.x()},
                      {"y", task.point.y()},

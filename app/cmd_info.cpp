@@ -16,7 +16,7 @@ struct InfoFlags {
   std::string instance;
   bool json = false;
   std::uint64_t samples = 20000;
-  RelationFlags relation;
+  RelationOptions relation;
 };
 
 nlohmann::json travel_stats(const ArmNodes& nodes) {
@@ -49,8 +49,8 @@ void run(const InfoFlags& f) {
 
   int reach_a = 0, reach_b = 0, both = 0;
   for (int t = 0; t < instance.num_tasks(); ++t) {
-    const bool a = instance.nodes(0).node_of_task[t] >= 0;
-    const bool b = instance.nodes(1).node_of_task[t] >= 0;
+    const bool a = instance.serves(0, t);
+    const bool b = instance.serves(1, t);
     reach_a += a;
     reach_b += b;
     both += a && b;
@@ -124,7 +124,7 @@ const CommandRegistrar reg{
       sub->add_option("--samples", f->samples,
                       "sampled pairs per type when the relation is on demand")
           ->capture_default_str();
-      add_relation_flags(sub, f->relation);
+      add_options(sub, f->relation.table());
       sub->callback([f] { run(*f); });
     }};
 

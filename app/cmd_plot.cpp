@@ -8,7 +8,8 @@
 #include "app/command.hpp"
 #include "app/common.hpp"
 #include "app/plot/figures.hpp"
-#include "model/plan.hpp"
+#include "model/plan_file.hpp"
+#include "model/problem_builder.hpp"
 
 namespace duet::app {
 namespace {
@@ -18,29 +19,8 @@ struct PlotFlags {
   std::string plan;
   std::string out;
   std::string kind = "all";
-  RelationFlags relation;
+  RelationOptions relation;
 };
-
-std::string one_line(std::string s) {
-  for (char& c : s)
-    if (c == '\n' || c == '\r') c = ' ';
-  return s;
-}
-
-PlanFile load_plan(const Instance& instance, const std::string& path) {
-  const std::string text = read_file(path);
-  nlohmann::json j;
-  try {
-    j = nlohmann::json::parse(text);
-  } catch (const nlohmann::json::exception& e) {
-    throw std::runtime_error(path + ": invalid JSON: " + one_line(e.what()));
-  }
-  try {
-    return plan_from_json(instance, j);
-  } catch (const std::exception& e) {
-    throw std::runtime_error(path + ": " + one_line(e.what()));
-  }
-}
 
 // The plan file's schedule as start times of the plan's operation chains; the schedule
 // must list the chains' operations in order.
@@ -53,13 +33,13 @@ TimedEventSchedule timed_schedule(const Instance& instance, const PlanFile& file
     const auto chain = operation_chain(instance, a, file.plan.tasks[a]);
     const auto& ops = file.schedule.ops[a];
     if (ops.size() != chain.size())
-      throw std::runtime_error(path + ": schedule." + std::string(1, arm_name(a)) + " has " +
-                               std::to_string(ops.size()) + " operations, the sequence's chain " +
-                               std::to_string(chain.size()));
+      throw PlanError(path + ": schedule." + std::string(1, arm_name(a)) + " has " +
+                      std::to_string(ops.size()) + " operations, the sequence's chain " +
+                      std::to_string(chain.size()));
     for (std::size_t k = 0; k < ops.size(); ++k) {
       if (ops[k].kind != chain[k].kind || ops[k].from != chain[k].from || ops[k].to != chain[k].to)
-        throw std::runtime_error(path + ": schedule." + std::string(1, arm_name(a)) + "[" +
-                                 std::to_string(k) + "]: not the operation the sequence implies");
+        throw PlanError(path + ": schedule." + std::string(1, arm_name(a)) + "[" +
+                        std::to_string(k) + "]: not the operation the sequence implies");
       (a == 0 ? s.start_a : s.start_b).push_back(ops[k].start);
     }
   }
@@ -68,7 +48,7 @@ TimedEventSchedule timed_schedule(const Instance& instance, const PlanFile& file
 
 void run(const PlotFlags& f) {
   const Instance instance = Instance::load(f.instance);
-  const PlanFile file = load_plan(instance, f.plan);
+  const PlanFile file = read_plan_file(instance, f.plan);
   std::string svg;
   if (f.kind == "cell") {
     svg = plot::cell_figure(instance, &file.plan);
@@ -98,7 +78,7 @@ const CommandRegistrar reg{
                       "plan's timed-event problem), all (cell above gantt)")
           ->check(CLI::IsMember({"cell", "gantt", "coordination", "all"}))
           ->capture_default_str();
-      add_relation_flags(sub, f->relation);
+      add_options(sub, f->relation.table());
       sub->callback([f] { run(*f); });
     }};
 

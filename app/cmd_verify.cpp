@@ -4,6 +4,7 @@
 #include "app/command.hpp"
 #include "app/common.hpp"
 #include "model/hash.hpp"
+#include "model/plan_file.hpp"
 #include "model/verify.hpp"
 
 namespace duet::app {
@@ -13,28 +14,16 @@ struct VerifyFlags {
   std::string instance;
   std::string plan;
   bool json = false;
-  RelationFlags relation;
+  RelationOptions relation;
 };
 
 void run(const VerifyFlags& f) {
   const Instance instance = Instance::load(f.instance);
-  nlohmann::json j;
-  try {
-    j = nlohmann::json::parse(read_file(f.plan));
-  } catch (const nlohmann::json::exception& e) {
-    throw std::runtime_error(f.plan + ": malformed JSON (" + std::string(e.what()) + ")");
-  }
-  PlanFile file;
-  try {
-    file = plan_from_json(instance, j);
-  } catch (const std::invalid_argument& e) {
-    throw std::runtime_error(f.plan + ": " + e.what());
-  }
+  const PlanFile file = read_plan_file(instance, f.plan);
   std::vector<std::string> errors;
-  if (j.contains("instance_fingerprint") &&
-      j["instance_fingerprint"] != to_hex(instance.fingerprint()))
-    errors.push_back("the plan was made for another instance (fingerprint " +
-                     j["instance_fingerprint"].dump() + ")");
+  const auto fp = file.meta.find("instance_fingerprint");
+  if (fp != file.meta.end() && *fp != to_hex(instance.fingerprint()))
+    errors.push_back("the plan was made for another instance (fingerprint " + fp->dump() + ")");
   const LoadedRelation rel = load_relation(instance, f.relation);
   const VerifyReport rep = verify_schedule(instance, *rel.relation, file.plan, file.schedule);
   errors.insert(errors.end(), rep.errors.begin(), rep.errors.end());
@@ -46,7 +35,7 @@ void run(const VerifyFlags& f) {
   } else {
     for (const auto& e : errors) std::cout << "invalid: " << e << "\n";
   }
-  if (!errors.empty()) throw std::runtime_error(f.plan + ": invalid plan: " + errors.front());
+  if (!errors.empty()) throw PlanError(f.plan, "invalid plan: " + errors.front());
 }
 
 const CommandRegistrar reg{
@@ -57,7 +46,7 @@ const CommandRegistrar reg{
       sub->add_option("instance", f->instance, "instance JSON file")->required();
       sub->add_option("plan", f->plan, "plan JSON file")->required();
       sub->add_flag("--json", f->json, "machine-readable output");
-      add_relation_flags(sub, f->relation);
+      add_options(sub, f->relation.table());
       sub->callback([f] { run(*f); });
     }};
 

@@ -6,13 +6,9 @@
 #include <string>
 #include <vector>
 
-namespace duet::app {
+#include "model/errors.hpp"
 
-// Thrown by a command that ran correctly but whose answer is "no solution"
-// (an infeasible problem): exit code 3 instead of the input-error code 1.
-struct NoSolution : std::runtime_error {
-  using std::runtime_error::runtime_error;
-};
+namespace duet::app {
 
 struct CommandSpec {
   int order;  // position in --help

@@ -1,43 +1,25 @@
 #pragma once
-// Small helpers shared by the subcommands: output, files.
+// What the subcommands share: binding an options table to flags, printing JSON.
+#include <CLI/CLI.hpp>
 #include <nlohmann/json.hpp>
 #include <string>
 
+#include "model/conflict_cache.hpp"
+#include "model/errors.hpp"
+#include "model/files.hpp"
+#include "model/options.hpp"
+
 namespace duet::app {
+
+// Adds one flag per entry of the table (--name-with-dashes; a bool that defaults to true
+// becomes --no-name). Values are parsed and range-checked by the table itself, so a bad value
+// is a UsageError naming the flag. The table's fields must outlive the parse.
+void add_options(CLI::App* sub, OptionTable table);
 
 // Prints JSON to stdout (pretty, newline-terminated).
 void print_json(const nlohmann::json& j);
 
-// Writes `text` to `path` atomically (temporary file in the same folder, then rename),
-// so that a crash never leaves a half-written file.
-void write_file_atomic(const std::string& path, const std::string& text);
-
-// Reads a whole file; throws "cannot read PATH" on failure.
-std::string read_file(const std::string& path);
-
-}  // namespace duet::app
-
-#include <CLI/CLI.hpp>
-
-#include "model/conflict_cache.hpp"
-
-namespace duet::app {
-
-// Flags that control how the conflict relation is obtained, shared by every command
-// that needs it.
-struct RelationFlags {
-  double tolerance = ConflictOptions{}.tolerance_mm;
-  std::string cache_dir = default_cache_directory();
-  bool no_cache = false;
-  int threads = 0;
-  std::uint64_t dense_limit = ConflictOptions{}.dense_limit;
-};
-void add_relation_flags(CLI::App* sub, RelationFlags& flags);
-LoadedRelation load_relation(const Instance& instance, const RelationFlags& flags);
-
-// Parses a node name of arm `arm`: "home" or a task id the arm may serve.
-int parse_node(const Instance& instance, int arm, const std::string& text);
-// The inverse: "home" or the task id.
-nlohmann::json node_json(const Instance& instance, int arm, int node);
+// The non-default settings of the given tables, one line on stderr ("settings: ...").
+void log_settings(const std::vector<std::string>& non_defaults);
 
 }  // namespace duet::app

@@ -1,10 +1,14 @@
 // duet: plan, time and bound two-arm task sequences. A thin shell over the libraries:
 // every subcommand lives in its own app/cmd_*.cpp and registers itself.
+//
+// Exit codes (README): 0 ok (also a solve stopped by its time limit or by SIGINT/SIGTERM
+// that wrote its best plan), 1 input error, 2 usage error, 3 no solution, 4 internal error.
 #include <algorithm>
 #include <csignal>
 #include <cstdio>
 #include <exception>
 #include <iostream>
+#include <new>
 
 #include "app/command.hpp"
 #include "solvers/core/termination.hpp"
@@ -17,8 +21,15 @@ std::vector<CommandSpec>& command_registry() {
 }  // namespace duet::app
 
 namespace {
-extern "C" void on_sigint(int) {
+extern "C" void on_signal(int) {
   duet::interrupt_flag().store(true);
+}
+
+// One line: CLI11's and the libraries' messages never span lines on stderr.
+std::string one_line(std::string s) {
+  for (char& c : s)
+    if (c == '\n' || c == '\r') c = ' ';
+  return s;
 }
 }  // namespace
 
@@ -30,17 +41,30 @@ int main(int argc, char** argv) {
   std::sort(registry.begin(), registry.end(),
             [](const auto& a, const auto& b) { return a.order < b.order; });
   for (const auto& spec : registry) spec.setup(app);
-  std::signal(SIGINT, on_sigint);
+  std::signal(SIGINT, on_signal);
+  std::signal(SIGTERM, on_signal);
   try {
     app.parse(argc, argv);
-  } catch (const CLI::ParseError& e) {
+  } catch (const CLI::Success& e) {  // --help, --version
     return app.exit(e);
-  } catch (const duet::app::NoSolution& e) {
-    std::cerr << "duet: " << e.what() << "\n";
-    return 3;
-  } catch (const std::exception& e) {
-    std::cerr << "duet: error: " << e.what() << "\n";
+  } catch (const CLI::ParseError& e) {
+    std::cerr << "duet: usage: " << one_line(e.what()) << " (see --help)\n";
+    return 2;
+  } catch (const duet::UsageError& e) {
+    std::cerr << "duet: usage: " << one_line(e.what()) << "\n";
+    return 2;
+  } catch (const duet::InputError& e) {
+    std::cerr << "duet: error: " << one_line(e.what()) << "\n";
     return 1;
+  } catch (const duet::NoSolution& e) {
+    std::cerr << "duet: " << one_line(e.what()) << "\n";
+    return 3;
+  } catch (const std::bad_alloc&) {
+    std::cerr << "duet: internal error: out of memory\n";
+    return 4;
+  } catch (const std::exception& e) {
+    std::cerr << "duet: internal error: " << one_line(e.what()) << "\n";
+    return 4;
   }
   return 0;
 }

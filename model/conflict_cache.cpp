@@ -126,4 +126,11 @@ LoadedRelation load_or_build_relation(const Instance& instance, const ConflictOp
   return out;
 }
 
+LoadedRelation load_relation(const Instance& instance, const RelationOptions& options) {
+  validate_options(options);
+  CacheOptions cache;
+  if (!options.no_cache) cache.directory = options.cache_dir;
+  return load_or_build_relation(instance, options.conflict, cache);
+}
+
 }  // namespace duet

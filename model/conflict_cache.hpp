@@ -7,6 +7,7 @@
 #include <string>
 
 #include "model/conflict.hpp"
+#include "model/options.hpp"
 
 namespace duet {
 
@@ -31,5 +32,28 @@ struct LoadedRelation {
 // (too large to precompute) are never cached.
 LoadedRelation load_or_build_relation(const Instance& instance, const ConflictOptions& options,
                                       const CacheOptions& cache);
+
+// How a command obtains its relation: the conflict options and where the cache lives.
+struct RelationOptions {
+  ConflictOptions conflict;
+  std::string cache_dir = default_cache_directory();
+  bool no_cache = false;
+  OptionTable table() {
+    return OptionTable("relation")
+        .number("tolerance", conflict.tolerance_mm,
+                "conflict tolerance in mm: shadows closer than this may count as conflicting", 0.0,
+                1e6, true, false, "mm")
+        .text("cache_dir", cache_dir, "folder of the conflict-relation cache")
+        .flag("no_cache", no_cache, "neither read nor write the relation cache")
+        .integer("threads", conflict.threads, "threads for building the relation (0: all cores)", 0,
+                 4096)
+        .integer("dense_limit", conflict.dense_limit,
+                 "largest number of state pairs precomputed; above it conflicts are computed on "
+                 "demand");
+  }
+};
+
+// load_or_build_relation with the cache folder unless `no_cache`.
+LoadedRelation load_relation(const Instance& instance, const RelationOptions& options);
 
 }  // namespace duet

@@ -1,6 +1,7 @@
 #include "model/instance.hpp"
 
 #include <cmath>
+#include <cstdint>
 #include <fstream>
 #include <set>
 #include <sstream>
@@ -230,7 +231,7 @@ Instance::Instance(std::string name, std::array<ArmModel, kArms> arms,
     nodes_[a] = build_nodes(arms_[a], a, tasks_);
   }
   for (std::size_t t = 0; t < tasks_.size(); ++t)
-    if (nodes_[0].node_of_task[t] < 0 && nodes_[1].node_of_task[t] < 0) {
+    if (!serves(0, static_cast<int>(t)) && !serves(1, static_cast<int>(t))) {
       std::ostringstream os;
       os << "task id " << tasks_[t].id << " at (" << tasks_[t].point.x() << ", "
          << tasks_[t].point.y() << ") is reached by no allowed arm";
@@ -315,6 +316,36 @@ json Instance::to_json() const {
       {"tasks", tasks}};
   if (margin_.value() != 0.0) j["safety_margin"] = margin_.value();
   return j;
+}
+
+json Instance::node_name(int arm, int node) const {
+  if (node == 0) return "home";
+  return tasks_[static_cast<std::size_t>(nodes_[arm].task[static_cast<std::size_t>(node)])].id;
+}
+
+int Instance::node_of_name(int arm, const json& name, const std::string& field) const {
+  if (name == "home") return 0;
+  long long id = 0;
+  bool ok = name.is_number_integer();
+  if (ok) {
+    id = name.get<long long>();
+  } else if (name.is_string()) {
+    const std::string text = name.get<std::string>();
+    std::size_t used = 0;
+    try {
+      id = std::stoll(text, &used);
+    } catch (const std::exception&) {
+      used = 0;
+    }
+    ok = !text.empty() && used == text.size();
+  }
+  if (!ok) throw InputError(field, "expected a task id or \"home\"");
+  const int t = id >= INT32_MIN && id <= INT32_MAX ? task_index(static_cast<int>(id)) : -1;
+  if (t < 0) throw InputError(field, "no task with id " + std::to_string(id));
+  if (!serves(arm, t))
+    throw InputError(
+        field, std::string("arm ") + arm_name(arm) + " cannot serve task id " + std::to_string(id));
+  return nodes_[arm].node_of_task[static_cast<std::size_t>(t)];
 }
 
 int Instance::task_index(int id) const {

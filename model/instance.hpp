@@ -10,20 +10,12 @@
 #include <string>
 #include <vector>
 
+#include "model/errors.hpp"
 #include "model/kinematics.hpp"
 
 namespace duet {
 
-// Thrown for every invalid instance; the message starts with the offending field.
-struct InstanceError : std::runtime_error {
-  using std::runtime_error::runtime_error;
-};
-
 inline constexpr int kArms = 2;
-enum class ArmId : int { A = 0, B = 1 };
-constexpr int idx(ArmId a) {
-  return static_cast<int>(a);
-}
 constexpr char arm_name(int a) {
   return a == 0 ? 'A' : 'B';
 }
@@ -67,6 +59,16 @@ class Instance {
   [[nodiscard]] bool return_home() const { return return_home_; }
   // Task index of a task id, or -1.
   [[nodiscard]] int task_index(int id) const;
+  // Whether arm `arm` serves task index `task` (allowed to and reaches it).
+  [[nodiscard]] bool serves(int arm, int task) const {
+    return nodes_[static_cast<std::size_t>(arm)].node_of_task[static_cast<std::size_t>(task)] >= 0;
+  }
+  // A node's name in files and messages: "home" or the task's id (a JSON number).
+  [[nodiscard]] nlohmann::json node_name(int arm, int node) const;
+  // The node of arm `arm` a name denotes: "home" or the id of a task the arm serves (as a
+  // JSON number or, from a command line, its text). Throws InputError(field, ...).
+  [[nodiscard]] int node_of_name(int arm, const nlohmann::json& name,
+                                 const std::string& field) const;
   // Stable hash of the whole instance (its canonical JSON), for plans and caches.
   [[nodiscard]] std::uint64_t fingerprint() const { return fingerprint_; }
 

@@ -169,4 +169,50 @@ TimedEventProblem TimedEventBuilder::build(const Plan& plan) {
   return {std::move(a), std::move(b), std::move(c)};
 }
 
+TimedEventProblem timed_event_problem(const Instance& instance, const ConflictRelation& relation,
+                                      const Plan& plan) {
+  const auto ca = operation_chain(instance, 0, plan.tasks[0]);
+  const auto cb = operation_chain(instance, 1, plan.tasks[1]);
+  std::vector<double> a, b;
+  for (const auto& op : ca) a.push_back(op.end - op.start);
+  for (const auto& op : cb) b.push_back(op.end - op.start);
+  // Point i is the pose after operation i (point 0: home).
+  auto point = [](const std::vector<Operation>& c, std::size_t i) {
+    const int node = i == 0 ? 0 : c[i - 1].to;
+    return ArmState{node, node};
+  };
+  // The search builds one problem per evaluated plan: a dense relation is read one A state's
+  // row at a time against B's precomputed state indices.
+  const std::size_t n = ca.size(), m = cb.size();
+  std::vector<ArmState> point_b(m + 1), op_b(m + 1);
+  std::vector<std::uint32_t> point_bi(m + 1), op_bi(m + 1);
+  for (std::size_t j = 0; j <= m; ++j) {
+    point_b[j] = point(cb, j);
+    op_b[j] = j > 0 ? cb[j - 1].state() : point_b[j];
+    point_bi[j] = state_index(point_b[j]);
+    op_bi[j] = state_index(op_b[j]);
+  }
+  auto conflicts_with = [&](ArmState s) {
+    const std::uint64_t* row = relation.dense() ? relation.dense_row(s) : nullptr;
+    return [&relation, s, row](ArmState other, std::uint32_t ib) {
+      return row ? ConflictRelation::row_conflict(row, ib) : relation.conflict(s, other);
+    };
+  };
+  TimedEventConflicts conflicts;
+  for (std::size_t i = 0; i <= n; ++i) {
+    const auto at_point = conflicts_with(point(ca, i));
+    const auto in_op = conflicts_with(i > 0 ? ca[i - 1].state() : point(ca, 0));
+    const int ii = static_cast<int>(i);
+    for (std::size_t j = 0; j <= m; ++j) {
+      const int jj = static_cast<int>(j);
+      if (at_point(point_b[j], point_bi[j])) conflicts.point_point.push_back({ii, jj});
+      if (i > 0 && in_op(point_b[j], point_bi[j])) conflicts.op_point.push_back({ii, jj});
+      if (j == 0) continue;
+      if (i > 0 && in_op(op_b[j], op_bi[j])) conflicts.op_op.push_back({ii, jj});
+      if (at_point(op_b[j], op_bi[j])) conflicts.point_op.push_back({ii, jj});
+    }
+  }
+  return {std::move(a), std::move(b), std::move(conflicts)};
+}
+
 }  // namespace duet

@@ -1,5 +1,6 @@
 #pragma once
-// Builds the timed-event problems of many related plans, as a local search evaluates them.
+// Timed-event problems of plans: one at a time, or many related plans as a local search
+// evaluates them., as a local search evaluates them.
 // timed_event_problem() looks up all 4 (n+1)(m+1) pairs in the relation; this builder keeps,
 // for a base plan set by the caller, each seen state's conflict bits against the base's chain
 // of the other arm. A plan that differs from the base in one arm's sequence then costs
@@ -11,9 +12,16 @@
 #include <cstdint>
 #include <vector>
 
+#include "model/conflict.hpp"
 #include "model/plan.hpp"
+#include "model/timed_event.hpp"
 
 namespace duet {
+
+// The timed-event problem (papers/model.md 4a) of a plan: the chains' durations and every
+// conflict between their operations and points, looked up in the relation.
+TimedEventProblem timed_event_problem(const Instance& instance, const ConflictRelation& relation,
+                                      const Plan& plan);
 
 class TimedEventBuilder {
  public:

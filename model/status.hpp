@@ -1,15 +1,17 @@
 #pragma once
-// Every solve reports how it ended (HiGHS style).
+// How every solve ended (HiGHS style). Errors are not a status: they are thrown
+// (model/errors.hpp).
 #include <string_view>
 
 namespace duet {
 
 enum class SolveStatus {
-  Optimal,     // proven optimal
-  Feasible,    // a feasible solution, optimality not proven
-  TimeLimit,   // stopped by the time limit (the best solution, if any, is returned)
-  Infeasible,  // proven to have no feasible solution
-  Error,
+  Optimal,         // proven optimal
+  Feasible,        // a feasible solution, optimality not proven, the solver ended on its own
+  TimeLimit,       // stopped by the time limit (the best solution, if any, is returned)
+  IterationLimit,  // stopped by an iteration limit (children, nodes) set by the user
+  Interrupted,     // stopped by SIGINT or SIGTERM (the best solution, if any, is returned)
+  Infeasible,      // proven to have no feasible solution
 };
 
 constexpr std::string_view to_string(SolveStatus s) {
@@ -20,12 +22,14 @@ constexpr std::string_view to_string(SolveStatus s) {
       return "feasible";
     case SolveStatus::TimeLimit:
       return "time_limit";
+    case SolveStatus::IterationLimit:
+      return "iteration_limit";
+    case SolveStatus::Interrupted:
+      return "interrupted";
     case SolveStatus::Infeasible:
       return "infeasible";
-    case SolveStatus::Error:
-      return "error";
   }
-  return "error";
+  return "feasible";
 }
 
 }  // namespace duet

@@ -17,16 +17,13 @@
 #include <utility>
 #include <vector>
 
+#include "model/errors.hpp"
 #include "model/status.hpp"
 
 namespace duet {
 
-// Invalid problem data (bad JSON shape, index out of range, bad duration); the message is one
-// line and names the offending field, e.g. "conflicts.op_op[3]: operation index 7 out of
-// range 1..5".
-struct TimedEventError : std::runtime_error {
-  using std::runtime_error::runtime_error;
-};
+// Invalid problem data throws TimedEventError (model/errors.hpp), one line naming the field,
+// e.g. "conflicts.op_op[3]: operation index 7 out of range 1..5".
 
 enum class ConflictKind : std::uint8_t { OpOp = 0, PointOp = 1, OpPoint = 2, PointPoint = 3 };
 std::string_view to_string(ConflictKind kind);  // "op_op", "point_op", "op_point", "point_point"
@@ -99,12 +96,14 @@ TimedEventProblem parse_timed_event_problem(std::string_view text);
 // A solution: status and, when a schedule exists (Optimal/Feasible/TimeLimit with an incumbent),
 // the makespan and the start times s_1..s_n (start_a[i-1]) and u_1..u_m (start_b[j-1]).
 struct TimedEventSchedule {
-  SolveStatus status = SolveStatus::Error;
+  SolveStatus status = SolveStatus::Infeasible;  // until solved: no schedule
   double makespan = std::numeric_limits<double>::infinity();
   std::vector<double> start_a, start_b;
   bool has_schedule() const {
     return status == SolveStatus::Optimal || status == SolveStatus::Feasible ||
-           (status == SolveStatus::TimeLimit && start_a.size() + start_b.size() > 0);
+           ((status == SolveStatus::TimeLimit || status == SolveStatus::Interrupted ||
+             status == SolveStatus::IterationLimit) &&
+            start_a.size() + start_b.size() > 0);
   }
 };
 

@@ -17,7 +17,7 @@ std::string trim(const std::string& s) {
 }
 
 [[noreturn]] void fail_at(const std::string& source, const std::string& what, int line) {
-  throw std::runtime_error(source + (line > 0 ? ":" + std::to_string(line) : "") + ": " + what);
+  throw TsplibError(source + (line > 0 ? ":" + std::to_string(line) : "") + ": " + what);
 }
 
 }  // namespace
@@ -104,14 +104,14 @@ TsplibInstance parse_tsplib(const std::string& text, const std::string& source) 
 
 TsplibInstance read_tsplib(const std::string& path) {
   std::ifstream in(path, std::ios::binary);
-  if (!in) throw std::runtime_error("cannot read " + path);
+  if (!in) throw InputError(path, "cannot read the file");
   std::ostringstream ss;
   ss << in.rdbuf();
   return parse_tsplib(ss.str(), path);
 }
 
 RoutingProblem routing_from_tsplib(const TsplibInstance& inst, int vehicles) {
-  if (vehicles < 1) throw std::invalid_argument("routing from TSPLIB: vehicles must be >= 1");
+  if (vehicles < 1) throw UsageError("--vehicles", "must be >= 1");
   const std::size_t m = inst.x.size();
   VehicleData v;
   v.travel.assign(m, std::vector<double>(m, 0.0));

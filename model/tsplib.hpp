@@ -6,6 +6,7 @@
 #include <string>
 #include <vector>
 
+#include "model/errors.hpp"
 #include "model/routing.hpp"
 
 namespace duet {
@@ -15,7 +16,7 @@ struct TsplibInstance {
   std::vector<double> x, y;  // node i (TSPLIB number i+1)
 };
 
-// Parses TSPLIB text; `source` names the input in errors. Throws std::runtime_error with a
+// Parses TSPLIB text; `source` names the input in errors. Throws TsplibError with a
 // one-line message ("SOURCE: ...") on a missing or bad DIMENSION, an unsupported
 // EDGE_WEIGHT_TYPE, a missing NODE_COORD_SECTION, a malformed, duplicate or out-of-range
 // node line, or a truncated coordinate section.
@@ -23,7 +24,7 @@ TsplibInstance parse_tsplib(const std::string& text, const std::string& source);
 // Reads and parses a file ("cannot read PATH" if it cannot be opened).
 TsplibInstance read_tsplib(const std::string& path);
 
-// K >= 1 identical vehicles sharing node 1 as depot (throws std::invalid_argument otherwise).
+// K >= 1 identical vehicles sharing node 1 as depot (throws UsageError otherwise).
 RoutingProblem routing_from_tsplib(const TsplibInstance& inst, int vehicles);
 
 }  // namespace duet

@@ -6,6 +6,7 @@
 #include <string>
 #include <vector>
 
+#include "model/options.hpp"
 #include "model/routing.hpp"
 #include "model/status.hpp"
 #include "solvers/core/termination.hpp"
@@ -18,6 +19,15 @@ struct BoundOptions {
   long heuristic_iterations = 4000;
   int heuristic_runs = 4;  // independent seeds seed, seed+1, ...; the best is kept
   bool branch_and_cut = true;
+
+  OptionTable table() {
+    return OptionTable("bound")
+        .number("time_limit", time_limit, "seconds in all", 0.0, 1e9, true, false, "s")
+        .integer("seed", seed, "heuristic seed")
+        .integer("iterations", heuristic_iterations, "heuristic iterations per run", 0, 1e12)
+        .integer("heuristic_runs", heuristic_runs, "heuristic runs (the best is kept)", 1, 1000)
+        .flag("branch_and_cut", branch_and_cut, "branch and cut after the LP bound");
+  }
 };
 
 struct NamedBound {

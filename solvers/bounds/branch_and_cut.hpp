@@ -23,9 +23,9 @@ struct BranchCutResult {
   // Proven: min(CBC's best possible, CBC's incumbent) - cutoff increment - 1e-6 relative
   // - formulation slack (see branch_and_cut.cpp).
   double lower_bound = 0.0;
-  std::optional<RoutingSolution> solution;  // best tours, re-evaluated; at least `initial`
-  double upper_bound = 0.0;                 // makespan of `solution` (infinity if none)
-  SolveStatus status = SolveStatus::Error;  // Optimal, TimeLimit, Infeasible
+  std::optional<RoutingSolution> solution;     // best tours, re-evaluated; at least `initial`
+  double upper_bound = 0.0;                    // makespan of `solution` (infinity if none)
+  SolveStatus status = SolveStatus::Feasible;  // Optimal, TimeLimit, Infeasible
   long nodes = 0;
   double seconds = 0.0;
 };

@@ -372,7 +372,7 @@ HeuristicResult solve_heuristic(const RoutingProblem& p, const HeuristicOptions&
   long since_best = 0;
   for (; it < options.iterations; ++it) {
     if (stop.should_stop()) {
-      result.status = SolveStatus::TimeLimit;
+      result.status = stop.status_if_stopped(SolveStatus::TimeLimit);
       break;
     }
     s.ruin_and_recreate(rng);

@@ -103,7 +103,7 @@ LpBoundResult lp_bound(const RoutingProblem& p, double z_upper, const LpBoundOpt
   while (si.isProvenOptimal()) {
     if (!options.separate) break;
     if (r.rounds >= options.max_rounds || stop.should_stop()) {
-      r.status = SolveStatus::TimeLimit;
+      r.status = stop.status_if_stopped(SolveStatus::IterationLimit);
       break;
     }
     const auto cuts = f.separate(si.getColSolution(), options.violation);
@@ -121,7 +121,7 @@ LpBoundResult lp_bound(const RoutingProblem& p, double z_upper, const LpBoundOpt
     r.bound = z_upper;
     return r;
   }
-  if (!si.isProvenOptimal()) r.status = SolveStatus::Error;
+  if (!si.isProvenOptimal()) r.status = SolveStatus::Feasible;  // the dual bound still holds
   r.lp_value = si.getObjValue();
   // Valid for any multipliers, so even for an unconverged or inaccurate solve.
   r.bound = std::max(0.0, safe_dual_bound(si) - f.bound_slack());

@@ -29,7 +29,7 @@ struct LpBoundResult {
   double bound = 0.0;     // proven: safe dual bound - formulation slack
   double lp_value = 0.0;  // CLP's objective (not itself a proof)
   int rounds = 0, cuts = 0;
-  SolveStatus status = SolveStatus::Error;  // Optimal: separation converged
+  SolveStatus status = SolveStatus::Feasible;  // Optimal: separation converged
 };
 
 // LP relaxation of the three-index formulation (see formulation.hpp), GSECs separated

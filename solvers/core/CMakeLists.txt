@@ -1,4 +1,5 @@
-# What every solver family shares: termination conditions, the plan crossover.
+# What every solver family shares: termination conditions, the plan
+# crossover.
 add_library(duet_solver_core STATIC crossover.cpp)
 target_include_directories(duet_solver_core PUBLIC ${DUET_ROOT})
 target_link_libraries(duet_solver_core PUBLIC duet_model)

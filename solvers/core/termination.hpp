@@ -1,7 +1,9 @@
 #pragma once
 // Composable termination conditions (after OMPL's PlannerTerminationCondition): a solver
-// polls `should_stop()`; conditions combine with `||`. Wall-clock deadlines, iteration
-// limits and the process-wide interrupt flag (set by SIGINT in the CLI) are provided.
+// polls `should_stop()`; conditions combine with `||`. Each condition says why it stops
+// (`reason()`), so that a solver reports TimeLimit, IterationLimit or Interrupted as its
+// status. Provided: wall-clock deadlines, iteration limits and the process-wide interrupt
+// flag (set by the CLI on SIGINT and SIGTERM).
 #include <atomic>
 #include <chrono>
 #include <cstdint>
@@ -9,45 +11,74 @@
 #include <memory>
 #include <utility>
 
+#include "model/status.hpp"
+
 namespace duet {
 
-// Set by the CLI's SIGINT handler; solvers see it through `Termination::interrupted()`.
+// Set by the CLI's signal handler; solvers see it through `Termination::interrupted()`.
 inline std::atomic<bool>& interrupt_flag() {
   static std::atomic<bool> flag{false};
   return flag;
 }
+
+enum class StopReason { None, TimeLimit, IterationLimit, Interrupted };
 
 class Termination {
  public:
   using Clock = std::chrono::steady_clock;
 
   // Never stops on its own.
-  Termination() : fn_(std::make_shared<Fn>([] { return false; })) {}
-  explicit Termination(std::function<bool()> fn) : fn_(std::make_shared<Fn>(std::move(fn))) {}
+  Termination() : fn_(std::make_shared<Fn>([] { return StopReason::None; })) {}
+  explicit Termination(std::function<StopReason()> fn) : fn_(std::make_shared<Fn>(std::move(fn))) {}
 
   static Termination never() { return Termination(); }
   static Termination after_seconds(double seconds) {
     if (!(seconds < 1e15)) return never();  // infinite or NaN limit: no deadline
-    const auto deadline = Clock::now() + std::chrono::duration_cast<Clock::duration>(
-                                             std::chrono::duration<double>(seconds));
-    return Termination([deadline] { return Clock::now() >= deadline; });
+    return at(Clock::now() +
+              std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(seconds)));
+  }
+  static Termination at(Clock::time_point deadline) {
+    return Termination(
+        [deadline] { return Clock::now() >= deadline ? StopReason::TimeLimit : StopReason::None; });
   }
   static Termination interrupted() {
-    return Termination([] { return interrupt_flag().load(std::memory_order_relaxed); });
-  }
-  // Stops once `count` reaches `limit`; the solver owns and increments the counter.
-  static Termination after_count(const std::uint64_t* count, std::uint64_t limit) {
-    return Termination([count, limit] { return *count >= limit; });
+    return Termination([] {
+      return interrupt_flag().load(std::memory_order_relaxed) ? StopReason::Interrupted
+                                                              : StopReason::None;
+    });
   }
 
-  [[nodiscard]] bool should_stop() const { return (*fn_)(); }
+  [[nodiscard]] StopReason reason() const { return (*fn_)(); }
+  [[nodiscard]] bool should_stop() const { return reason() != StopReason::None; }
 
+  // The status of a solve that this condition stopped (`fallback` when it did not stop).
+  [[nodiscard]] SolveStatus status_if_stopped(SolveStatus fallback) const {
+    switch (reason()) {
+      case StopReason::TimeLimit:
+        return SolveStatus::TimeLimit;
+      case StopReason::IterationLimit:
+        return SolveStatus::IterationLimit;
+      case StopReason::Interrupted:
+        return SolveStatus::Interrupted;
+      case StopReason::None:
+        break;
+    }
+    return fallback;
+  }
+
+  // The first condition that stops decides the reason; an interrupt is named first.
   friend Termination operator||(const Termination& a, const Termination& b) {
-    return Termination([a, b] { return a.should_stop() || b.should_stop(); });
+    return Termination([a, b] {
+      const StopReason ra = a.reason();
+      if (ra == StopReason::Interrupted) return ra;
+      const StopReason rb = b.reason();
+      if (rb == StopReason::Interrupted || ra == StopReason::None) return rb;
+      return ra;
+    });
   }
 
  private:
-  using Fn = std::function<bool()>;
+  using Fn = std::function<StopReason()>;
   std::shared_ptr<Fn> fn_;
 };
 

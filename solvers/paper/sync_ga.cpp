@@ -269,8 +269,8 @@ class Ga {
       res.best.push_back(plan);
       res.makespans.push_back(key.first);
     }
-    res.status = res.best.empty() ? (stopped ? SolveStatus::TimeLimit : SolveStatus::Infeasible)
-                                  : (stopped ? SolveStatus::TimeLimit : SolveStatus::Feasible);
+    const SolveStatus ended = res.best.empty() ? SolveStatus::Infeasible : SolveStatus::Feasible;
+    res.status = stopped ? stop.status_if_stopped(SolveStatus::TimeLimit) : ended;
     return res;
   }
 

@@ -11,6 +11,7 @@
 #include <limits>
 #include <vector>
 
+#include "model/options.hpp"
 #include "model/status.hpp"
 #include "solvers/core/termination.hpp"
 #include "solvers/paper/sync_plan.hpp"
@@ -18,14 +19,26 @@
 namespace duet {
 
 struct SyncGaOptions {
-  std::uint64_t seed = 1;
+  std::uint64_t seed = 1;          // set by the caller (the pipeline derives it)
+  int keep_best = 80;              // distinct feasible plans returned; set by the caller
   int population = 30;             // mu
   int offspring = 30;              // lambda, per generation
   long generations = 200;          // limit (deterministic)
   int local_search_moves = 3000;   // evaluations per child
-  int keep_best = 80;              // distinct feasible plans returned
   double conflict_penalty = 10.0;  // seconds per conflicting step
   double immigrant_share = 0.1;    // children built from scratch
+
+  OptionTable table() {
+    return OptionTable("ga")
+        .integer("generations", generations, "GA generation limit (deterministic)", 0, 1e12)
+        .integer("population", population, "GA population size", 2, 100000)
+        .integer("offspring", offspring, "GA children per generation", 1, 100000)
+        .integer("ls_moves", local_search_moves, "GA local-search evaluations per child", 0, 1e9)
+        .number("conflict_penalty", conflict_penalty, "GA fitness penalty per conflicting step",
+                0.0, 1e9, false, false, "s")
+        .number("immigrant_share", immigrant_share, "GA share of children built from scratch", 0.0,
+                1.0);
+  }
 };
 
 struct SyncGaResult {

@@ -265,8 +265,8 @@ class Memetic {
     r.seconds_to_best = history_.empty() ? 0.0 : history_.back().first;
     r.history = history_;
     r.status = best_.makespan <= opt_.lower_bound + 1e-9 ? SolveStatus::Optimal
-               : stopped                                 ? SolveStatus::TimeLimit
-                                                         : SolveStatus::Feasible;
+               : stopped ? stop.status_if_stopped(SolveStatus::TimeLimit)
+                         : SolveStatus::Feasible;
     return r;
   }
 

@@ -8,15 +8,24 @@
 #include <vector>
 
 #include "model/instance.hpp"
+#include "model/options.hpp"
 #include "model/plan.hpp"
 #include "solvers/core/termination.hpp"
 
 namespace duet {
 
 struct RelaxationSeedOptions {
-  std::uint64_t seed = 1;
+  std::uint64_t seed = 1;  // set by the caller (the pipeline derives it)
   int runs = 4;            // heuristic runs with seeds seed, seed + 1, ...
   long iterations = 2000;  // ruin-and-recreate iterations per run
+
+  OptionTable table() {
+    return OptionTable("relaxation")
+        .integer("relaxation_runs", runs, "routing-heuristic runs for the relaxation's start tours",
+                 0, 1000)
+        .integer("relaxation_iterations", iterations,
+                 "ruin-and-recreate iterations per relaxation run", 0, 1e12);
+  }
 };
 
 // Distinct plans, run by run; empty when the relaxation does not apply (return_home false).

@@ -110,7 +110,7 @@ TimedEventSchedule enumerate_orientations(const TimedEventProblem& p, int max_co
   TimedEventSchedule best;
   best.status = SolveStatus::Infeasible;
   if (static_cast<int>(dis.size()) > max_conflicts) {
-    best.status = SolveStatus::Error;
+    best.status = SolveStatus::IterationLimit;  // too many conflicts to enumerate
     return best;
   }
   const LongestPath lp(p);
@@ -180,7 +180,8 @@ TimedEventSchedule brute_force(const TimedEventProblem& p, std::uint64_t node_li
   };
   search(search);
   if (aborted)
-    best = TimedEventSchedule{SolveStatus::Error, std::numeric_limits<double>::infinity(), {}, {}};
+    best = TimedEventSchedule{
+        SolveStatus::IterationLimit, std::numeric_limits<double>::infinity(), {}, {}};
   return best;
 }
 

@@ -11,11 +11,11 @@
 
 namespace duet {
 
-// Optimal (status Optimal) or Infeasible; status Error when more than `max_conflicts`
+// Optimal (status Optimal) or Infeasible; status IterationLimit when more than `max_conflicts`
 // disjunctions (2^r orientations would be too many).
 TimedEventSchedule enumerate_orientations(const TimedEventProblem& problem, int max_conflicts = 16);
 
-// Optimal or Infeasible; status Error when the search needs more than `node_limit` nodes.
+// Optimal or Infeasible; status IterationLimit when the search needs more than `node_limit` nodes.
 TimedEventSchedule brute_force(const TimedEventProblem& problem,
                                std::uint64_t node_limit = 2000000);
 

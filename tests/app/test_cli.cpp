@@ -31,7 +31,7 @@ TEST_CASE("a missing file and bad arguments fail cleanly", "[app]") {
   CHECK(run_duet("info").exit_code != 0);
   CHECK(run_duet("no-such-command").exit_code != 0);
   const auto tiny = source_path("tests/data/tiny.json");
-  CHECK(run_duet("conflict " + tiny + " --a home --b home,home").exit_code == 1);
+  CHECK(run_duet("conflict " + tiny + " --a home --b home,home").exit_code == 2);
   CHECK(run_duet("conflict " + tiny + " --a home,9999 --b home,home").exit_code == 1);
   CHECK(run_duet("info " + tiny + " --tolerance -1").exit_code != 0);
 }
@@ -123,6 +123,6 @@ TEST_CASE("open paths (return_home false): memetic without a bound, relaxation r
   CHECK(run_duet("verify " + dir + "/open.json " + dir + "/p.json --cache-dir " + dir).exit_code ==
         0);
   const auto r = run_duet("solve " + args + " --method relaxation");
-  CHECK(r.exit_code == 1);
+  CHECK(r.exit_code == 2);
   CHECK(r.err.find("return_home") != std::string::npos);
 }

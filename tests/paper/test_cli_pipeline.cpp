@@ -93,7 +93,7 @@ TEST_CASE("SIGINT stops the search and the best plan is still written", "[app][s
   CHECK(std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count() < 60.0);
   CHECK(WEXITSTATUS(status) == 0);
   REQUIRE(std::filesystem::exists(dir + "/p.json"));
-  CHECK(nlohmann::json::parse(read_text(dir + "/p.json"))["status"] == "time_limit");
+  CHECK(nlohmann::json::parse(read_text(dir + "/p.json"))["status"] == "interrupted");
   CHECK(run_duet("verify " + inst + " " + dir + "/p.json --cache-dir " + dir).exit_code == 0);
 }
 
@@ -123,5 +123,5 @@ TEST_CASE("bound works on a cell instance", "[app][bounds]") {
   const auto j = nlohmann::json::parse(r.out);
   CHECK(j["lower_bound"].get<double>() <= j["upper_bound"].get<double>() + 1e-9);
   CHECK(j["lower_bound"].get<double>() > 0.0);
-  CHECK(run_duet("bound").exit_code == 1);
+  CHECK(run_duet("bound").exit_code == 2);
 }

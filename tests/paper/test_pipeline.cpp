@@ -4,6 +4,7 @@
 #include <limits>
 
 #include "model/generators.hpp"
+#include "model/problem_builder.hpp"
 #include "model/rng.hpp"
 #include "model/verify.hpp"
 #include "solvers/paper/paper_heuristic.hpp"
@@ -109,7 +110,8 @@ TEST_CASE("the GA is reproducible and returns distinct feasible plans, best firs
 TEST_CASE("a stopped GA still returns its best plan", "[paper]") {
   const Cell& cell = paper_cell();
   std::uint64_t polls = 0;
-  const Termination stop([&polls] { return ++polls > 15; });
+  const Termination stop(
+      [&polls] { return ++polls > 15 ? StopReason::TimeLimit : StopReason::None; });
   const SyncGaResult r = run_sync_ga(cell.eval, quick_ga(1, 5), stop, nullptr);
   CHECK(r.status == SolveStatus::TimeLimit);
   CHECK_FALSE(r.best.empty());

@@ -8,7 +8,8 @@
 #include "app/plot/figures.hpp"
 #include "app/plot/svg.hpp"
 #include "model/conflict.hpp"
-#include "model/plan.hpp"
+#include "model/plan_file.hpp"
+#include "model/problem_builder.hpp"
 #include "solvers/timing/coordination.hpp"
 #include "tests/support.hpp"
 
@@ -223,7 +224,7 @@ TEST_CASE("plot command writes the SVG and fails cleanly on a bad plan file", "[
   };
   fails(dir + "/missing.json", "cannot read");
   std::ofstream(dir + "/syntax.json") << "{\"sequences\": [1,\n 2";
-  fails(dir + "/syntax.json", "invalid JSON");
+  fails(dir + "/syntax.json", "malformed JSON");
   std::ofstream(dir + "/shape.json")
       << R"({"sequences": {"A": [2], "B": [999]}, "schedule": {"A": [], "B": []}})";
   fails(dir + "/shape.json", "999");

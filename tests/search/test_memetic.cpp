@@ -70,7 +70,8 @@ TEST_CASE("memetic: a stop keeps the best plan found", "[search]") {
   const Setup s(random_cell(20, 8, 0.0));
   ExactPlanTimer timer(s.instance, s.relation);
   std::uint64_t polls = 0;
-  const Termination stop([&polls] { return ++polls > 40; });
+  const Termination stop(
+      [&polls] { return ++polls > 40 ? StopReason::TimeLimit : StopReason::None; });
   const MemeticResult r = run_memetic(timer, s.initial, limited(1, 1000000), stop, nullptr);
   CHECK(r.status == SolveStatus::TimeLimit);
   CHECK(std::isfinite(r.makespan));

@@ -9,6 +9,7 @@
 
 #include "model/generators.hpp"
 #include "model/plan.hpp"
+#include "model/problem_builder.hpp"
 #include "model/rng.hpp"
 #include "solvers/timing/coordination.hpp"
 #include "solvers/timing/random_problem.hpp"

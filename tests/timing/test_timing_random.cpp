@@ -43,7 +43,7 @@ TEST_CASE("exact solver agrees with the brute-force search on random problems", 
     spec.end_conflicts = rng.chance(0.3);
     const auto p = random_timing_problem(rng, spec);
     const auto ref = brute_force(p, 200000);
-    if (ref.status == SolveStatus::Error) {
+    if (ref.status == SolveStatus::IterationLimit) {
       ++skipped;
       continue;
     }
@@ -81,7 +81,7 @@ TEST_CASE("brute-force search agrees with full enumeration of orientations", "[t
     spec.dyadic = rng.chance(0.5);
     const auto p = random_timing_problem(rng, spec);
     const auto all = enumerate_orientations(p, 11);
-    if (all.status == SolveStatus::Error) continue;
+    if (all.status == SolveStatus::IterationLimit) continue;
     const auto bb = brute_force(p);
     INFO(describe(p));
     REQUIRE(bb.status == all.status);

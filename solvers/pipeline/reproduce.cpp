@@ -1,0 +1,213 @@
+#include "solvers/pipeline/reproduce.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <sstream>
+
+#include "solvers/pipeline/stages.hpp"
+#include "solvers/search/plan_timer.hpp"
+
+namespace duet {
+namespace {
+
+std::string fmt(double v, int digits = 3) {
+  char buf[64];
+  std::snprintf(buf, sizeof buf, "%.*f", digits, v);
+  return buf;
+}
+
+std::string table(const std::vector<ReproduceRow>& rows, const std::string& title, double lb) {
+  std::ostringstream os;
+  os << "### " << title
+     << "\n\n| GA rank | GA total (s) | heuristic (s) | difference (s) | exact (s) | desync. steps "
+        "| gap of exact to LB |\n"
+     << "| ---: | ---: | ---: | ---: | ---: | ---: | ---: |\n";
+  for (const ReproduceRow& r : rows)
+    os << "| " << r.rank << " | " << fmt(r.sync) << " | " << fmt(r.paper) << " | "
+       << fmt(r.sync - r.paper) << " | " << fmt(r.exact) << " | " << r.desync << "/" << r.steps
+       << " | " << (lb > 0 ? fmt(100.0 * (r.exact - lb) / lb, 1) + " %" : "-") << " |\n";
+  return os.str() + "\n";
+}
+
+nlohmann::json settings_json(const ReproduceOptions& o) {
+  nlohmann::json j = {{"generations", o.ga.generations},
+                      {"population", o.ga.population},
+                      {"offspring", o.ga.offspring},
+                      {"ls_moves", o.ga.local_search_moves}};
+  if (o.ga_time_limit < std::numeric_limits<double>::infinity()) j["time_limit"] = o.ga_time_limit;
+  return j;
+}
+
+}  // namespace
+
+OptionTable ReproduceOptions::table() {
+  return OptionTable("reproduce")
+      .integer("seed", seed, "random seed")
+      .integer("plans", plans, "GA plans in the tables", 1, 100000)
+      .number("time_limit", ga_time_limit, "seconds for the GA (default: its generation limit)",
+              0.0, 1e9, true, true, "s")
+      .number("memetic_time", memetic_time, "seconds for the memetic search", 0.0, 1e9, true, false,
+              "s")
+      .number("bound_time", bound_time, "seconds for the relaxation's bounds", 0.0, 1e9, true,
+              false, "s");
+}
+
+void ReproduceOptions::validate() const {
+  ReproduceOptions c = *this;
+  c.table().validate();
+  c.ga.table().validate();
+  c.relaxation.table().validate();
+}
+
+ReproduceResult reproduce(const Instance& instance, const ConflictRelation& relation,
+                          const ReproduceOptions& options, const SolveControl& control) {
+  options.validate();
+  ReproduceResult r;
+  const SyncEvaluator eval(instance, relation);
+  SyncGaOptions go = options.ga;
+  go.seed = options.seed;
+  r.ga = run_ga_start(eval, go, options.plans,
+                      Termination::after_seconds(options.ga_time_limit) || control.stop,
+                      control.progress);
+  const std::vector<PaperResult> paper = paper_timings(eval, r.ga.best);
+  const std::vector<TimedEventSchedule> timed = exact_timings(instance, relation, r.ga.best);
+  const nlohmann::json meta = {
+      {"method", "reproduce"}, {"seed", options.seed}, {"settings", settings_json(options)}};
+  for (std::size_t i = 0; i < r.ga.best.size(); ++i) {
+    const Plan plan = plan_of(instance, r.ga.best[i]);
+    // Every schedule in the table passes the verifier; the best of each kind is kept.
+    nlohmann::json m = meta;
+    m["ga_rank"] = i + 1;
+    PlanFile sync =
+        verified_plan(instance, relation, plan, sync_schedule(eval, r.ga.best[i]), "sync", m);
+    PlanFile heur = verified_plan(instance, relation, plan, paper[i].schedule, "paper-async", m);
+    PlanFile exact = verified_plan(
+        instance, relation, plan,
+        schedule_from_starts(instance, plan, timed[i].start_a, timed[i].start_b), "exact-async", m);
+    const ReproduceRow row{static_cast<int>(i + 1),
+                           r.ga.makespans[i],
+                           paper[i].timing.end,
+                           timed[i].makespan,
+                           paper[i].timing.desynchronized(),
+                           r.ga.best[i].size(),
+                           paper[i].timing.exceptional > 0};
+    r.exceptional_plans += row.exceptional;
+    r.rows.push_back(row);
+    if (i == 0) r.best_sync = std::move(sync);
+    if (i == 0 || row.paper < r.rows[r.best_paper].paper)
+      r.best_paper = i, r.best_paper_file = std::move(heur);
+    if (i == 0 || row.exact < r.rows[r.best_exact].exact)
+      r.best_exact = i, r.best_exact_file = std::move(exact);
+  }
+
+  // The collision-free relaxation: the heuristic value the paper calls "ideal", and a
+  // proven lower bound (every plan's makespan is at least this).
+  BoundOptions bopt;
+  bopt.time_limit = options.bound_time;
+  bopt.seed = options.seed;
+  r.bound = relaxation_bound(instance, bopt, control.stop).value_or(BoundReport{});
+  const double lb = r.bound.lower_bound;
+
+  // duet's own search on the exact objective, started from the relaxation's tours and all the
+  // GA plans; and what the "ideal" tours give once collisions count.
+  RelaxationSeedOptions so = options.relaxation;
+  so.seed = options.seed;
+  r.relaxation_runs = so.runs;
+  const StartPlans start = start_plans(instance, r.ga.best, so, control.stop);
+  ExactPlanTimer timer(instance, relation);
+  r.tours_exact = std::numeric_limits<double>::infinity();
+  for (std::size_t k = 0; k < start.relaxation_count; ++k)
+    r.tours_exact = std::min(r.tours_exact, timer.makespan(start.plans[k]));
+  MemeticOptions mo = options.memetic;
+  mo.seed = options.seed;
+  mo.lower_bound = lb;
+  r.memetic =
+      run_memetic(timer, start.plans, mo,
+                  Termination::after_seconds(options.memetic_time) || control.stop, nullptr);
+  r.memetic_timing = timer.schedule(r.memetic.best);
+  nlohmann::json m = meta;
+  m["method"] = "memetic";
+  m["lower_bound"] = lb;
+  m["settings"]["time_limit"] = options.memetic_time;
+  r.best_memetic =
+      verified_plan(instance, relation, r.memetic.best,
+                    schedule_from_starts(instance, r.memetic.best, r.memetic_timing.start_a,
+                                         r.memetic_timing.start_b),
+                    "exact-async", m);
+  r.seconds =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - control.start).count();
+  return r;
+}
+
+std::string reproduction_markdown(const Instance& instance, const ReproduceResult& res,
+                                  const ReproduceOptions& options, const std::string& command) {
+  const auto& rows = res.rows;
+  const double lb = res.bound.lower_bound;
+  std::vector<ReproduceRow> by_paper = rows;
+  std::stable_sort(by_paper.begin(), by_paper.end(),
+                   [](const ReproduceRow& a, const ReproduceRow& b) { return a.paper < b.paper; });
+  const ReproduceRow& r1 = rows[0];
+  const ReproduceRow& rp = rows[res.best_paper];
+  const ReproduceRow& rx = rows[res.best_exact];
+  double red_min = 1e300, red_max = 0.0, gain_sum = 0.0;
+  for (const ReproduceRow& r : rows) {
+    red_min = std::min(red_min, r.sync - r.paper);
+    red_max = std::max(red_max, r.sync - r.paper);
+    gain_sum += r.paper - r.exact;
+  }
+  const auto& ga = res.ga;
+  const auto& mem = res.memetic;
+  const auto& bound = res.bound;
+  std::ostringstream md;
+  md << "# Reproduction of Chung and Hwang (2020) on " << instance.name() << "\n\n"
+     << "Command: `" << command << "` (" << fmt(res.seconds, 1) << " s; GA " << ga.generations
+     << " generations, " << ga.evaluations << " fitness evaluations, "
+     << static_cast<long>(static_cast<double>(ga.evaluations) / std::max(1e-9, ga.seconds))
+     << "/s).\n\n"
+     << "| quantity | value |\n| --- | --- |\n"
+     << "| plans (distinct, feasible) | " << rows.size() << " |\n"
+     << "| best synchronized GA plan | " << fmt(r1.sync) << " s |\n"
+     << "| heuristic on it (GA rank 1) | " << fmt(r1.paper) << " s ("
+     << fmt(100.0 * (r1.paper - r1.sync) / r1.sync, 1) << " %) |\n"
+     << "| best heuristic result | " << fmt(rp.paper) << " s, from GA rank " << rp.rank << " (GA "
+     << fmt(rp.sync) << " s); " << fmt(100.0 * (rp.paper - r1.sync) / r1.sync, 1)
+     << " % vs the best GA plan |\n"
+     << "| its desynchronized steps | " << rp.desync << " of " << rp.steps << " |\n"
+     << "| heuristic reductions over all plans | " << fmt(red_min) << " to " << fmt(red_max)
+     << " s |\n"
+     << "| plans meeting the exceptional case (8) | " << res.exceptional_plans << " of "
+     << rows.size() << " |\n"
+     << "| best exact timing of the same plans | " << fmt(rx.exact) << " s, from GA rank "
+     << rx.rank << "; mean gain over the heuristic "
+     << fmt(gain_sum / static_cast<double>(rows.size())) << " s |\n"
+     << "| memetic search on the exact makespan (" << fmt(options.memetic_time, 0)
+     << " s, from the relaxation's tours and all GA plans) | " << fmt(mem.makespan) << " s ("
+     << fmt(100.0 * (mem.makespan - r1.sync) / r1.sync, 1)
+     << " % vs the best GA plan; gap to the bound " << fmt(100.0 * (mem.makespan - lb) / lb, 2)
+     << " %; " << mem.evaluations << " exact timings) |\n"
+     << "| \"ideal\" (heuristic value of the collision-free relaxation, not a bound) | "
+     << fmt(bound.upper_bound) << " s (" << fmt(100.0 * (bound.upper_bound - r1.sync) / r1.sync, 1)
+     << " % vs the best GA plan) |\n"
+     << "| the relaxation's tours (" << res.relaxation_runs << " heuristic runs), exactly timed | "
+     << (std::isfinite(res.tours_exact) ? fmt(res.tours_exact) + " s" : std::string("all deadlock"))
+     << " |\n"
+     << "| proven lower bound of the relaxation | " << fmt(lb) << " s (" << bound.lower_method
+     << ", " << to_string(bound.status) << ", gap " << fmt(100.0 * bound.gap, 2) << " %) |\n\n"
+     << table(rows, "Table 3: by GA rank", lb)
+     << table(by_paper, "Table 4: by heuristic result", lb);
+  return md.str();
+}
+
+std::string reproduction_csv(const ReproduceResult& res) {
+  std::ostringstream csv;
+  csv << "ga_rank,ga_total_s,heuristic_s,difference_s,exact_s,desynchronized_steps,steps,"
+         "exceptional\n";
+  for (const ReproduceRow& r : res.rows)
+    csv << r.rank << "," << fmt(r.sync, 6) << "," << fmt(r.paper, 6) << ","
+        << fmt(r.sync - r.paper, 6) << "," << fmt(r.exact, 6) << "," << r.desync << "," << r.steps
+        << "," << r.exceptional << "\n";
+  return csv.str();
+}
+
+}  // namespace duet

@@ -1,0 +1,307 @@
+#include "solvers/pipeline/solve.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <ostream>
+
+#include "model/errors.hpp"
+#include "solvers/pipeline/stages.hpp"
+#include "solvers/search/plan_timer.hpp"
+
+namespace duet {
+namespace {
+
+using Clock = std::chrono::steady_clock;
+
+const std::vector<std::string> kMethodNames = {"memetic", "sync-ga", "paper", "exact",
+                                               "relaxation"};
+
+// The settings block of plan files: what determines the plan.
+nlohmann::json settings_json(const SolveOptions& o) {
+  nlohmann::json j = {{"generations", o.ga.generations},
+                      {"population", o.ga.population},
+                      {"offspring", o.ga.offspring},
+                      {"ls_moves", o.ga.local_search_moves}};
+  if (o.time_limit < std::numeric_limits<double>::infinity()) j["time_limit"] = o.time_limit;
+  return j;
+}
+
+class Solver {
+ public:
+  Solver(const Instance& instance, const ConflictRelation& relation, const SolveOptions& options,
+         const SolveControl& control)
+      : inst_(instance), rel_(relation), opt_(options), ctl_(control), eval_(instance, relation) {
+    limit_ = options.effective_time_limit();
+    meta_ = {{"method", std::string(to_string(options.method))},
+             {"seed", options.seed},
+             {"settings", settings_json(options)}};
+    res_.method = options.method;
+  }
+
+  SolveResult run() {
+    switch (opt_.method) {
+      case Method::SyncGa:
+        sync_ga();
+        break;
+      case Method::Paper:
+        paper();
+        break;
+      case Method::Exact:
+        exact();
+        break;
+      case Method::Relaxation:
+        relaxation();
+        break;
+      case Method::Memetic:
+        memetic();
+        break;
+    }
+    res_.seconds = elapsed();
+    return std::move(res_);
+  }
+
+ private:
+  double elapsed() const {
+    return std::chrono::duration<double>(Clock::now() - ctl_.start).count();
+  }
+  // The caller's stop, or `seconds` from now.
+  Termination within(double seconds) const {
+    return Termination::after_seconds(seconds) || ctl_.stop;
+  }
+  // Records how long the phase since the last mark took.
+  void phase(const std::string& name) {
+    const double now = elapsed();
+    res_.phases.push_back({name, now - mark_});
+    mark_ = now;
+  }
+
+  void ga_start(int keep_best, double share) {
+    SyncGaOptions go = opt_.ga;
+    go.seed = opt_.seed;
+    res_.ga = run_ga_start(eval_, go, keep_best, within(share * limit_ - elapsed()), ctl_.progress);
+    meta_["status"] = to_string(res_.ga->status);
+    res_.status = res_.ga->status;
+    phase("ga");
+    if (ctl_.progress)
+      *ctl_.progress << "sync-ga: " << res_.ga->generations << " generations, "
+                     << res_.ga->evaluations << " evaluations in " << res_.ga->seconds << " s ("
+                     << static_cast<long>(static_cast<double>(res_.ga->evaluations) /
+                                          std::max(1e-9, res_.ga->seconds))
+                     << "/s)\n";
+  }
+
+  void finish(const Plan& plan, const Schedule& schedule, const std::string& timing) {
+    res_.file = verified_plan(inst_, rel_, plan, schedule, timing, meta_);
+    phase("verify");
+  }
+
+  void exact_finish(ExactPlanTimer& timer, const Plan& plan) {
+    const TimedEventSchedule s = timer.schedule(plan);
+    finish(plan, schedule_from_starts(inst_, plan, s.start_a, s.start_b), "exact-async");
+  }
+
+  void sync_ga() {
+    ga_start(1, 1.0);
+    const SyncPlan& best = res_.ga->best[0];
+    finish(plan_of(inst_, best), sync_schedule(eval_, best), "sync");
+  }
+
+  void paper() {
+    ga_start(opt_.plans, 1.0);
+    const std::vector<PaperResult> timed = paper_timings(eval_, res_.ga->best);
+    std::vector<double> ends;
+    for (const PaperResult& r : timed) ends.push_back(r.timing.end);
+    const std::size_t best = first_best(ends);
+    phase("timing");
+    meta_["ga_rank"] = best + 1;
+    meta_["ga_makespan"] = res_.ga->makespans[best];
+    meta_["desynchronized_steps"] = timed[best].timing.desynchronized();
+    finish(plan_of(inst_, res_.ga->best[best]), timed[best].schedule, "paper-async");
+  }
+
+  void exact() {
+    ga_start(opt_.plans, 1.0);
+    const std::vector<TimedEventSchedule> timed = exact_timings(inst_, rel_, res_.ga->best);
+    std::vector<double> makespans;
+    for (const TimedEventSchedule& s : timed) makespans.push_back(s.makespan);
+    const std::size_t best = first_best(makespans);
+    phase("timing");
+    const Plan plan = plan_of(inst_, res_.ga->best[best]);
+    meta_["ga_rank"] = best + 1;
+    meta_["ga_makespan"] = res_.ga->makespans[best];
+    finish(plan, schedule_from_starts(inst_, plan, timed[best].start_a, timed[best].start_b),
+           "exact-async");
+  }
+
+  void relaxation() {
+    // The baseline the memetic search starts from: the relaxation's tours, timed exactly.
+    if (!inst_.return_home())
+      throw UsageError("--method", "relaxation needs closed tours (return_home true)");
+    RelaxationSeedOptions so = opt_.relaxation;
+    so.seed = opt_.seed;
+    ExactPlanTimer timer(inst_, rel_);
+    Plan best;
+    double best_ms = std::numeric_limits<double>::infinity();
+    for (const Plan& p : relaxation_plans(inst_, so, within(limit_ - elapsed()))) {
+      const double ms = timer.makespan(p);
+      if (ms < best_ms) best_ms = ms, best = p;
+    }
+    phase("relaxation_starts");
+    if (!(best_ms < std::numeric_limits<double>::infinity()))
+      throw NoSolution("every pair of relaxation tours deadlocks");
+    res_.status = SolveStatus::Feasible;
+    exact_finish(timer, best);
+  }
+
+  void memetic() {
+    ga_start(opt_.plans, opt_.ga_share);
+    // A proven lower bound of the relaxation, for the gap and an early stop.
+    BoundOptions bopt;
+    bopt.time_limit = std::max(0.1, std::min(opt_.bound_time, opt_.bound_share * limit_));
+    bopt.seed = opt_.seed;
+    bopt.branch_and_cut = false;
+    const std::optional<BoundReport> bound =
+        relaxation_bound(inst_, bopt, Termination::interrupted());
+    const double lb = bound ? bound->lower_bound : 0.0;
+    phase("bound");
+    RelaxationSeedOptions so = opt_.relaxation;
+    so.seed = opt_.seed;
+    const StartPlans start =
+        start_plans(inst_, res_.ga->best, so, within(opt_.relaxation_share * limit_));
+    phase("relaxation_starts");
+    ExactPlanTimer timer(inst_, rel_);
+    MemeticOptions mo = opt_.memetic;
+    mo.seed = opt_.seed;
+    mo.generations = opt_.children;
+    mo.lower_bound = lb;
+    res_.search = run_memetic(timer, start.plans, mo, within(std::max(0.0, limit_ - elapsed())),
+                              ctl_.progress);
+    phase("search");
+    const MemeticResult& r = *res_.search;
+    res_.status = r.status;
+    res_.history = r.history;
+    res_.seconds_to_best = r.seconds_to_best;
+    if (lb > 0) res_.lower_bound = lb;
+    meta_["status"] = to_string(r.status);
+    meta_["children"] = r.generations;
+    meta_["timings"] = r.evaluations;
+    meta_["settings"]["children"] = opt_.children;
+    meta_["settings"]["time_limit"] = limit_;
+    exact_finish(timer, r.best);
+    if (ctl_.progress)
+      *ctl_.progress << "memetic: " << r.generations << " children, " << r.evaluations
+                     << " exact timings (" << r.skipped << " moves pruned by the bound) in "
+                     << r.seconds << " s; best found after " << r.seconds_to_best << " s\n";
+  }
+
+  const Instance& inst_;
+  const ConflictRelation& rel_;
+  const SolveOptions& opt_;
+  const SolveControl& ctl_;
+  SyncEvaluator eval_;
+  double limit_ = 0.0;
+  double mark_ = 0.0;
+  nlohmann::json meta_;
+  SolveResult res_;
+};
+
+}  // namespace
+
+std::string_view to_string(Method m) {
+  return kMethodNames[static_cast<std::size_t>(m)];
+}
+
+const std::vector<std::string>& method_names() {
+  return kMethodNames;
+}
+
+Method method_from_string(const std::string& name) {
+  for (std::size_t k = 0; k < kMethodNames.size(); ++k)
+    if (kMethodNames[k] == name) return static_cast<Method>(k);
+  throw UsageError("--method", "unknown method '" + name.substr(0, 40) + "'");
+}
+
+OptionTable SolveOptions::table() {
+  return OptionTable("solve")
+      .choice("method",
+              {kMethodNames, [this] { return std::string(to_string(method)); },
+               [this](const std::string& v) { method = method_from_string(v); }},
+              "sync-ga: the synchronized GA; paper: GA then the partially asynchronous heuristic "
+              "on the N best plans; exact: GA then the optimal timing of the N best plans' "
+              "sequences; relaxation: the collision-free relaxation's tours, timed exactly; "
+              "memetic: search on the exact makespan from both")
+      .integer("seed", seed, "random seed of the whole solve")
+      .number("time_limit", time_limit,
+              "wall-clock limit in seconds for the whole solve (the best plan so far is kept; "
+              "memetic default 60 unless --children is given)",
+              0.0, 1e9, true, true, "s")
+      .integer("plans", plans, "N: GA plans handed to the heuristic, the exact timing, the search",
+               1, 100000)
+      .integer("children", children, "memetic: limit on children (deterministic with a seed)", 1,
+               1e18)
+      .number("bound_time", bound_time, "memetic: seconds for the relaxation's lower bound", 0.0,
+              1e9, true, false, "s")
+      .number("ga_share", ga_share, "memetic: share of the time limit for the GA start", 0.0, 1.0,
+              true)
+      .number("relaxation_share", relaxation_share,
+              "memetic: share of the time limit for the relaxation's start tours", 0.0, 1.0, true)
+      .number("bound_share", bound_share, "memetic: share of the time limit for the lower bound",
+              0.0, 1.0, true);
+}
+
+void SolveOptions::validate() const {
+  SolveOptions c = *this;
+  c.table().validate();
+  c.ga.table().validate();
+  c.relaxation.table().validate();
+}
+
+double SolveOptions::effective_time_limit() const {
+  if (method == Method::Memetic && !children_limited() &&
+      !(time_limit < std::numeric_limits<double>::infinity()))
+    return kDefaultMemeticLimit;
+  return time_limit;
+}
+
+std::optional<double> SolveResult::gap() const {
+  if (!lower_bound || !(*lower_bound > 0)) return std::nullopt;
+  return (makespan() - *lower_bound) / *lower_bound;
+}
+
+SolveResult solve(const Instance& instance, const ConflictRelation& relation,
+                  const SolveOptions& options, const SolveControl& control) {
+  options.validate();
+  return Solver(instance, relation, options, control).run();
+}
+
+nlohmann::json summary_json(const SolveResult& r) {
+  nlohmann::json j = {{"method", std::string(to_string(r.method))},
+                      {"status", std::string(to_string(r.status))},
+                      {"timing", r.file.timing},
+                      {"makespan", r.makespan()},
+                      {"seconds", r.seconds}};
+  j["lower_bound"] = r.lower_bound ? nlohmann::json(*r.lower_bound) : nlohmann::json(nullptr);
+  j["gap"] = r.gap() ? nlohmann::json(*r.gap()) : nlohmann::json(nullptr);
+  nlohmann::json phases = nlohmann::json::object();
+  for (const PhaseTime& p : r.phases) phases[p.phase] = p.seconds;
+  j["phases"] = phases;
+  if (r.ga) {
+    j["ga_best"] = r.ga->makespans[0];
+    j["plans"] = r.ga->best.size();
+    j["ga"] = {{"status", std::string(to_string(r.ga->status))},
+               {"generations", r.ga->generations},
+               {"evaluations", r.ga->evaluations},
+               {"seconds", r.ga->seconds}};
+  }
+  if (r.search) {
+    j["history"] = r.history;
+    j["seconds_to_best"] = r.seconds_to_best;
+    j["search"] = {{"children", r.search->generations},
+                   {"timings", r.search->evaluations},
+                   {"pruned", r.search->skipped},
+                   {"seconds", r.search->seconds}};
+  }
+  return j;
+}
+
+}  // namespace duet

@@ -1,0 +1,110 @@
+#pragma once
+// Solving a cell as one library call: `solve(instance, relation, options, control)` runs one
+// method from start to verified plan. Everything that composes the solvers lives here once:
+// the time budget split, the best-of-N loops of the paper heuristic and the exact timing, the
+// memetic search's start plans and its bound. The CLI, the layout search and the sweeps all
+// call this; none of them composes solvers themselves.
+//
+// Methods (papers/model.md 4b-4d for the timings):
+//   sync-ga     the synchronized GA's best plan, timed in synchronized steps;
+//   paper       the GA's N best plans, each through the seed paper's partially asynchronous
+//               heuristic; the shortest is kept;
+//   exact       the GA's N best plans' sequences, each timed optimally (exact-async);
+//   relaxation  the collision-free relaxation's tours (routing heuristic), timed exactly;
+//   memetic     the memetic search on the exact makespan from both kinds of start plan.
+#include <chrono>
+#include <cstdint>
+#include <iosfwd>
+#include <limits>
+#include <optional>
+#include <string>
+#include <utility>
+#include <vector>
+
+#include "model/conflict.hpp"
+#include "model/instance.hpp"
+#include "model/options.hpp"
+#include "model/plan_file.hpp"
+#include "model/status.hpp"
+#include "solvers/core/termination.hpp"
+#include "solvers/paper/sync_ga.hpp"
+#include "solvers/search/memetic.hpp"
+#include "solvers/search/seeding.hpp"
+
+namespace duet {
+
+enum class Method { Memetic, SyncGa, Paper, Exact, Relaxation };
+std::string_view to_string(Method m);
+Method method_from_string(const std::string& name);  // throws UsageError naming --method
+const std::vector<std::string>& method_names();
+
+struct SolveOptions {
+  Method method = Method::Memetic;
+  std::uint64_t seed = 1;
+  // Seconds for the whole solve (from SolveControl::start). +inf: none; for the memetic
+  // search, none means kDefaultMemeticLimit unless a children limit is set.
+  double time_limit = std::numeric_limits<double>::infinity();
+  static constexpr double kDefaultMemeticLimit = 60.0;
+  long children = 1000000000;  // memetic: limit on children (deterministic with a seed)
+  int plans = 80;              // N: GA plans handed to the heuristic, the exact timing, the search
+  double bound_time = 10.0;    // memetic: at most this many seconds for the lower bound
+  // Memetic budget: shares of the time limit for the GA start, the relaxation's start tours
+  // and the lower bound; the search gets what is left.
+  double ga_share = 0.1;
+  double relaxation_share = 0.5;
+  double bound_share = 0.1;
+  SyncGaOptions ga;
+  RelaxationSeedOptions relaxation;
+  MemeticOptions memetic;
+
+  // The solve's own options (the components' tables are ga.table(), ...).
+  OptionTable table();
+  // Every table of the solve, validated together; throws UsageError naming the option.
+  void validate() const;
+  // The time limit in force: time_limit, or the memetic default.
+  [[nodiscard]] double effective_time_limit() const;
+  [[nodiscard]] bool children_limited() const { return children < SolveOptions{}.children; }
+};
+
+// How a caller controls a running solve: an external stop (SIGINT, a layout search's own
+// budget), where progress lines go, and when the clock started (a CLI starts it before
+// loading the instance, so that --time-limit covers the whole command).
+struct SolveControl {
+  Termination stop = Termination::interrupted();
+  std::ostream* progress = nullptr;
+  std::chrono::steady_clock::time_point start = std::chrono::steady_clock::now();
+};
+
+struct PhaseTime {
+  std::string phase;  // "ga", "bound", "relaxation_starts", "timing", "search", "verify"
+  double seconds = 0.0;
+};
+
+struct SolveResult {
+  SolveStatus status = SolveStatus::Feasible;
+  Method method = Method::Memetic;
+  PlanFile file;  // the plan, its verified schedule, the timing kind and the meta block
+  [[nodiscard]] double makespan() const { return file.schedule.makespan; }
+  std::optional<double> lower_bound;  // proven, where computed (memetic on closed tours)
+  [[nodiscard]] std::optional<double> gap() const;
+  std::vector<std::pair<double, double>> history;  // (seconds, makespan) improvements
+  double seconds_to_best = 0.0;
+  std::vector<PhaseTime> phases;
+  // The GA start (methods that run it).
+  std::optional<SyncGaResult> ga;
+  // The search (memetic): children, exact timings, pruned moves, operator counts.
+  std::optional<MemeticResult> search;
+  double seconds = 0.0;
+};
+
+// Throws NoSolution when the method finds no collision-free plan, UsageError for options
+// that do not apply (e.g. --method relaxation on open paths).
+SolveResult solve(const Instance& instance, const ConflictRelation& relation,
+                  const SolveOptions& options, const SolveControl& control = {});
+
+// The machine-readable summary of a solve (`duet solve --json`, sweep records): method,
+// status, makespan, bound and gap, history, phases and counters. Wall-clock facts live here,
+// not in the plan file, so plan files stay reproducible.
+nlohmann::json summary_json(const SolveResult& result);
+
+}  // namespace duet

@@ -1,0 +1,52 @@
+#pragma once
+// The stages that solve() and reproduce() compose, each written once: the GA start, the
+// best-of-N timings of the GA's plans, the memetic search's start plans and lower bound,
+// and the verified plan file.
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "model/conflict.hpp"
+#include "model/plan_file.hpp"
+#include "model/timed_event.hpp"
+#include "solvers/bounds/bounds.hpp"
+#include "solvers/paper/paper_heuristic.hpp"
+#include "solvers/paper/sync_ga.hpp"
+#include "solvers/search/seeding.hpp"
+
+namespace duet {
+
+// The synchronized GA keeping its `keep_best` best distinct plans; throws NoSolution when it
+// found none.
+SyncGaResult run_ga_start(const SyncEvaluator& eval, SyncGaOptions options, int keep_best,
+                          const Termination& stop, std::ostream* progress);
+
+// The seed's heuristic on each plan (STEP 5-6), and the exact timing of each plan's sequences.
+std::vector<PaperResult> paper_timings(const SyncEvaluator& eval,
+                                       const std::vector<SyncPlan>& plans);
+std::vector<TimedEventSchedule> exact_timings(const Instance& instance,
+                                              const ConflictRelation& relation,
+                                              const std::vector<SyncPlan>& plans);
+// Index of the first smallest value (the best-of-N rule: ties go to the better GA rank).
+std::size_t first_best(const std::vector<double>& values);
+
+// The memetic search's start: the relaxation's tours (first `relaxation_count` plans), then
+// the GA's plans.
+struct StartPlans {
+  std::vector<Plan> plans;
+  std::size_t relaxation_count = 0;
+};
+StartPlans start_plans(const Instance& instance, const std::vector<SyncPlan>& ga_plans,
+                       const RelaxationSeedOptions& options, const Termination& stop);
+
+// A proven lower bound of the collision-free relaxation (papers/model.md 5), or nothing for
+// open-path cells, which the relaxation does not model.
+std::optional<BoundReport> relaxation_bound(const Instance& instance, const BoundOptions& options,
+                                            const Termination& stop);
+
+// Verifies the schedule (throws std::logic_error naming the first violation: a bug, since
+// every solver's schedule must pass) and returns the plan file.
+PlanFile verified_plan(const Instance& instance, const ConflictRelation& relation, const Plan& plan,
+                       const Schedule& schedule, const std::string& timing, nlohmann::json meta);
+
+}  // namespace duet
