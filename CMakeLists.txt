@@ -27,6 +27,7 @@ set(DUET_ROOT ${CMAKE_CURRENT_SOURCE_DIR})
 
 add_subdirectory(model)
 add_subdirectory(solvers)
+add_subdirectory(bench)
 add_subdirectory(app)
 
 include(CTest)

@@ -16,12 +16,12 @@
 #include "app/command.hpp"
 #include "app/common.hpp"
 #include "app/pipeline.hpp"
+#include "bench/random_problems.hpp"
 #include "model/plan.hpp"
 #include "model/rng.hpp"
 #include "solvers/core/termination.hpp"
 #include "solvers/timing/coordination.hpp"
 #include "solvers/timing/milp.hpp"
-#include "solvers/timing/random_problem.hpp"
 
 namespace duet::app {
 namespace {
@@ -118,7 +118,7 @@ void run_cell(const BenchFlags& f) {
   }
   rows[2].first = "random plans";
   for (int k = 0; k < f.problems; ++k)
-    rows[2].second.push_back(timed_event_problem(instance, rel, random_plan(instance, rng)));
+    rows[2].second.push_back(timed_event_problem(instance, rel, bench::random_plan(instance, rng)));
   std::printf("\nPlans of %s (one core; MILP on the first %d of each row, limit %.0f s)\n\n",
               f.instance.c_str(), f.milp_problems, f.milp_time_limit);
   std::printf(
@@ -166,7 +166,7 @@ void run(const BenchFlags& f) {
     std::vector<TimedEventProblem> ps;
     double conflicts = 0;
     for (int k = 0; k < count; ++k) {
-      ps.push_back(random_cell_like_problem(rng, ops, f.threshold));
+      ps.push_back(bench::random_cell_like_problem(rng, ops, f.threshold));
       conflicts += static_cast<double>(ps.back().conflicts().size());
     }
     int feasible = 0;
@@ -204,7 +204,7 @@ void run(const BenchFlags& f) {
     Rng rng(f.ga.seed * 7 + static_cast<std::uint64_t>(ops));
     std::vector<TimedEventProblem> ps;
     for (int k = 0; k < f.milp_problems; ++k)
-      ps.push_back(random_cell_like_problem(rng, ops, f.threshold));
+      ps.push_back(bench::random_cell_like_problem(rng, ops, f.threshold));
     const MilpComparison c = compare_with_milp(solver, ps, f.milp_problems, f.milp_time_limit);
     if (Termination::interrupted().should_stop()) return;
     std::printf("| %d | %d | %d | %d | %.2f | %.1f | %.0f |\n", ops, c.total, c.decided, c.same,

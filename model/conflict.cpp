@@ -2,6 +2,8 @@
 
 #include <chrono>
 #include <cmath>
+#include <stdexcept>
+#include <string>
 #include <thread>
 
 #include "model/hash.hpp"
@@ -159,14 +161,24 @@ bool sweeps_conflict(const ArmModel& arm_a, const StateSweep& a, const ArmModel&
   return false;
 }
 
-ConflictRelation::ConflictRelation(const Instance& instance, const ConflictOptions& options,
-                                   Deferred)
-    : instance_(&instance), options_(options) {
-  if (!(options_.tolerance_mm > 0.0) || !std::isfinite(options_.tolerance_mm))
+ConflictRelation::Layout ConflictRelation::layout(const Instance& instance,
+                                                  const ConflictOptions& options) {
+  if (!(options.tolerance_mm > 0.0) || !std::isfinite(options.tolerance_mm))
     throw std::invalid_argument("tolerance: must be a finite number > 0 mm");
-  for (int arm = 0; arm < kArms; ++arm) count_[arm] = state_count(instance.nodes(arm).size());
-  dense_ = static_cast<std::uint64_t>(count_[0]) * count_[1] <= options_.dense_limit;
-  row_words_ = (count_[1] + 63) / 64;
+  Layout l;
+  for (int arm = 0; arm < kArms; ++arm) l.states[arm] = state_count(instance.nodes(arm).size());
+  l.dense = static_cast<std::uint64_t>(l.states[0]) * l.states[1] <= options.dense_limit;
+  l.row_words = (l.states[1] + 63) / 64;
+  return l;
+}
+
+ConflictRelation::ConflictRelation(const Instance& instance, const ConflictOptions& options,
+                                   const Layout& layout)
+    : instance_(&instance),
+      options_(options),
+      count_(layout.states),
+      dense_(layout.dense),
+      row_words_(layout.row_words) {
   if (!dense_) {
     const auto start = std::chrono::steady_clock::now();
     make_sweeps(0);
@@ -188,8 +200,24 @@ void ConflictRelation::make_sweeps(int table_depth) {
 }
 
 ConflictRelation::ConflictRelation(const Instance& instance, const ConflictOptions& options)
-    : ConflictRelation(instance, options, Deferred{}) {
+    : ConflictRelation(instance, options, layout(instance, options)) {
   if (dense_) build_dense();
+}
+
+std::unique_ptr<ConflictRelation> ConflictRelation::from_cached_bits(
+    const Instance& instance, const ConflictOptions& options, std::vector<std::uint64_t> bits,
+    double load_seconds) {
+  const Layout l = layout(instance, options);
+  if (!l.dense)
+    throw std::invalid_argument("conflict relation: stored bits for a relation computed on demand");
+  if (bits.size() != l.words())
+    throw std::invalid_argument("conflict relation: " + std::to_string(bits.size()) +
+                                " stored words, expected " + std::to_string(l.words()));
+  std::unique_ptr<ConflictRelation> rel(new ConflictRelation(instance, options, l));
+  rel->bits_ = std::move(bits);
+  rel->build_seconds_ = load_seconds;
+  rel->from_cache_ = true;
+  return rel;
 }
 
 bool ConflictRelation::compute(std::uint32_t ia, std::uint32_t ib) const {
@@ -251,12 +279,6 @@ void ConflictRelation::build_dense() {
   });
   for (auto& sweeps : sweeps_) std::vector<StateSweep>().swap(sweeps);
   build_seconds_ = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-}
-
-void ConflictRelation::adopt_bits(std::vector<std::uint64_t> bits, double load_seconds) {
-  bits_ = std::move(bits);
-  build_seconds_ = load_seconds;
-  from_cache_ = true;
 }
 
 std::uint64_t* ConflictRelation::memo_row(std::uint32_t ia, bool create) const {

@@ -84,11 +84,31 @@ bool sweeps_conflict(const ArmModel& arm_a, const StateSweep& a, const ArmModel&
                      const StateSweep& b, double margin, double tolerance,
                      ConflictWitness* witness = nullptr);
 
+// Immutable once made: built by the constructor or, for the disk cache, made from stored bits
+// by from_cached_bits (only the on-demand memo changes later, behind a mutex).
 class ConflictRelation {
  public:
   // Builds the relation: dense (every pair precomputed in parallel) when the pair count
-  // is at most options.dense_limit, otherwise on demand (memoized).
+  // is at most options.dense_limit, otherwise on demand (memoized). Throws
+  // std::invalid_argument unless the tolerance is a finite number > 0.
   ConflictRelation(const Instance& instance, const ConflictOptions& options);
+
+  // The sizes the relation of `instance` has under `options`, without testing a pair: dense or
+  // on demand, states per arm, words per row of dense bits. Throws as the constructor does.
+  struct Layout {
+    bool dense = true;
+    std::array<std::uint32_t, kArms> states{};
+    std::size_t row_words = 0;
+    [[nodiscard]] std::size_t words() const { return row_words * states[0]; }  // dense bits
+  };
+  [[nodiscard]] static Layout layout(const Instance& instance, const ConflictOptions& options);
+
+  // The dense relation from bits stored earlier (the disk cache, which checks them against
+  // cache_key): `load_seconds` becomes build_seconds(). Throws std::invalid_argument unless the
+  // layout is dense and `bits` has layout().words() words.
+  [[nodiscard]] static std::unique_ptr<ConflictRelation> from_cached_bits(
+      const Instance& instance, const ConflictOptions& options, std::vector<std::uint64_t> bits,
+      double load_seconds);
 
   [[nodiscard]] bool conflict(ArmState a, ArmState b) const;
   // Dense relations only: the bits of A's state `a` against every B state, for callers that
@@ -116,15 +136,11 @@ class ConflictRelation {
   // Raw dense bits (row per A state, `row_words()` words a row) for the cache.
   [[nodiscard]] const std::vector<std::uint64_t>& bits() const { return bits_; }
   [[nodiscard]] std::size_t row_words() const { return row_words_; }
-  // Adopts bits read from the cache (sizes already checked by the caller).
-  void adopt_bits(std::vector<std::uint64_t> bits, double load_seconds);
-
-  // Constructs without building, for the cache loader.
-  struct Deferred {};
-  ConflictRelation(const Instance& instance, const ConflictOptions& options, Deferred);
-  void build_dense();
 
  private:
+  // Sizes, and the sweeps when on demand; the dense bits are left to the caller.
+  ConflictRelation(const Instance& instance, const ConflictOptions& options, const Layout& layout);
+  void build_dense();
   bool compute(std::uint32_t ia, std::uint32_t ib) const;
   void make_sweeps(int table_depth);
 

@@ -27,16 +27,16 @@ std::uint64_t checksum(const std::vector<std::uint64_t>& words) {
 }
 
 // Reads and checks a cache file; returns the reason on rejection.
-std::string read_cache(const std::string& path, const ConflictRelation& rel, std::uint64_t key,
-                       std::vector<std::uint64_t>& out) {
+std::string read_cache(const std::string& path, const ConflictRelation::Layout& layout,
+                       std::uint64_t key, std::vector<std::uint64_t>& out) {
   std::ifstream in(path, std::ios::binary);
   if (!in) return "missing";
   Header h{};
   if (!in.read(reinterpret_cast<char*>(&h), sizeof h)) return "truncated header";
   if (std::memcmp(h.magic, kMagic, sizeof kMagic) != 0) return "not a duet relation cache";
   if (h.key != key) return "stale (key mismatch)";
-  const std::uint64_t words = rel.row_words() * rel.states(0);
-  if (h.states_a != rel.states(0) || h.states_b != rel.states(1) || h.words != words)
+  const std::uint64_t words = layout.words();
+  if (h.states_a != layout.states[0] || h.states_b != layout.states[1] || h.words != words)
     return "size mismatch";
   out.resize(words);
   if (!in.read(reinterpret_cast<char*>(out.data()),
@@ -83,6 +83,10 @@ std::string default_cache_directory() {
   return ".duet-cache";
 }
 
+std::string relation_cache_file(const std::string& directory, std::uint64_t key) {
+  return directory + "/relation-" + to_hex(key) + ".bin";
+}
+
 const char* to_string(CacheOutcome c) {
   switch (c) {
     case CacheOutcome::Disabled:
@@ -101,28 +105,26 @@ LoadedRelation load_or_build_relation(const Instance& instance, const ConflictOp
                                       const CacheOptions& cache) {
   LoadedRelation out;
   const auto start = std::chrono::steady_clock::now();
-  out.relation =
-      std::make_unique<ConflictRelation>(instance, options, ConflictRelation::Deferred{});
-  ConflictRelation& rel = *out.relation;
-  if (!rel.dense()) return out;
-  if (cache.directory.empty()) {
-    rel.build_dense();
+  const ConflictRelation::Layout layout = ConflictRelation::layout(instance, options);
+  if (!layout.dense || cache.directory.empty()) {
+    out.relation = std::make_unique<ConflictRelation>(instance, options);
     return out;
   }
   const std::uint64_t key = ConflictRelation::cache_key(instance, options);
-  out.cache_file = cache.directory + "/relation-" + to_hex(key) + ".bin";
+  out.cache_file = relation_cache_file(cache.directory, key);
   std::vector<std::uint64_t> bits;
-  const std::string problem = read_cache(out.cache_file, rel, key, bits);
+  const std::string problem = read_cache(out.cache_file, layout, key, bits);
   if (problem.empty()) {
-    rel.adopt_bits(std::move(bits),
-                   std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count());
+    out.relation = ConflictRelation::from_cached_bits(
+        instance, options, std::move(bits),
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count());
     out.cache = CacheOutcome::Hit;
     return out;
   }
   out.cache = problem == "missing" ? CacheOutcome::Miss : CacheOutcome::Rebuilt;
   if (problem != "missing") out.cache_problem = problem;
-  rel.build_dense();
-  write_cache(out.cache_file, rel, key);
+  out.relation = std::make_unique<ConflictRelation>(instance, options);
+  write_cache(out.cache_file, *out.relation, key);
   return out;
 }
 

@@ -25,17 +25,6 @@ void validate_plan(const Instance& instance, const Plan& plan) {
                                   (seen[t] ? " is done twice" : " is never done"));
 }
 
-Plan random_plan(const Instance& instance, Rng& rng) {
-  Plan p;
-  for (int task = 0; task < instance.num_tasks(); ++task) {
-    const bool a = instance.nodes(0).node_of_task[static_cast<std::size_t>(task)] >= 0;
-    const bool b = instance.nodes(1).node_of_task[static_cast<std::size_t>(task)] >= 0;
-    p.tasks[a && b ? static_cast<std::size_t>(rng.index(2)) : (a ? 0u : 1u)].push_back(task);
-  }
-  for (auto& s : p.tasks) rng.shuffle(s.begin(), s.end());
-  return p;
-}
-
 std::vector<Operation> operation_chain(const Instance& instance, int arm,
                                        const std::vector<int>& tasks) {
   const ArmNodes& nodes = instance.nodes(arm);

@@ -32,10 +32,6 @@ struct Plan {
 // that may serve it.
 void validate_plan(const Instance& instance, const Plan& plan);
 
-// A uniformly random valid plan: each shared task to a random arm, each sequence shuffled
-// (for benchmarks and tests: such plans have dense conflicts).
-Plan random_plan(const Instance& instance, Rng& rng);
-
 enum class OpKind { Move, Work };
 
 struct Operation {

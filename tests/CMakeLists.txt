@@ -3,7 +3,7 @@
 file(GLOB_RECURSE DUET_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*/*.cpp)
 add_executable(duet_tests main.cpp ${DUET_TEST_SOURCES})
 target_include_directories(duet_tests PRIVATE ${DUET_ROOT})
-target_link_libraries(duet_tests PRIVATE duet_model duet_plot duet_timing duet_paper duet_bounds duet_search Catch2::Catch2)
+target_link_libraries(duet_tests PRIVATE duet_model duet_plot duet_timing duet_paper duet_bounds duet_search duet_bench_support Catch2::Catch2)
 target_compile_definitions(duet_tests PRIVATE
   DUET_SOURCE_DIR="${DUET_ROOT}" DUET_BINARY="$<TARGET_FILE:duet>")
 add_dependencies(duet_tests duet)

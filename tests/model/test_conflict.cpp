@@ -5,7 +5,6 @@
 #include "model/conflict.hpp"
 #include "model/conflict_cache.hpp"
 #include "model/generators.hpp"
-#include "model/hash.hpp"
 #include "model/rng.hpp"
 #include "tests/support.hpp"
 
@@ -259,10 +258,43 @@ TEST_CASE("the relation cache is trusted only when intact and current",
   const Instance moved = Instance::from_json(j);
   CHECK(ConflictRelation::cache_key(moved, opts) != ConflictRelation::cache_key(inst, opts));
   // A stale file under the current key's name is rejected by its embedded key.
-  const auto moved_file =
-      dir + "/relation-" + to_hex(ConflictRelation::cache_key(moved, opts)) + ".bin";
+  const auto moved_file = relation_cache_file(dir, ConflictRelation::cache_key(moved, opts));
   std::filesystem::copy_file(file, moved_file, std::filesystem::copy_options::overwrite_existing);
   const auto stale = load_or_build_relation(moved, opts, cache);
   CHECK(stale.cache == CacheOutcome::Rebuilt);
   CHECK(stale.cache_problem == "stale (key mismatch)");
+}
+
+TEST_CASE("a relation made from stored bits is checked against the instance's sizes",
+          "[model][conflict][cache]") {
+  const Instance inst = Instance::load(test::source_path("tests/data/tiny.json"));
+  const ConflictOptions opts;
+  const ConflictRelation built(inst, opts);
+  const ConflictRelation::Layout layout = ConflictRelation::layout(inst, opts);
+  CHECK(layout.dense == built.dense());
+  CHECK(layout.states[0] == built.states(0));
+  CHECK(layout.states[1] == built.states(1));
+  CHECK(layout.row_words == built.row_words());
+  CHECK(layout.words() == built.bits().size());
+
+  const auto copy = ConflictRelation::from_cached_bits(inst, opts, built.bits(), 0.5);
+  CHECK(copy->loaded_from_cache());
+  CHECK(copy->build_seconds() == 0.5);
+  CHECK(copy->bits() == built.bits());
+  for (const ArmState a : all_states(inst.nodes(0).size()))
+    for (const ArmState b : all_states(inst.nodes(1).size()))
+      CHECK(copy->conflict(a, b) == built.conflict(a, b));
+
+  auto shorter = built.bits();
+  shorter.pop_back();
+  CHECK_THROWS_AS(ConflictRelation::from_cached_bits(inst, opts, shorter, 0.0),
+                  std::invalid_argument);
+  ConflictOptions on_demand = opts;
+  on_demand.dense_limit = 0;
+  CHECK_FALSE(ConflictRelation::layout(inst, on_demand).dense);
+  CHECK_THROWS_AS(ConflictRelation::from_cached_bits(inst, on_demand, built.bits(), 0.0),
+                  std::invalid_argument);
+  ConflictOptions bad = opts;
+  bad.tolerance_mm = 0.0;
+  CHECK_THROWS_AS(ConflictRelation::layout(inst, bad), std::invalid_argument);
 }

@@ -3,6 +3,7 @@
 // dense and on-demand relations.
 #include <catch2/catch.hpp>
 
+#include "bench/random_problems.hpp"
 #include "model/generators.hpp"
 #include "model/problem_builder.hpp"
 #include "model/rng.hpp"
@@ -31,7 +32,7 @@ Plan neighbour(const Instance& inst, const Plan& base, Rng& rng) {
 void check_chain_of_plans(const Instance& inst, const ConflictRelation& rel, int steps) {
   TimedEventBuilder builder(inst, rel);
   Rng rng(99);
-  Plan base = random_plan(inst, rng);
+  Plan base = bench::random_plan(inst, rng);
   builder.set_base(base);
   for (int k = 0; k < steps; ++k) {
     const Plan p = neighbour(inst, base, rng);
@@ -41,7 +42,7 @@ void check_chain_of_plans(const Instance& inst, const ConflictRelation& rel, int
       builder.set_base(base);
     }
   }
-  const Plan other = random_plan(inst, rng);  // unrelated to the base
+  const Plan other = bench::random_plan(inst, rng);  // unrelated to the base
   CHECK(builder.build(other) == timed_event_problem(inst, rel, other));
 }
 

@@ -3,6 +3,7 @@
 #include <functional>
 #include <limits>
 
+#include "bench/random_problems.hpp"
 #include "model/generators.hpp"
 #include "model/rng.hpp"
 #include "model/verify.hpp"
@@ -65,7 +66,7 @@ TEST_CASE("the DP alignment is the best synchronized layout of fixed sequences",
   Rng rng(5);
   int with_conflicts = 0;
   for (int trial = 0; trial < 60; ++trial) {
-    const Plan plan = random_plan(cell.instance, rng);
+    const Plan plan = bench::random_plan(cell.instance, rng);
     // Keep the enumeration small: at most 4 + 4 tasks.
     if (plan.tasks[0].size() > 4 || plan.tasks[1].size() > 4) continue;
     std::array<std::vector<int>, kArms> dest;

@@ -7,11 +7,11 @@
 #include <string>
 #include <vector>
 
+#include "bench/random_problems.hpp"
 #include "model/generators.hpp"
 #include "model/plan.hpp"
 #include "model/rng.hpp"
 #include "solvers/timing/coordination.hpp"
-#include "solvers/timing/random_problem.hpp"
 #include "tests/timing/reference_coordination.hpp"
 
 using namespace duet;
@@ -72,7 +72,7 @@ TEST_CASE("bound-pruned solver equals the reference on cell-like problems", "[ti
     const int ops = 20 + static_cast<int>(rng.index(41));  // 20..60 ops per chain
     // Denser (lower threshold) problems are often infeasible; both kinds are compared.
     const double threshold = rng.uniform(1.1, 1.9);
-    const auto p = random_cell_like_problem(rng, ops, threshold);
+    const auto p = bench::random_cell_like_problem(rng, ops, threshold);
     check_against_reference(solver, p, t);
     if (std::isinf(solver.makespan(p))) ++infeasible;
   }
@@ -86,14 +86,14 @@ TEST_CASE("bound-pruned solver equals the reference on general random problems",
   Rng rng(8080);
   Timing t;
   for (int trial = 0; trial < 3000; ++trial) {
-    RandomTimingSpec spec;
+    bench::RandomTimingSpec spec;
     spec.n = 1 + static_cast<int>(rng.index(40));
     spec.m = 1 + static_cast<int>(rng.index(40));
     spec.density = rng.chance(0.5) ? rng.uniform(0.0, 0.05) : rng.uniform(0.0, 0.3);
     spec.zero_share = rng.chance(0.5) ? 0.0 : rng.uniform(0.1, 0.6);
     spec.dyadic = rng.chance(0.5);
     spec.end_conflicts = rng.chance(0.2);
-    check_against_reference(solver, random_timing_problem(rng, spec), t);
+    check_against_reference(solver, bench::random_timing_problem(rng, spec), t);
   }
   WARN("general random, " << report(t));
 }
@@ -106,7 +106,7 @@ TEST_CASE("bound-pruned solver equals the reference on paper102 plans", "[timing
   Timing random_plans, perturbed;
   Plan base;
   for (int trial = 0; trial < 150; ++trial) {
-    const Plan plan = random_plan(inst, rng);
+    const Plan plan = bench::random_plan(inst, rng);
     if (trial == 0) base = plan;
     check_against_reference(solver, timed_event_problem(inst, rel, plan), random_plans);
   }
@@ -130,13 +130,13 @@ TEST_CASE("a cutoff returns the optimum when it is below, +infinity when above",
   Rng rng(4242);
   int below = 0, above = 0;
   for (int trial = 0; trial < 2000; ++trial) {
-    RandomTimingSpec spec;
+    bench::RandomTimingSpec spec;
     spec.n = 1 + static_cast<int>(rng.index(30));
     spec.m = 1 + static_cast<int>(rng.index(30));
     spec.density = rng.uniform(0.0, 0.2);
     spec.zero_share = rng.chance(0.5) ? 0.0 : 0.3;
     spec.dyadic = rng.chance(0.5);
-    const auto p = random_timing_problem(rng, spec);
+    const auto p = bench::random_timing_problem(rng, spec);
     const double ref = reference_makespan(p);
     if (std::isinf(ref)) {
       CHECK(std::isinf(solver.makespan(p, 1e9)));

@@ -8,9 +8,9 @@
 #include <sstream>
 #include <string>
 
-#include "solvers/timing/brute_force.hpp"
 #include "solvers/timing/coordination.hpp"
 #include "solvers/timing/milp.hpp"
+#include "tests/timing/brute_force.hpp"
 
 using namespace duet;
 

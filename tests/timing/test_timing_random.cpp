@@ -4,11 +4,11 @@
 #include <cmath>
 #include <sstream>
 
+#include "bench/random_problems.hpp"
 #include "model/rng.hpp"
-#include "solvers/timing/brute_force.hpp"
 #include "solvers/timing/coordination.hpp"
 #include "solvers/timing/milp.hpp"
-#include "solvers/timing/random_problem.hpp"
+#include "tests/timing/brute_force.hpp"
 
 using namespace duet;
 
@@ -31,7 +31,7 @@ TEST_CASE("exact solver agrees with the brute-force search on random problems", 
   Rng rng(20240601);
   int compared = 0, skipped = 0, infeasible = 0;
   for (int trial = 0; trial < 20000; ++trial) {
-    RandomTimingSpec spec;
+    bench::RandomTimingSpec spec;
     spec.n = 1 + rng.index(trial < 8000 ? 6 : 12);
     spec.m = 1 + rng.index(trial < 8000 ? 6 : 12);
     spec.density = kDensities[rng.index(9)];
@@ -41,7 +41,7 @@ TEST_CASE("exact solver agrees with the brute-force search on random problems", 
     spec.zero_share = rng.chance(0.5) ? 0.0 : rng.uniform(0.1, 0.6);
     spec.dyadic = rng.chance(0.5);
     spec.end_conflicts = rng.chance(0.3);
-    const auto p = random_timing_problem(rng, spec);
+    const auto p = bench::random_timing_problem(rng, spec);
     const auto ref = brute_force(p, 200000);
     if (ref.status == SolveStatus::Error) {
       ++skipped;
@@ -73,13 +73,13 @@ TEST_CASE("brute-force search agrees with full enumeration of orientations", "[t
   Rng rng(77);
   int compared = 0;
   for (int trial = 0; trial < 600; ++trial) {
-    RandomTimingSpec spec;
+    bench::RandomTimingSpec spec;
     spec.n = 1 + rng.index(4);
     spec.m = 1 + rng.index(4);
     spec.density = kDensities[rng.index(9)];
     spec.zero_share = rng.uniform(0.0, 0.5);
     spec.dyadic = rng.chance(0.5);
-    const auto p = random_timing_problem(rng, spec);
+    const auto p = bench::random_timing_problem(rng, spec);
     const auto all = enumerate_orientations(p, 11);
     if (all.status == SolveStatus::Error) continue;
     const auto bb = brute_force(p);
@@ -96,13 +96,13 @@ TEST_CASE("exact solver agrees with the CBC MILP on small random problems", "[ti
   Rng rng(4242);
   int optimal = 0;
   for (int trial = 0; trial < 300; ++trial) {
-    RandomTimingSpec spec;
+    bench::RandomTimingSpec spec;
     spec.n = 1 + rng.index(7);
     spec.m = 1 + rng.index(7);
     spec.density = kDensities[rng.index(7)];
     spec.zero_share = rng.uniform(0.0, 0.4);
     spec.dyadic = rng.chance(0.3);
-    const auto p = random_timing_problem(rng, spec);
+    const auto p = bench::random_timing_problem(rng, spec);
     const auto exact = solver.solve(p);
     TimingMilpOptions opt;
     opt.time_limit = 20.0;
@@ -124,7 +124,7 @@ TEST_CASE("exact solver is consistent on larger cell-like problems", "[timing]")
   CoordinationSolver solver;
   Rng rng(99);
   for (int trial = 0; trial < 200; ++trial) {
-    const auto p = random_cell_like_problem(rng, 9 + 2 * rng.index(20));
+    const auto p = bench::random_cell_like_problem(rng, 9 + 2 * rng.index(20));
     const auto s = solver.solve(p);
     INFO(describe(p));
     if (s.status == SolveStatus::Infeasible) continue;

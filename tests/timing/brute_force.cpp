@@ -1,4 +1,4 @@
-#include "solvers/timing/brute_force.hpp"
+#include "tests/timing/brute_force.hpp"
 
 #include <algorithm>
 #include <cmath>

@@ -1,21 +1,12 @@
-#pragma once
-// Random timed-event problems for the tests and the benchmark (deterministic given the Rng).
+#include "bench/random_problems.hpp"
+
 #include <algorithm>
+#include <utility>
+#include <vector>
 
-#include "model/rng.hpp"
-#include "model/timed_event.hpp"
+namespace duet::bench {
 
-namespace duet {
-
-struct RandomTimingSpec {
-  int n = 5, m = 5;
-  double density = 0.2;       // probability that a given (i, j) pair of a kind conflicts
-  double zero_share = 0.2;    // probability that a duration is exactly 0
-  bool dyadic = false;        // durations in {0.25, 0.5, ..., 3}: exact sums, many exact ties
-  bool end_conflicts = true;  // allow point-point conflicts at (0, 0) and (n, m)
-};
-
-inline TimedEventProblem random_timing_problem(Rng& rng, const RandomTimingSpec& spec) {
+TimedEventProblem random_timing_problem(Rng& rng, const RandomTimingSpec& spec) {
   auto duration = [&] {
     if (rng.chance(spec.zero_share)) return 0.0;
     if (spec.dyadic) return 0.25 * static_cast<double>(1 + rng.index(12));
@@ -37,12 +28,7 @@ inline TimedEventProblem random_timing_problem(Rng& rng, const RandomTimingSpec&
   return TimedEventProblem(std::move(a), std::move(b), std::move(c));
 }
 
-// A cell-like problem: moves alternate with zero-duration work ops; every state of each arm has a
-// depth into the shared middle of the cell (a random walk in [0, 1]) and two states conflict when
-// both are deep enough. Points take the depth of the pose they stand at (the end of the move
-// into them), so conflicts come in the clustered blocks a real cell shows.
-inline TimedEventProblem random_cell_like_problem(Rng& rng, int ops_per_arm,
-                                                  double threshold = 1.5) {
+TimedEventProblem random_cell_like_problem(Rng& rng, int ops_per_arm, double threshold) {
   auto chain = [&](std::vector<double>& dur, std::vector<double>& op_depth,
                    std::vector<double>& pt_depth) {
     const double home = rng.uniform(0.0, 0.3);
@@ -76,4 +62,15 @@ inline TimedEventProblem random_cell_like_problem(Rng& rng, int ops_per_arm,
   return TimedEventProblem(std::move(a), std::move(b), std::move(c));
 }
 
-}  // namespace duet
+Plan random_plan(const Instance& instance, Rng& rng) {
+  Plan p;
+  for (int task = 0; task < instance.num_tasks(); ++task) {
+    const bool a = instance.nodes(0).node_of_task[static_cast<std::size_t>(task)] >= 0;
+    const bool b = instance.nodes(1).node_of_task[static_cast<std::size_t>(task)] >= 0;
+    p.tasks[a && b ? static_cast<std::size_t>(rng.index(2)) : (a ? 0u : 1u)].push_back(task);
+  }
+  for (auto& s : p.tasks) rng.shuffle(s.begin(), s.end());
+  return p;
+}
+
+}  // namespace duet::bench
