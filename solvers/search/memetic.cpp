@@ -1,13 +1,15 @@
 #include "solvers/search/memetic.hpp"
 
 #include <algorithm>
-#include <array>
 #include <chrono>
 #include <cmath>
+#include <memory>
 #include <ostream>
 
 #include "model/rng.hpp"
 #include "solvers/core/crossover.hpp"
+#include "solvers/search/late_acceptance.hpp"
+#include "solvers/search/operators/registry.hpp"
 
 namespace duet {
 namespace {
@@ -15,172 +17,96 @@ namespace {
 struct Member {
   Plan plan;
   double makespan = 0.0;
-  double busy = 0.0;  // both arms' busy time: the tie-breaker between equal makespans
+  ArmTimes arm_busy{};  // full passes (ExactPlanTimer::busy_time)
+  double busy = 0.0;    // both arms' busy time: the tie-breaker between equal makespans
 };
+
+Cost cost(const Member& m) {
+  return {m.makespan, m.busy};
+}
 
 class Memetic {
  public:
   Memetic(ExactPlanTimer& timer, const MemeticOptions& opt)
-      : timer_(timer), inst_(timer.instance()), opt_(opt), rng_(opt.seed) {}
-
-  double busy(const Plan& p) const {
-    return timer_.busy_time(0, p.tasks[0]) + timer_.busy_time(1, p.tasks[1]);
+      : timer_(timer),
+        inst_(timer.instance()),
+        opt_(opt),
+        rng_(opt.seed),
+        moves_(local_search_moves(inst_)),
+        ruin_(make_ruin_and_recreate(
+            inst_, RuinOptions{opt.ruin_min_tasks, opt.ruin_divisor, opt.cost_epsilon})) {
+    for (const auto& m : moves_) stats_.push_back({std::string(m->name())});
+    ruin_stats_.name = ruin_->name();
   }
 
-  // One random neighbour of p (false when the drawn move does not apply).
-  bool neighbour(Plan& p) {
+  ArmTimes arm_busy(const Plan& p) const {
+    return {timer_.busy_time(0, p.tasks[0]), timer_.busy_time(1, p.tasks[1])};
+  }
+
+  // Sets the busy times of m from full passes.
+  void time_busy(Member& m) const {
+    m.arm_busy = arm_busy(m.plan);
+    m.busy = m.arm_busy[0] + m.arm_busy[1];
+  }
+
+  // One random neighbour of p: the arm, then the move, then the move's own draws. Returns
+  // the move's index, or -1 when the drawn move does not apply. `busy` follows as a delta.
+  int neighbour(Plan& p, ArmTimes& busy) {
     const int a = rng_.index(kArms);
-    auto& s = p.tasks[a];
-    const int n = static_cast<int>(s.size());
-    switch (rng_.index(5)) {
-      case 0: {  // relocate within the arm
-        if (n < 2) return false;
-        const int i = rng_.index(n), j = rng_.index(n);
-        if (i == j) return false;
-        const int t = s[i];
-        s.erase(s.begin() + i);
-        s.insert(s.begin() + j, t);
-        return true;
-      }
-      case 1: {  // swap within the arm
-        if (n < 2) return false;
-        const int i = rng_.index(n), j = rng_.index(n);
-        if (i == j) return false;
-        std::swap(s[i], s[j]);
-        return true;
-      }
-      case 2: {  // reverse a segment (2-opt)
-        if (n < 3) return false;
-        int i = rng_.index(n), j = rng_.index(n);
-        if (i > j) std::swap(i, j);
-        if (j - i < 1) return false;
-        std::reverse(s.begin() + i, s.begin() + j + 1);
-        return true;
-      }
-      case 3: {  // hand a shared task to the other arm
-        if (n < 1) return false;
-        const int i = rng_.index(n);
-        const int t = s[i];
-        if (inst_.nodes(1 - a).node_of_task[t] < 0) return false;
-        auto& o = p.tasks[1 - a];
-        s.erase(s.begin() + i);
-        o.insert(o.begin() + rng_.index(static_cast<int>(o.size()) + 1), t);
-        return true;
-      }
-      default: {  // exchange two shared tasks between the arms
-        auto& o = p.tasks[1 - a];
-        if (n < 1 || o.empty()) return false;
-        const int i = rng_.index(n), j = rng_.index(static_cast<int>(o.size()));
-        if (inst_.nodes(1 - a).node_of_task[s[i]] < 0 || inst_.nodes(a).node_of_task[o[j]] < 0)
-          return false;
-        std::swap(s[i], o[j]);
-        return true;
-      }
-    }
+    const int k = rng_.index(static_cast<int>(moves_.size()));
+    return moves_[static_cast<std::size_t>(k)]->apply(p, a, busy, rng_) ? k : -1;
   }
 
-  // Busy time added to arm a by doing task t between positions q - 1 and q of sequence s.
-  double insertion_cost(int a, const std::vector<int>& s, std::size_t q, int t) const {
-    const ArmNodes& nodes = inst_.nodes(a);
-    auto node = [&](int task) { return nodes.node_of_task[static_cast<std::size_t>(task)]; };
-    const int prev = q == 0 ? 0 : node(s[q - 1]);
-    const int v = node(t);
-    const double work = inst_.tasks()[static_cast<std::size_t>(t)].work.value();
-    if (q == s.size() && !inst_.return_home()) return nodes.travel_time(prev, v).value() + work;
-    const int next = q == s.size() ? 0 : node(s[q]);
-    return nodes.travel_time(prev, v).value() + work + nodes.travel_time(v, next).value() -
-           nodes.travel_time(prev, next).value();
-  }
-
-  // Ruin and recreate (Schrimpf et al. 2000): remove a few tasks that lie close together
-  // (where the arms compete), then put each back where it raises the longer arm's busy time
-  // least (collision-blind; the local search that follows times it exactly).
-  void ruin_and_recreate(Plan& p) {
-    const int n = inst_.num_tasks();
-    const int k = 2 + rng_.index(std::max(1, n / 10));
-    const Vec2 centre = inst_.tasks()[static_cast<std::size_t>(rng_.index(n))].point;
-    std::vector<int> order(static_cast<std::size_t>(n));
-    for (int t = 0; t < n; ++t) order[static_cast<std::size_t>(t)] = t;
-    std::stable_sort(order.begin(), order.end(), [&](int x, int y) {
-      return (inst_.tasks()[static_cast<std::size_t>(x)].point - centre).squaredNorm() <
-             (inst_.tasks()[static_cast<std::size_t>(y)].point - centre).squaredNorm();
-    });
-    order.resize(static_cast<std::size_t>(std::min(k, n)));
-    for (auto& s : p.tasks)
-      std::erase_if(s,
-                    [&](int t) { return std::find(order.begin(), order.end(), t) != order.end(); });
-    rng_.shuffle(order.begin(), order.end());
-    std::array<double, kArms> busy{timer_.busy_time(0, p.tasks[0]),
-                                   timer_.busy_time(1, p.tasks[1])};
-    for (const int t : order) {
-      int best_arm = -1;
-      std::size_t best_q = 0;
-      double best_max = 0, best_add = 0;
-      for (int a = 0; a < kArms; ++a) {
-        if (inst_.nodes(a).node_of_task[static_cast<std::size_t>(t)] < 0) continue;
-        const auto& s = p.tasks[static_cast<std::size_t>(a)];
-        for (std::size_t q = 0; q <= s.size(); ++q) {
-          const double add = insertion_cost(a, s, q, t);
-          const double mx = std::max(busy[static_cast<std::size_t>(a)] + add,
-                                     busy[static_cast<std::size_t>(1 - a)]);
-          if (best_arm < 0 || mx < best_max - 1e-12 || (mx <= best_max + 1e-12 && add < best_add)) {
-            best_arm = a, best_q = q, best_max = mx, best_add = add;
-          }
-        }
-      }
-      auto& s = p.tasks[static_cast<std::size_t>(best_arm)];  // every task has an arm
-      s.insert(s.begin() + static_cast<std::ptrdiff_t>(best_q), t);
-      busy[static_cast<std::size_t>(best_arm)] += best_add;
-    }
-  }
-
-  // (makespan, busy time), compared lexicographically: between equal makespans the plan
-  // with less total busy time leaves more room to the next improvement.
-  using Cost = std::pair<double, double>;
-  static bool better(const Cost& x, const Cost& y) {
-    return x.first < y.first - 1e-12 || (x.first <= y.first + 1e-12 && x.second < y.second - 1e-12);
-  }
-
-  // Late-acceptance hill climbing (Burke and Bykov 2017): a move is accepted when its cost
-  // is no worse than the current one or than the current cost `late` moves ago, which lets
-  // the search leave the plateaus a makespan objective is made of. A move whose busy-time
-  // bound already exceeds that threshold is skipped without timing it. `m` ends as the best
-  // plan seen.
+  // Late-acceptance hill climbing. A move whose busy-time bound already exceeds the
+  // acceptance threshold is skipped without timing it. `m` ends as the best plan seen.
   void improve(Member& m, const Termination& stop) {
-    constexpr int kLate = 40;
+    const double eps = opt_.cost_epsilon;
     Member cur = m;
     timer_.set_base(cur.plan);  // most moves change one arm of it
-    std::vector<Cost> late(kLate, Cost{m.makespan, m.busy});
+    LateAcceptance late(opt_.late_acceptance_length, cost(m), eps);
+    Plan cand;  // reused: assigning into its buffers saves allocations on skipped moves
     for (int it = 0; it < opt_.local_search_moves; ++it) {
-      if ((it & 31) == 0 && stop.should_stop()) return;
-      Cost& slot = late[static_cast<std::size_t>(it % kLate)];
-      const Cost now{cur.makespan, cur.busy};
-      const Cost threshold = better(now, slot) ? slot : now;
-      Plan cand = cur.plan;
-      if (!neighbour(cand)) continue;
-      const double ta = timer_.busy_time(0, cand.tasks[0]);
-      const double tb = timer_.busy_time(1, cand.tasks[1]);
-      if (std::max(ta, tb) > threshold.first + 1e-12) {  // exact >= busy-time bound
+      if (it % opt_.stop_check_interval == 0 && stop.should_stop()) return;
+      const Cost now = cost(cur);
+      const Cost threshold = late.threshold(it, now);
+      cand = cur.plan;
+      ArmTimes busy = cur.arm_busy;
+      const int k = neighbour(cand, busy);
+      if (k < 0) continue;
+      OperatorStats& stats = stats_[static_cast<std::size_t>(k)];
+      ++stats.applied;
+      // exact >= busy-time bound. The delta decides alone only when clearly above the
+      // limit, so that every decision is the full pass's.
+      const double limit = threshold.makespan + eps;
+      if (std::max(busy[0], busy[1]) > limit + opt_.delta_margin) {
         ++skipped_;
         continue;
       }
-      const double b = ta + tb;
+      busy = arm_busy(cand);
+      if (std::max(busy[0], busy[1]) > limit) {
+        ++skipped_;
+        continue;
+      }
+      const double b = busy[0] + busy[1];
       // Only whether the candidate reaches the threshold matters: time it with that cutoff.
-      const double ms = timer_.makespan(cand, threshold.first + 1e-9);
-      if (!better(threshold, Cost{ms, b})) {  // cost <= threshold
-        cur = {std::move(cand), ms, b};
+      const double ms = timer_.makespan(cand, threshold.makespan + opt_.cutoff_slack);
+      const Cost c{ms, b};
+      if (late.accepts(c, threshold)) {
+        if (better(c, now, eps)) ++stats.improved;
+        std::swap(cur.plan, cand);
+        cur.makespan = ms, cur.arm_busy = busy, cur.busy = b;
         timer_.set_base(cur.plan);
-        if (better(Cost{cur.makespan, cur.busy}, Cost{m.makespan, m.busy})) {
+        if (better(cost(cur), cost(m), eps)) {
           m = cur;
           note(m);
         }
       }
-      slot = Cost{cur.makespan, cur.busy};
+      late.record(it, cost(cur));
     }
   }
 
   void note(const Member& m) {
-    if (m.makespan < best_.makespan - 1e-12) {
+    if (m.makespan < best_.makespan - opt_.cost_epsilon) {
       best_ = m;
       history_.emplace_back(elapsed(), m.makespan);
     }
@@ -190,6 +116,8 @@ class Memetic {
     return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0_).count();
   }
 
+  bool bound_met() const { return best_.makespan <= opt_.lower_bound + opt_.bound_tolerance; }
+
   MemeticResult run(const std::vector<Plan>& initial, const Termination& stop,
                     std::ostream* progress) {
     best_.makespan = std::numeric_limits<double>::infinity();
@@ -198,8 +126,10 @@ class Memetic {
     std::vector<Member> pop;
     for (const Plan& p : initial) {
       if (!pop.empty() && stop.should_stop()) break;  // large cells: timing 80 plans takes a while
-      const double ms = timer_.makespan(p);
-      if (std::isfinite(ms)) pop.push_back({p, ms, busy(p)});
+      Member m{p, timer_.makespan(p)};
+      if (!std::isfinite(m.makespan)) continue;
+      time_busy(m);
+      pop.push_back(std::move(m));
     }
     if (pop.empty()) throw std::invalid_argument("memetic: no feasible initial plan");
     std::stable_sort(pop.begin(), pop.end(),
@@ -208,12 +138,13 @@ class Memetic {
       pop.resize(static_cast<std::size_t>(opt_.population));
     for (const auto& m : pop) note(m);
     // Fill the population with perturbed copies, then improve everyone.
-    for (std::size_t k = 0;
-         static_cast<int>(pop.size()) < opt_.population && k < 50u * opt_.population; ++k) {
+    const auto fill_limit = static_cast<std::size_t>(opt_.fill_attempts) *
+                            static_cast<std::size_t>(std::max(0, opt_.population));
+    for (std::size_t k = 0; static_cast<int>(pop.size()) < opt_.population && k < fill_limit; ++k) {
       Member m = pop[k % pop.size()];
-      for (int r = 0; r < 5; ++r) neighbour(m.plan);
+      for (int r = 0; r < opt_.fill_perturbation_moves; ++r) neighbour(m.plan, m.arm_busy);
       m.makespan = timer_.makespan(m.plan);
-      m.busy = busy(m.plan);
+      time_busy(m);
       if (std::isfinite(m.makespan)) pop.push_back(std::move(m));
     }
     for (auto& m : pop) {
@@ -224,20 +155,27 @@ class Memetic {
     long gen = 0;
     double last_report = 0.0;
     bool stopped = false;
-    for (; gen < opt_.generations && best_.makespan > opt_.lower_bound + 1e-9; ++gen) {
+    for (; gen < opt_.generations && !bound_met(); ++gen) {
       if ((stopped = stop.should_stop())) break;
       Member child;
-      if (rng_.chance(0.5)) {  // a mutation of one member, or a crossover of two
-        child.plan = tournament(pop).plan;
-        ruin_and_recreate(child.plan);
+      const bool mutation = rng_.chance(opt_.mutation_rate);
+      double parent_makespan = 0.0;
+      if (mutation) {  // a mutation of one member, or a crossover of two
+        const Member& parent = tournament(pop);
+        child.plan = parent.plan;
+        parent_makespan = parent.makespan;
+        child.arm_busy = parent.arm_busy;
+        ruin_->apply(child.plan, 0, child.arm_busy, rng_);
+        if (child.plan != parent.plan) ++ruin_stats_.applied;
       } else {
         const Member& x = tournament(pop);
         const Member& y = tournament(pop);
         child.plan = order_crossover(inst_, x.plan, y.plan, rng_);
       }
       child.makespan = timer_.makespan(child.plan);
+      if (mutation && child.makespan < parent_makespan - opt_.cost_epsilon) ++ruin_stats_.improved;
       if (!std::isfinite(child.makespan)) continue;  // deadlocked sequences
-      child.busy = busy(child.plan);
+      time_busy(child);
       improve(child, stop);
       note(child);
       // Replace the worst member when the child beats it and is new.
@@ -249,7 +187,7 @@ class Memetic {
       if (!duplicate && (child.makespan < worst->makespan ||
                          (child.makespan == worst->makespan && child.busy < worst->busy)))
         *worst = std::move(child);
-      if (progress && elapsed() - last_report >= 2.0) {
+      if (progress && elapsed() - last_report >= opt_.progress_interval) {
         last_report = elapsed();
         report(*progress, gen);
       }
@@ -264,9 +202,11 @@ class Memetic {
     r.seconds = elapsed();
     r.seconds_to_best = history_.empty() ? 0.0 : history_.back().first;
     r.history = history_;
-    r.status = best_.makespan <= opt_.lower_bound + 1e-9 ? SolveStatus::Optimal
-               : stopped                                 ? SolveStatus::TimeLimit
-                                                         : SolveStatus::Feasible;
+    r.status = bound_met() ? SolveStatus::Optimal
+               : stopped   ? SolveStatus::TimeLimit
+                           : SolveStatus::Feasible;
+    r.operators = stats_;
+    r.operators.push_back(ruin_stats_);
     return r;
   }
 
@@ -292,6 +232,10 @@ class Memetic {
   const Instance& inst_;
   MemeticOptions opt_;
   Rng rng_;
+  std::vector<std::unique_ptr<Operator>> moves_;
+  std::unique_ptr<Operator> ruin_;
+  std::vector<OperatorStats> stats_;  // parallel to moves_
+  OperatorStats ruin_stats_;
   Member best_;
   std::uint64_t skipped_ = 0;
   std::vector<std::pair<double, double>> history_;

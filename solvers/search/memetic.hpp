@@ -2,10 +2,11 @@
 // Memetic search on the real objective: the exact asynchronous makespan (model.md 4d).
 // A small population of plans (task sequences); children by order crossover of two members or
 // by ruin and recreate of one (related removal, busy-time insertion); each child improved by a
-// local search whose every accepted move is exactly timed. Moves: relocate,
-// swap and reverse within an arm, hand a shared task to the other arm, exchange two shared
-// tasks between the arms. A move whose busy-time bound (no waiting) already reaches the
-// current makespan is skipped without timing it. Infeasible sequences (a deadlock: no
+// late-acceptance local search whose every accepted move is exactly timed. The moves
+// (operators/, listed in operators/registry.cpp): relocate, swap and reverse within an arm,
+// hand a shared task to the other arm, exchange two shared tasks between the arms. A move
+// whose busy-time bound (no waiting, updated as a delta) already exceeds the acceptance
+// threshold is skipped without timing it. Infeasible sequences (a deadlock: no
 // collision-free timing) are never accepted. Its own RNG: the same seed and iteration
 // limits give the same plan.
 #include <cstdint>
@@ -15,6 +16,7 @@
 
 #include "model/status.hpp"
 #include "solvers/core/termination.hpp"
+#include "solvers/search/operators/operator.hpp"
 #include "solvers/search/plan_timer.hpp"
 
 namespace duet {
@@ -22,9 +24,21 @@ namespace duet {
 struct MemeticOptions {
   std::uint64_t seed = 1;
   int population = 12;
-  long generations = 100000;     // children; the usual limit is the time
-  int local_search_moves = 400;  // tried moves per child (timed or skipped)
-  double lower_bound = 0.0;      // a proven bound, for progress and early stop
+  long generations = 100000;        // children; the usual limit is the time
+  int local_search_moves = 400;     // tried moves per child (timed or skipped)
+  double lower_bound = 0.0;         // a proven bound, for progress and early stop
+  int late_acceptance_length = 40;  // a move may be as bad as the cost this many moves before
+  double mutation_rate = 0.5;       // share of children by ruin and recreate (else crossover)
+  int ruin_min_tasks = 2;  // ruin removes ruin_min_tasks + uniform [0, max(1, n / ruin_divisor))
+  int ruin_divisor = 10;   // (n: the number of tasks)
+  double cost_epsilon = 1e-12;      // makespans, busy times and insertion costs this close tie
+  double cutoff_slack = 1e-9;       // a candidate is timed with cutoff threshold + this
+  double bound_tolerance = 1e-9;    // a makespan this close to lower_bound meets it (stop)
+  double delta_margin = 1e-9;       // a delta busy bound this close to the threshold: full pass
+  double progress_interval = 2.0;   // seconds between progress lines
+  int fill_attempts = 50;           // population fill: at most this many copies per slot
+  int fill_perturbation_moves = 5;  // random moves applied to each copy
+  int stop_check_interval = 32;     // local-search moves between polls of the stop condition
 };
 
 struct MemeticResult {
@@ -39,6 +53,9 @@ struct MemeticResult {
   double seconds_to_best = 0.0;
   // (seconds, makespan) each time the best improved
   std::vector<std::pair<double, double>> history;
+  // Each local-search move in draw order (operators/registry.cpp), then ruin and recreate;
+  // operators/operator.hpp defines the counts.
+  std::vector<OperatorStats> operators;
 };
 
 // `initial`: feasible plans to start from (e.g. the GA's best, exactly timed); at least one.

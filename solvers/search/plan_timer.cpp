@@ -1,5 +1,7 @@
 #include "solvers/search/plan_timer.hpp"
 
+#include "solvers/search/operators/busy_time.hpp"
+
 namespace duet {
 
 ExactPlanTimer::ExactPlanTimer(const Instance& instance, const ConflictRelation& relation)
@@ -16,16 +18,7 @@ TimedEventSchedule ExactPlanTimer::schedule(const Plan& plan) {
 }
 
 double ExactPlanTimer::busy_time(int arm, const std::vector<int>& tasks) const {
-  const ArmNodes& nodes = instance_->nodes(arm);
-  double t = 0.0;
-  int at = 0;
-  for (const int task : tasks) {
-    const int v = nodes.node_of_task[task];
-    t += nodes.travel_time(at, v).value() + instance_->tasks()[task].work.value();
-    at = v;
-  }
-  if (instance_->return_home() && !tasks.empty()) t += nodes.travel_time(at, 0).value();
-  return t;
+  return arm_busy_time(*instance_, arm, tasks);
 }
 
 }  // namespace duet
