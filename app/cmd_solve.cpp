@@ -22,8 +22,7 @@ void run(const SolveFlags& f) {
   SolveControl control;  // the time limit counts from here, loading included
   if (!f.quiet) {
     control.progress = &std::cerr;
-    std::vector<std::string> changed = options_non_defaults(f.options);
-    for (const auto& s : options_non_defaults(f.options.ga)) changed.push_back(s);
+    std::vector<std::string> changed = f.options.non_defaults();
     for (const auto& s : options_non_defaults(f.relation)) changed.push_back(s);
     log_settings(changed);
   }
@@ -51,9 +50,7 @@ const CommandRegistrar reg{
       sub->add_option("--out", f->out, "plan file to write");
       sub->add_flag("--json", f->json, "machine-readable summary on stdout");
       sub->add_flag("--quiet", f->quiet, "no progress on stderr");
-      add_options(sub, f->options.table());
-      add_options(sub, f->options.ga.table());
-      add_options(sub, f->options.relaxation.table());
+      for (OptionTable& t : f->options.tables()) add_options(sub, t);
       add_options(sub, f->relation.table());
       sub->callback([f] { run(*f); });
     }};

@@ -58,6 +58,7 @@ void ReproduceOptions::validate() const {
   c.table().validate();
   c.ga.table().validate();
   c.relaxation.table().validate();
+  c.memetic.table().validate();
 }
 
 ReproduceResult reproduce(const Instance& instance, const ConflictRelation& relation,

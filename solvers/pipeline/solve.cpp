@@ -249,11 +249,32 @@ OptionTable SolveOptions::table() {
               0.0, 1.0, true);
 }
 
+std::vector<OptionTable> SolveOptions::tables() {
+  return {table(), ga.table(), relaxation.table(), memetic.table()};
+}
+
 void SolveOptions::validate() const {
   SolveOptions c = *this;
-  c.table().validate();
-  c.ga.table().validate();
-  c.relaxation.table().validate();
+  for (const OptionTable& t : c.tables()) t.validate();
+}
+
+std::vector<std::string> SolveOptions::non_defaults() const {
+  SolveOptions now = *this, defaults;
+  const auto a = now.tables(), b = defaults.tables();
+  std::vector<std::string> out;
+  for (std::size_t k = 0; k < a.size(); ++k)
+    for (const std::string& s : duet::non_defaults(a[k], b[k])) out.push_back(s);
+  return out;
+}
+
+nlohmann::json SolveOptions::settings() const {
+  SolveOptions c = *this;
+  nlohmann::json j = c.table().to_json();
+  if (method != Method::Relaxation) j["ga"] = c.ga.table().to_json();
+  if (method == Method::Relaxation || method == Method::Memetic)
+    j["relaxation"] = c.relaxation.table().to_json();
+  if (method == Method::Memetic) j["memetic"] = c.memetic.table().to_json();
+  return j;
 }
 
 double SolveOptions::effective_time_limit() const {
@@ -296,10 +317,14 @@ nlohmann::json summary_json(const SolveResult& r) {
   if (r.search) {
     j["history"] = r.history;
     j["seconds_to_best"] = r.seconds_to_best;
+    nlohmann::json ops = nlohmann::json::object();
+    for (const OperatorStats& o : r.search->operators)
+      ops[o.name] = {{"applied", o.applied}, {"improved", o.improved}};
     j["search"] = {{"children", r.search->generations},
                    {"timings", r.search->evaluations},
                    {"pruned", r.search->skipped},
-                   {"seconds", r.search->seconds}};
+                   {"seconds", r.search->seconds},
+                   {"operators", ops}};
   }
   return j;
 }

@@ -59,8 +59,14 @@ struct SolveOptions {
 
   // The solve's own options (the components' tables are ga.table(), ...).
   OptionTable table();
+  // The solve's table and every component's, binding this object's fields.
+  std::vector<OptionTable> tables();
   // Every table of the solve, validated together; throws UsageError naming the option.
   void validate() const;
+  // "--flag value (default d)" for every option that differs from its default.
+  [[nodiscard]] std::vector<std::string> non_defaults() const;
+  // The settings block of plan files: every option of the tables the method uses.
+  [[nodiscard]] nlohmann::json settings() const;
   // The time limit in force: time_limit, or the memetic default.
   [[nodiscard]] double effective_time_limit() const;
   [[nodiscard]] bool children_limited() const { return children < SolveOptions{}.children; }
