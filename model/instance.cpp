@@ -2,6 +2,8 @@
 
 #include <cmath>
 #include <cstdint>
+#include <cstdio>
+#include <cstdlib>
 #include <fstream>
 #include <set>
 #include <sstream>
@@ -178,12 +180,26 @@ ArmNodes build_nodes(const ArmModel& arm, int a, const std::vector<Task>& tasks)
   return n;
 }
 
+// An angle in degrees as a user would write it: the shortest decimal that converts back to
+// exactly the stored radians (240, not 239.99999999999997), so files keep the numbers given
+// and round-trip bit for bit.
+double given_degrees(double radians) {
+  const double d = to_degrees(Radians(radians));
+  for (int digits = 1; digits <= 17; ++digits) {
+    char buf[40];
+    std::snprintf(buf, sizeof buf, "%.*g", digits, d);
+    const double c = std::strtod(buf, nullptr);
+    if (degrees(c).value() == radians) return c;
+  }
+  return d;
+}
+
 json arm_json(const ArmModel& arm, const std::optional<Vec2>& home_point) {
   json home;
   if (home_point)
     home["point"] = {home_point->x(), home_point->y()};
   else
-    home["joints_deg"] = {to_degrees(Radians(arm.home.q1)), to_degrees(Radians(arm.home.q2))};
+    home["joints_deg"] = {given_degrees(arm.home.q1), given_degrees(arm.home.q2)};
   json j = {
       {"base", {arm.base.x(), arm.base.y()}},
       {"links", {arm.link1.value(), arm.link2.value()}},
@@ -193,16 +209,15 @@ json arm_json(const ArmModel& arm, const std::optional<Vec2>& home_point) {
         {"link2", arm.link2_radius.value()}}},
       {"elbow", arm.elbow_sign > 0 ? "positive" : "negative"},
       {"joint_limits_deg",
-       {{to_degrees(arm.limits[0].lo), to_degrees(arm.limits[0].hi)},
-        {to_degrees(arm.limits[1].lo), to_degrees(arm.limits[1].hi)}}},
+       {{given_degrees(arm.limits[0].lo.value()), given_degrees(arm.limits[0].hi.value())},
+        {given_degrees(arm.limits[1].lo.value()), given_degrees(arm.limits[1].hi.value())}}},
       {"max_speed_deg_s",
-       {to_degrees(Radians(arm.joints[0].max_speed)),
-        to_degrees(Radians(arm.joints[1].max_speed))}},
+       {given_degrees(arm.joints[0].max_speed), given_degrees(arm.joints[1].max_speed)}},
       {"home", home},
   };
   if (arm.joints[0].max_accel > 0.0 || arm.joints[1].max_accel > 0.0)
-    j["max_accel_deg_s2"] = {to_degrees(Radians(arm.joints[0].max_accel)),
-                             to_degrees(Radians(arm.joints[1].max_accel))};
+    j["max_accel_deg_s2"] = {given_degrees(arm.joints[0].max_accel),
+                             given_degrees(arm.joints[1].max_accel)};
   return j;
 }
 

@@ -65,6 +65,10 @@ class Instance {
   }
   // A node's name in files and messages: "home" or the task's id (a JSON number).
   [[nodiscard]] nlohmann::json node_name(int arm, int node) const;
+  // The same name as text ("home" or "17"), for messages and figures.
+  [[nodiscard]] std::string node_label(int arm, int node) const {
+    return node == 0 ? "home" : node_name(arm, node).dump();
+  }
   // The node of arm `arm` a name denotes: "home" or the id of a task the arm serves (as a
   // JSON number or, from a command line, its text). Throws InputError(field, ...).
   [[nodiscard]] int node_of_name(int arm, const nlohmann::json& name,

@@ -16,10 +16,6 @@ struct Stay {
   std::string what;
 };
 
-std::string name(const Instance& inst, int arm, int node) {
-  return node == 0 ? "home" : std::to_string(inst.tasks()[inst.nodes(arm).task[node]].id);
-}
-
 }  // namespace
 
 VerifyReport verify_schedule(const Instance& inst, const ConflictRelation& relation,
@@ -38,7 +34,7 @@ VerifyReport verify_schedule(const Instance& inst, const ConflictRelation& relat
         continue;
       }
       ++done[t];
-      if (inst.nodes(a).node_of_task[t] < 0)
+      if (!inst.serves(a, t))
         error("arm " + std::string(1, arm_name(a)) + " cannot serve task " +
               std::to_string(inst.tasks()[t].id));
     }
@@ -87,8 +83,8 @@ VerifyReport verify_schedule(const Instance& inst, const ConflictRelation& relat
       const Expected& ex = expected[k];
       const std::string where = "arm " + arm + " operation " + std::to_string(k + 1);
       if ((op.kind == OpKind::Move) != ex.move || op.from != pos || op.to != ex.to) {
-        error(where + ": expected " + (ex.move ? "a move " : "work ") + name(inst, a, pos) +
-              " -> " + name(inst, a, ex.to));
+        error(where + ": expected " + (ex.move ? "a move " : "work ") + inst.node_label(a, pos) +
+              " -> " + inst.node_label(a, ex.to));
         break;
       }
       if (!(std::isfinite(op.start) && std::isfinite(op.end))) error(where + ": non-finite time");
@@ -107,7 +103,7 @@ VerifyReport verify_schedule(const Instance& inst, const ConflictRelation& relat
       timeline[a].push_back({op.state(), op.start, op.end, where});
       const double next = k + 1 < ops.size() ? ops[k + 1].start : kInf;
       timeline[a].push_back(
-          {{op.to, op.to}, op.end, next, "arm " + arm + " at " + name(inst, a, op.to)});
+          {{op.to, op.to}, op.end, next, "arm " + arm + " at " + inst.node_label(a, op.to)});
       pos = op.to;
       free_at = op.end;
       last_end = std::max(last_end, op.end);

@@ -46,11 +46,6 @@ std::vector<double> ticks(double lo, double hi, double step) {
   return out;
 }
 
-std::string node_label(const Instance& instance, int arm, int node) {
-  if (node == 0) return "home";
-  return std::to_string(instance.tasks()[instance.nodes(arm).task[node]].id);
-}
-
 // Legend swatches in one row from (x, y); returns the x after the last entry.
 struct LegendEntry {
   std::string label;
@@ -209,7 +204,7 @@ Svg cell_svg(const Instance& instance, const Plan* plan) {
       const ArmNodes& nodes = instance.nodes(a);
       std::vector<int> seq{0};
       for (const int t : plan->tasks[a])
-        if (t >= 0 && t < instance.num_tasks() && nodes.node_of_task[t] >= 0)
+        if (t >= 0 && t < instance.num_tasks() && instance.serves(a, t))
           seq.push_back(nodes.node_of_task[t]);
       if (instance.return_home() && seq.size() > 1) seq.push_back(0);
       std::vector<Pt> pts;
@@ -344,8 +339,8 @@ Svg gantt_svg(const Instance& instance, const Schedule& schedule) {
       const bool move = op.kind == OpKind::Move;
       const double x0 = X(op.start), w = X(op.end) - X(op.start);
       const std::string label =
-          move ? node_label(instance, a, op.from) + "\u2192" + node_label(instance, a, op.to)
-               : node_label(instance, a, op.to);
+          move ? instance.node_label(a, op.from) + "\u2192" + instance.node_label(a, op.to)
+               : instance.node_label(a, op.to);
       svg.open_group({{"class", move ? "op move" : "op work"}});
       svg.title(std::string(move ? "move " : "work at ") + label + ": " + fixed(op.start, 3) +
                 " - " + fixed(op.end, 3) + " s");

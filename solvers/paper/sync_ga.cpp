@@ -55,8 +55,8 @@ class Ga {
   Ga(const SyncEvaluator& eval, const SyncGaOptions& opt)
       : eval_(eval), inst_(eval.instance()), opt_(opt), rng_(opt.seed) {
     for (int t = 0; t < inst_.num_tasks(); ++t) {
-      const bool a = inst_.nodes(0).node_of_task[t] >= 0;
-      const bool b = inst_.nodes(1).node_of_task[t] >= 0;
+      const bool a = inst_.serves(0, t);
+      const bool b = inst_.serves(1, t);
       (a && b ? shared_ : (a ? only_[0] : only_[1])).push_back(t);
     }
   }

@@ -31,11 +31,11 @@ std::string table(const std::vector<ReproduceRow>& rows, const std::string& titl
 }
 
 nlohmann::json settings_json(const ReproduceOptions& o) {
-  nlohmann::json j = {{"generations", o.ga.generations},
-                      {"population", o.ga.population},
-                      {"offspring", o.ga.offspring},
-                      {"ls_moves", o.ga.local_search_moves}};
-  if (o.ga_time_limit < std::numeric_limits<double>::infinity()) j["time_limit"] = o.ga_time_limit;
+  ReproduceOptions c = o;
+  nlohmann::json j = c.table().to_json();
+  j["ga"] = c.ga.table().to_json();
+  j["relaxation"] = c.relaxation.table().to_json();
+  j["memetic"] = c.memetic.table().to_json();
   return j;
 }
 
@@ -130,7 +130,6 @@ ReproduceResult reproduce(const Instance& instance, const ConflictRelation& rela
   nlohmann::json m = meta;
   m["method"] = "memetic";
   m["lower_bound"] = lb;
-  m["settings"]["time_limit"] = options.memetic_time;
   r.best_memetic =
       verified_plan(instance, relation, r.memetic.best,
                     schedule_from_starts(instance, r.memetic.best, r.memetic_timing.start_a,

@@ -16,16 +16,6 @@ using Clock = std::chrono::steady_clock;
 const std::vector<std::string> kMethodNames = {"memetic", "sync-ga", "paper", "exact",
                                                "relaxation"};
 
-// The settings block of plan files: what determines the plan.
-nlohmann::json settings_json(const SolveOptions& o) {
-  nlohmann::json j = {{"generations", o.ga.generations},
-                      {"population", o.ga.population},
-                      {"offspring", o.ga.offspring},
-                      {"ls_moves", o.ga.local_search_moves}};
-  if (o.time_limit < std::numeric_limits<double>::infinity()) j["time_limit"] = o.time_limit;
-  return j;
-}
-
 class Solver {
  public:
   Solver(const Instance& instance, const ConflictRelation& relation, const SolveOptions& options,
@@ -34,7 +24,9 @@ class Solver {
     limit_ = options.effective_time_limit();
     meta_ = {{"method", std::string(to_string(options.method))},
              {"seed", options.seed},
-             {"settings", settings_json(options)}};
+             {"settings", options.settings()}};
+    meta_["settings"]["time_limit"] =
+        std::isfinite(limit_) ? nlohmann::json(limit_) : nlohmann::json(nullptr);
     res_.method = options.method;
   }
 
@@ -185,8 +177,6 @@ class Solver {
     meta_["status"] = to_string(r.status);
     meta_["children"] = r.generations;
     meta_["timings"] = r.evaluations;
-    meta_["settings"]["children"] = opt_.children;
-    meta_["settings"]["time_limit"] = limit_;
     exact_finish(timer, r.best);
     if (ctl_.progress)
       *ctl_.progress << "memetic: " << r.generations << " children, " << r.evaluations

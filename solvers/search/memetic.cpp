@@ -202,9 +202,10 @@ class Memetic {
     r.seconds = elapsed();
     r.seconds_to_best = history_.empty() ? 0.0 : history_.back().first;
     r.history = history_;
-    r.status = bound_met() ? SolveStatus::Optimal
-               : stopped   ? stop.status_if_stopped(SolveStatus::TimeLimit)
-                           : SolveStatus::Feasible;
+    r.status = bound_met()               ? SolveStatus::Optimal
+               : stopped                 ? stop.status_if_stopped(SolveStatus::TimeLimit)
+               : gen >= opt_.generations ? SolveStatus::IterationLimit
+                                         : SolveStatus::Feasible;
     r.operators = stats_;
     r.operators.push_back(ruin_stats_);
     return r;

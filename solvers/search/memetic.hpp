@@ -76,8 +76,9 @@ struct MemeticOptions {
 };
 
 struct MemeticResult {
-  SolveStatus status =
-      SolveStatus::Feasible;  // Optimal when the bound is met, TimeLimit when stopped
+  // Optimal when the bound is met; TimeLimit or Interrupted when stopped; IterationLimit when
+  // the children limit (generations) ended it.
+  SolveStatus status = SolveStatus::Feasible;
   Plan best;
   double makespan = std::numeric_limits<double>::infinity();
   long generations = 0;

@@ -48,7 +48,7 @@ TEST_CASE("memetic: reproducible, never worse than its start, every plan verifie
   const MemeticResult y = run_memetic(t2, s.initial, limited(5, 25), Termination::never(), nullptr);
   CHECK(x.best == y.best);
   CHECK(x.makespan == y.makespan);
-  CHECK(x.status == SolveStatus::Feasible);
+  CHECK(x.status == SolveStatus::IterationLimit);  // the children limit ended it
   CHECK(x.makespan <= best_start + 1e-12);
   CHECK_NOTHROW(validate_plan(s.instance, x.best));
   const TimedEventSchedule sched = t1.schedule(x.best);

@@ -22,9 +22,7 @@ class Exchange final : public Operator {
     if (n < 1 || o.empty()) return false;
     const auto i = static_cast<std::size_t>(rng.index(n));
     const auto j = static_cast<std::size_t>(rng.index(static_cast<int>(o.size())));
-    if (instance_.nodes(other).node_of_task[static_cast<std::size_t>(s[i])] < 0 ||
-        instance_.nodes(arm).node_of_task[static_cast<std::size_t>(o[j])] < 0)
-      return false;
+    if (!instance_.serves(other, s[i]) || !instance_.serves(arm, o[j])) return false;
     // Each arm: the edges into and out of the changed position, and the task's work.
     auto local = [&](int a, const std::vector<int>& seq, std::size_t q) {
       return edge_time(instance_, a, seq, q) + edge_time(instance_, a, seq, q + 1) +

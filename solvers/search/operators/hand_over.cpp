@@ -21,7 +21,7 @@ class HandOver final : public Operator {
     if (n < 1) return false;
     const int i = rng.index(n);
     const int t = s[static_cast<std::size_t>(i)];
-    if (instance_.nodes(other).node_of_task[static_cast<std::size_t>(t)] < 0) return false;
+    if (!instance_.serves(other, t)) return false;
     busy[static_cast<std::size_t>(arm)] -=
         removal_cost(instance_, arm, s, static_cast<std::size_t>(i));
     s.erase(s.begin() + i);

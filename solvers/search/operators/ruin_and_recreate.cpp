@@ -42,7 +42,7 @@ class RuinAndRecreate final : public Operator {
       std::size_t best_q = 0;
       double best_max = 0, best_add = 0;
       for (int a = 0; a < kArms; ++a) {
-        if (instance_.nodes(a).node_of_task[static_cast<std::size_t>(t)] < 0) continue;
+        if (!instance_.serves(a, t)) continue;
         const auto& s = plan.tasks[static_cast<std::size_t>(a)];
         for (std::size_t q = 0; q <= s.size(); ++q) {
           const double add = insertion_cost(instance_, a, s, q, t);
