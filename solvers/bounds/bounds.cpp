@@ -2,6 +2,9 @@
 
 #include <algorithm>
 #include <chrono>
+#include <string>
+
+#include "model/hash.hpp"
 
 #include "solvers/bounds/branch_and_cut.hpp"
 #include "solvers/bounds/heuristic.hpp"
@@ -23,7 +26,7 @@ BoundReport compute_bounds(const RoutingProblem& p, const BoundOptions& options,
   bool have = false;
   for (int run = 0; run < std::max(1, options.heuristic_runs); ++run) {
     HeuristicOptions ho;
-    ho.seed = options.seed + static_cast<std::uint64_t>(run);
+    ho.seed = derive_seed(options.seed, "run " + std::to_string(run));
     ho.iterations = options.heuristic_iterations;
     const HeuristicResult h = solve_heuristic(p, ho, heuristic_stop);
     if (!have || h.evaluation.makespan < rep.upper_bound) {

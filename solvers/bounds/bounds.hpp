@@ -17,7 +17,7 @@ struct BoundOptions {
   double time_limit = 60.0;  // seconds for everything; branch and cut gets what is left
   std::uint64_t seed = 1;
   long heuristic_iterations = 4000;
-  int heuristic_runs = 4;  // independent seeds seed, seed+1, ...; the best is kept
+  int heuristic_runs = 4;  // run k seeded by derive_seed(seed, "run k"); the best is kept
   bool branch_and_cut = true;
 
   OptionTable table() {

@@ -5,6 +5,7 @@
 #include <cstdio>
 #include <sstream>
 
+#include "model/hash.hpp"
 #include "solvers/pipeline/stages.hpp"
 #include "solvers/search/plan_timer.hpp"
 
@@ -67,7 +68,7 @@ ReproduceResult reproduce(const Instance& instance, const ConflictRelation& rela
   ReproduceResult r;
   const SyncEvaluator eval(instance, relation);
   SyncGaOptions go = options.ga;
-  go.seed = options.seed;
+  go.seed = derive_seed(options.seed, kGaSeed);
   r.ga = run_ga_start(eval, go, options.plans,
                       Termination::after_seconds(options.ga_time_limit) || control.stop,
                       control.progress);
@@ -106,14 +107,14 @@ ReproduceResult reproduce(const Instance& instance, const ConflictRelation& rela
   // proven lower bound (every plan's makespan is at least this).
   BoundOptions bopt;
   bopt.time_limit = options.bound_time;
-  bopt.seed = options.seed;
+  bopt.seed = derive_seed(options.seed, kBoundSeed);
   r.bound = relaxation_bound(instance, bopt, control.stop).value_or(BoundReport{});
   const double lb = r.bound.lower_bound;
 
   // duet's own search on the exact objective, started from the relaxation's tours and all the
   // GA plans; and what the "ideal" tours give once collisions count.
   RelaxationSeedOptions so = options.relaxation;
-  so.seed = options.seed;
+  so.seed = derive_seed(options.seed, kRelaxationSeed);
   r.relaxation_runs = so.runs;
   const StartPlans start = start_plans(instance, r.ga.best, so, control.stop);
   ExactPlanTimer timer(instance, relation);
@@ -121,7 +122,7 @@ ReproduceResult reproduce(const Instance& instance, const ConflictRelation& rela
   for (std::size_t k = 0; k < start.relaxation_count; ++k)
     r.tours_exact = std::min(r.tours_exact, timer.makespan(start.plans[k]));
   MemeticOptions mo = options.memetic;
-  mo.seed = options.seed;
+  mo.seed = derive_seed(options.seed, kSearchSeed);
   mo.lower_bound = lb;
   r.memetic =
       run_memetic(timer, start.plans, mo,

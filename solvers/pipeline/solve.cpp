@@ -5,6 +5,7 @@
 #include <ostream>
 
 #include "model/errors.hpp"
+#include "model/hash.hpp"
 #include "solvers/pipeline/stages.hpp"
 #include "solvers/search/plan_timer.hpp"
 
@@ -69,7 +70,7 @@ class Solver {
 
   void ga_start(int keep_best, double share) {
     SyncGaOptions go = opt_.ga;
-    go.seed = opt_.seed;
+    go.seed = derive_seed(opt_.seed, kGaSeed);
     res_.ga = run_ga_start(eval_, go, keep_best, within(share * limit_ - elapsed()), ctl_.progress);
     meta_["status"] = to_string(res_.ga->status);
     res_.status = res_.ga->status;
@@ -130,7 +131,7 @@ class Solver {
     if (!inst_.return_home())
       throw UsageError("--method", "relaxation needs closed tours (return_home true)");
     RelaxationSeedOptions so = opt_.relaxation;
-    so.seed = opt_.seed;
+    so.seed = derive_seed(opt_.seed, kRelaxationSeed);
     ExactPlanTimer timer(inst_, rel_);
     Plan best;
     double best_ms = std::numeric_limits<double>::infinity();
@@ -150,20 +151,20 @@ class Solver {
     // A proven lower bound of the relaxation, for the gap and an early stop.
     BoundOptions bopt;
     bopt.time_limit = std::max(0.1, std::min(opt_.bound_time, opt_.bound_share * limit_));
-    bopt.seed = opt_.seed;
+    bopt.seed = derive_seed(opt_.seed, kBoundSeed);
     bopt.branch_and_cut = false;
     const std::optional<BoundReport> bound =
         relaxation_bound(inst_, bopt, Termination::interrupted());
     const double lb = bound ? bound->lower_bound : 0.0;
     phase("bound");
     RelaxationSeedOptions so = opt_.relaxation;
-    so.seed = opt_.seed;
+    so.seed = derive_seed(opt_.seed, kRelaxationSeed);
     const StartPlans start =
         start_plans(inst_, res_.ga->best, so, within(opt_.relaxation_share * limit_));
     phase("relaxation_starts");
     ExactPlanTimer timer(inst_, rel_);
     MemeticOptions mo = opt_.memetic;
-    mo.seed = opt_.seed;
+    mo.seed = derive_seed(opt_.seed, kSearchSeed);
     mo.generations = opt_.children;
     mo.lower_bound = lb;
     res_.search = run_memetic(timer, start.plans, mo, within(std::max(0.0, limit_ - elapsed())),

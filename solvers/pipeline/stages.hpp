@@ -4,6 +4,7 @@
 // and the verified plan file.
 #include <optional>
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include "model/conflict.hpp"
@@ -15,6 +16,12 @@
 #include "solvers/search/seeding.hpp"
 
 namespace duet {
+
+// The names from which each part of a solve derives its seed (derive_seed in model/hash.hpp).
+inline constexpr std::string_view kGaSeed = "ga";
+inline constexpr std::string_view kRelaxationSeed = "relaxation";
+inline constexpr std::string_view kBoundSeed = "bound";
+inline constexpr std::string_view kSearchSeed = "search";
 
 // The synchronized GA keeping its `keep_best` best distinct plans; throws NoSolution when it
 // found none.

@@ -1,6 +1,9 @@
 #include "solvers/search/seeding.hpp"
 
 #include <algorithm>
+#include <string>
+
+#include "model/hash.hpp"
 
 #include "model/relaxation.hpp"
 #include "solvers/bounds/heuristic.hpp"
@@ -14,7 +17,7 @@ std::vector<Plan> relaxation_plans(const Instance& instance, const RelaxationSee
   const RoutingProblem relaxation = relaxation_of(instance);
   for (int run = 0; run < options.runs && !stop.should_stop(); ++run) {
     HeuristicOptions ho;
-    ho.seed = options.seed + static_cast<std::uint64_t>(run);
+    ho.seed = derive_seed(options.seed, "run " + std::to_string(run));
     ho.iterations = options.iterations;
     const HeuristicResult h = solve_heuristic(relaxation, ho, stop);
     if (h.solution.tours.size() != kArms) continue;

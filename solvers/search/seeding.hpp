@@ -16,7 +16,7 @@ namespace duet {
 
 struct RelaxationSeedOptions {
   std::uint64_t seed = 1;  // set by the caller (the pipeline derives it)
-  int runs = 4;            // heuristic runs with seeds seed, seed + 1, ...
+  int runs = 4;            // heuristic runs, run k seeded by derive_seed(seed, "run k")
   long iterations = 2000;  // ruin-and-recreate iterations per run
 
   OptionTable table() {

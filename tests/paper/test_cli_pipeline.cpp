@@ -52,8 +52,11 @@ TEST_CASE("solve writes verified plans; same seed and generations give identical
 
   // A tampered plan file is rejected with one line and exit 1.
   auto j = nlohmann::json::parse(read_text(dir + "/paper-a.json"));
-  j["schedule"]["A"][2]["start"] = j["schedule"]["A"][2]["start"].get<double>() - 0.2;
-  j["schedule"]["A"][2]["end"] = j["schedule"]["A"][2]["end"].get<double>() - 0.2;
+  // Operation 2 of A starts 0.2 s before operation 1 has ended (its duration kept).
+  auto& op = j["schedule"]["A"][2];
+  const double duration = op["end"].get<double>() - op["start"].get<double>();
+  op["start"] = j["schedule"]["A"][1]["end"].get<double>() - 0.2;
+  op["end"] = op["start"].get<double>() + duration;
   std::ofstream(dir + "/bad.json") << j.dump();
   const auto bad = run_duet("verify " + inst + " " + dir + "/bad.json" + cache);
   CHECK(bad.exit_code == 1);
