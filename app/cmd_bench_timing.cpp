@@ -101,7 +101,7 @@ void run_cell(const BenchFlags& f) {
   const SyncGaResult ga =
       run_sync_ga(eval, go, Termination::after_seconds(f.time_limit) || Termination::interrupted(),
                   f.quiet ? nullptr : &std::cerr);
-  if (ga.best.empty()) throw std::runtime_error("the GA found no plan");
+  if (ga.best.empty()) throw NoSolution("the GA found no plan");
   Rng rng(f.seed);
   std::vector<std::pair<std::string, std::vector<TimedEventProblem>>> rows(3);
   rows[0].first = "sync GA's best plans";

@@ -1,4 +1,5 @@
 #include "model/conflict.hpp"
+#include "model/errors.hpp"
 
 #include <chrono>
 #include <cmath>
@@ -164,7 +165,7 @@ bool sweeps_conflict(const ArmModel& arm_a, const StateSweep& a, const ArmModel&
 ConflictRelation::Layout ConflictRelation::layout(const Instance& instance,
                                                   const ConflictOptions& options) {
   if (!(options.tolerance_mm > 0.0) || !std::isfinite(options.tolerance_mm))
-    throw std::invalid_argument("tolerance: must be a finite number > 0 mm");
+    throw UsageError("--tolerance", "must be a finite number > 0 mm");
   Layout l;
   for (int arm = 0; arm < kArms; ++arm) l.states[arm] = state_count(instance.nodes(arm).size());
   l.dense = static_cast<std::uint64_t>(l.states[0]) * l.states[1] <= options.dense_limit;

@@ -1,4 +1,5 @@
 #include "model/generators.hpp"
+#include "model/errors.hpp"
 
 #include <cmath>
 #include <stdexcept>
@@ -51,9 +52,9 @@ Instance paper102() {
 }
 
 Instance random_cell(int count, std::uint64_t seed, double restricted) {
-  if (count < 1) throw std::invalid_argument("--tasks: must be >= 1");
+  if (count < 1) throw UsageError("--tasks", "must be >= 1");
   if (!(restricted >= 0.0 && restricted <= 1.0))
-    throw std::invalid_argument("--restricted: must be in [0, 1]");
+    throw UsageError("--restricted", "must be in [0, 1]");
   const auto arms = paper102_arms();
   Rng rng(seed);
   std::vector<Task> tasks;

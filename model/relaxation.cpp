@@ -1,4 +1,5 @@
 #include "model/relaxation.hpp"
+#include "model/errors.hpp"
 
 #include <stdexcept>
 
@@ -10,8 +11,8 @@ constexpr double kUnusable = 1e6;  // seconds
 
 RoutingProblem relaxation_of(const Instance& instance) {
   if (!instance.return_home())
-    throw std::invalid_argument(
-        "return_home: the relaxation of open paths (return_home false) is not supported yet");
+    throw UsageError("return_home",
+                     "the relaxation of open paths (return_home false) is not supported yet");
   const int n = instance.num_tasks();
   std::vector<VehicleData> vehicles(kArms);
   for (int a = 0; a < kArms; ++a) {

@@ -1,4 +1,5 @@
 #include "model/routing.hpp"
+#include "model/errors.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -9,7 +10,7 @@ namespace duet {
 
 namespace {
 [[noreturn]] void fail(const std::string& what) {
-  throw std::invalid_argument("routing problem: " + what);
+  throw InputError("routing problem", what);
 }
 }  // namespace
 

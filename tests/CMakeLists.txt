@@ -8,6 +8,6 @@ target_compile_definitions(duet_tests PRIVATE
   DUET_SOURCE_DIR="${DUET_ROOT}" DUET_BINARY="$<TARGET_FILE:duet>")
 add_dependencies(duet_tests duet)
 
-foreach(tag model timing paper bounds search app)
+foreach(tag model timing paper bounds search pipeline app)
   add_test(NAME ${tag} COMMAND duet_tests "[${tag}]")
 endforeach()

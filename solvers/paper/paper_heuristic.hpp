@@ -1,6 +1,6 @@
 #pragma once
 // The partially asynchronous heuristic of Chung and Hwang (2020), exactly their Eq. (1)-(11)
-// and STEP 1-6 (../shared/papers/digest.md), with the check their text requires: an arm
+// and STEP 1-6 (summarized in papers/reproduction.md), with the check their text requires: an arm
 // starts its move k+1 early only if that move does not conflict with the other arm's move k.
 // Waiting times d_pi(k) are kept per step; start times follow by Eq. (4).
 #include <array>

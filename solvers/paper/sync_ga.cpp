@@ -136,6 +136,22 @@ class Ga {
     return aligned.cost < out.cost ? aligned : out;
   }
 
+  // With return_home, an arm that serves a task goes home once, after its last task, and an
+  // arm that serves none has no home step (a hand-over can empty an arm or give a task to an
+  // empty one).
+  void fix_home(SyncPlan& p, int a) const {
+    if (!inst_.return_home()) return;
+    auto& s = p.steps[a];
+    const bool serves = std::any_of(s.begin(), s.end(), [](int v) { return v > 0; });
+    const bool home = std::find(s.begin(), s.end(), 0) != s.end();
+    if (!serves && home) {
+      std::replace(s.begin(), s.end(), 0, kIdle);
+    } else if (serves && !home) {
+      s.push_back(0);
+      p.steps[1 - a].push_back(kIdle);
+    }
+  }
+
   bool mutate(SyncPlan& p) {
     const int m = p.size();
     const int a = rng_.index(kArms);
@@ -178,6 +194,8 @@ class Ga {
           o.insert(o.begin() + j, w);
           s.insert(s.begin() + j, kIdle);
         }
+        fix_home(p, 1 - a);
+        fix_home(p, a);
         return home_last(o) && home_last(s);
       }
       default: {  // move an idle step of an arm elsewhere (or add one to both arms' layout)

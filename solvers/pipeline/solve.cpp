@@ -153,8 +153,7 @@ class Solver {
     bopt.time_limit = std::max(0.1, std::min(opt_.bound_time, opt_.bound_share * limit_));
     bopt.seed = derive_seed(opt_.seed, kBoundSeed);
     bopt.branch_and_cut = false;
-    const std::optional<BoundReport> bound =
-        relaxation_bound(inst_, bopt, Termination::interrupted());
+    const std::optional<BoundReport> bound = relaxation_bound(inst_, bopt, ctl_.stop);
     const double lb = bound ? bound->lower_bound : 0.0;
     phase("bound");
     RelaxationSeedOptions so = opt_.relaxation;

@@ -1,4 +1,5 @@
 #include "solvers/search/memetic.hpp"
+#include "model/errors.hpp"
 
 #include <algorithm>
 #include <chrono>
@@ -131,7 +132,7 @@ class Memetic {
       time_busy(m);
       pop.push_back(std::move(m));
     }
-    if (pop.empty()) throw std::invalid_argument("memetic: no feasible initial plan");
+    if (pop.empty()) throw NoSolution("memetic: no feasible initial plan");
     std::stable_sort(pop.begin(), pop.end(),
                      [](const Member& p, const Member& q) { return p.makespan < q.makespan; });
     if (static_cast<int>(pop.size()) > opt_.population)

@@ -110,8 +110,7 @@ TEST_CASE("every command has --help", "[app]") {
   }
 }
 
-TEST_CASE("open paths (return_home false): memetic without a bound, relaxation refused",
-          "[app][search]") {
+TEST_CASE("open paths (return_home false): memetic without a bound, relaxation refused", "[app]") {
   const std::string dir = duet::test::temp_dir("open");
   auto j = nlohmann::json::parse(duet::test::read_text(source_path("tests/data/tiny.json")));
   j["return_home"] = false;

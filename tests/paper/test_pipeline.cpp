@@ -197,3 +197,22 @@ TEST_CASE("the verifier rejects tampered schedules", "[paper][verify]") {
     rejects(plan, schedule_from_starts(cell.instance, plan, sa, sb), "collision");
   }
 }
+
+TEST_CASE("GA plans keep one home step per serving arm on cells of a few tasks", "[paper]") {
+  // A hand-over can empty an arm or give a task to an arm with none; the home return must
+  // follow (once caught only by the verifier, on tests/data/tiny.json).
+  for (const std::uint64_t seed : {1, 2, 3, 4, 5, 6}) {
+    const Instance inst = random_cell(5, seed, seed % 2 ? 0.0 : 0.4);
+    const ConflictRelation rel(inst, {});
+    const SyncEvaluator eval(inst, rel);
+    SyncGaOptions o = quick_ga(seed, 3);
+    o.keep_best = 20;
+    const SyncGaResult r = run_sync_ga(eval, o, Termination::never(), nullptr);
+    for (const SyncPlan& sp : r.best) {
+      const Plan plan = plan_of(inst, sp);
+      const VerifyReport rep = verify_schedule(inst, rel, plan, sync_schedule(eval, sp));
+      INFO(seed << (rep.ok() ? "" : ": " + rep.errors.front()));
+      CHECK(rep.ok());
+    }
+  }
+}

@@ -1,6 +1,7 @@
 // The memetic search on exact makespans.
 #include <catch2/catch.hpp>
 
+#include "model/errors.hpp"
 #include "model/generators.hpp"
 #include "model/verify.hpp"
 #include "solvers/paper/sync_ga.hpp"
@@ -81,6 +82,5 @@ TEST_CASE("memetic: a stop keeps the best plan found", "[search]") {
 TEST_CASE("memetic: no feasible start is an error, not a wrong answer", "[search]") {
   const Setup s(random_cell(10, 2, 0.0));
   ExactPlanTimer timer(s.instance, s.relation);
-  CHECK_THROWS_AS(run_memetic(timer, {}, limited(1, 5), Termination::never(), nullptr),
-                  std::invalid_argument);
+  CHECK_THROWS_AS(run_memetic(timer, {}, limited(1, 5), Termination::never(), nullptr), NoSolution);
 }

@@ -17,7 +17,7 @@ const std::string kQuick = " --generations 2 --population 6 --offspring 6 --ls-m
 }
 
 TEST_CASE("solve writes verified plans; same seed and generations give identical files",
-          "[app][paper]") {
+          "[app]") {
   const std::string dir = duet::test::temp_dir("solve");
   const std::string inst = source_path("instances/paper102.json");
   const std::string cache = " --cache-dir " + dir + "/cache";
@@ -67,7 +67,7 @@ TEST_CASE("solve writes verified plans; same seed and generations give identical
   CHECK(trunc.err.find("malformed JSON") != std::string::npos);
 }
 
-TEST_CASE("a time limit is honoured and the best plan so far is written", "[app][paper]") {
+TEST_CASE("a time limit is honoured and the best plan so far is written", "[app]") {
   const std::string dir = duet::test::temp_dir("limit");
   const auto t0 = std::chrono::steady_clock::now();
   const auto r = run_duet(
@@ -83,7 +83,7 @@ TEST_CASE("a time limit is honoured and the best plan so far is written", "[app]
             .exit_code == 0);
 }
 
-TEST_CASE("SIGINT stops the search and the best plan is still written", "[app][search]") {
+TEST_CASE("SIGINT stops the search and the best plan is still written", "[app]") {
   const std::string dir = duet::test::temp_dir("sigint");
   const std::string inst = source_path("instances/paper102.json");
   // timeout sends SIGINT after 6 s; the run would otherwise take 600 s.
@@ -100,7 +100,7 @@ TEST_CASE("SIGINT stops the search and the best plan is still written", "[app][s
   CHECK(run_duet("verify " + inst + " " + dir + "/p.json --cache-dir " + dir).exit_code == 0);
 }
 
-TEST_CASE("reproduce writes the tables, the CSV and verified plans", "[app][paper]") {
+TEST_CASE("reproduce writes the tables, the CSV and verified plans", "[app]") {
   const std::string dir = duet::test::temp_dir("reproduce");
   const std::string inst = source_path("instances/paper102.json");
   const auto r = run_duet("reproduce " + inst + " --plans 8 --bound-time 3 --memetic-time 2" +
@@ -120,7 +120,7 @@ TEST_CASE("reproduce writes the tables, the CSV and verified plans", "[app][pape
               .exit_code == 0);
 }
 
-TEST_CASE("bound works on a cell instance", "[app][bounds]") {
+TEST_CASE("bound works on a cell instance", "[app]") {
   const auto r = run_duet("bound --json --time-limit 5 " + source_path("tests/data/tiny.json"));
   REQUIRE(r.exit_code == 0);
   const auto j = nlohmann::json::parse(r.out);

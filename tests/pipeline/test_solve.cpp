@@ -1,0 +1,217 @@
+// Solving as a library call (solvers/pipeline): every method gives a verified plan, the same
+// seed and limits give the same plan, limits and stops are honoured and reported, options are
+// validated with errors naming the option; reproduce's tables agree with solve.
+#include <catch2/catch.hpp>
+
+#include <chrono>
+#include <cmath>
+
+#include "model/errors.hpp"
+#include "model/generators.hpp"
+#include "model/hash.hpp"
+#include "model/plan_file.hpp"
+#include "model/verify.hpp"
+#include "solvers/pipeline/reproduce.hpp"
+#include "solvers/pipeline/solve.hpp"
+
+using namespace duet;
+
+namespace {
+
+struct Cell {
+  Instance instance;
+  ConflictRelation relation;
+  explicit Cell(Instance inst) : instance(std::move(inst)), relation(instance, {}) {}
+};
+
+const Cell& cell() {
+  static const Cell c(random_cell(30, 5, 0.3));
+  return c;
+}
+
+SolveOptions quick(Method m, std::uint64_t seed = 1) {
+  SolveOptions o;
+  o.method = m;
+  o.seed = seed;
+  o.plans = 6;
+  o.children = 30;
+  o.ga.generations = 4;
+  o.ga.population = 8;
+  o.ga.offspring = 8;
+  o.ga.local_search_moves = 300;
+  o.relaxation.iterations = 200;
+  o.memetic.population = 4;
+  o.memetic.local_search_moves = 60;
+  o.bound_time = 1.0;
+  return o;
+}
+
+SolveControl no_progress() {
+  SolveControl c;
+  c.stop = Termination::never();
+  return c;
+}
+
+}  // namespace
+
+TEST_CASE("solve: every method returns a verified plan of its timing kind", "[pipeline]") {
+  const Cell& c = cell();
+  double exact_ms = 0, paper_ms = 0, sync_ms = 0;
+  for (const std::string& name : method_names()) {
+    INFO(name);
+    const SolveResult r =
+        solve(c.instance, c.relation, quick(method_from_string(name)), no_progress());
+    CHECK(to_string(r.method) == name);
+    CHECK(verify_schedule(c.instance, c.relation, r.file.plan, r.file.schedule).ok());
+    CHECK_NOTHROW(validate_plan(c.instance, r.file.plan));
+    CHECK(r.file.meta["method"] == name);
+    CHECK(r.file.meta["settings"]["method"] == name);
+    CHECK(std::isfinite(r.makespan()));
+    CHECK_FALSE(r.phases.empty());
+    const std::string expected_timing =
+        name == "sync-ga" ? "sync" : (name == "paper" ? "paper-async" : "exact-async");
+    CHECK(r.file.timing == expected_timing);
+    if (name == "sync-ga") sync_ms = r.makespan();
+    if (name == "paper") paper_ms = r.makespan();
+    if (name == "exact") exact_ms = r.makespan();
+    if (name == "memetic") {
+      REQUIRE(r.search);
+      CHECK(r.status == SolveStatus::IterationLimit);  // --children ended it
+      CHECK(r.search->generations == 30);
+      REQUIRE(r.lower_bound);
+      CHECK(*r.lower_bound <= r.makespan() + 1e-9);  // a proven bound of every plan
+      CHECK(r.search->operators.size() == 6);
+      const nlohmann::json s = summary_json(r);
+      CHECK(s["search"]["operators"].contains("ruin-and-recreate"));
+      CHECK(s["gap"].get<double>() >= -1e-12);
+    }
+  }
+  // The GA's N best plans, timed three ways (papers/model.md 4b-4d), in this order.
+  CHECK(paper_ms <= sync_ms + 1e-9);
+  CHECK(exact_ms <= paper_ms + 1e-9);
+}
+
+TEST_CASE("solve: the same seed and limits give the same plan file", "[pipeline]") {
+  const Cell& c = cell();
+  for (const Method m : {Method::Memetic, Method::Exact, Method::Relaxation}) {
+    INFO(to_string(m));
+    const SolveResult a = solve(c.instance, c.relation, quick(m, 3), no_progress());
+    const SolveResult b = solve(c.instance, c.relation, quick(m, 3), no_progress());
+    CHECK(plan_to_json(c.instance, a.file) == plan_to_json(c.instance, b.file));
+  }
+  // Another seed reaches the parts through derive_seed: the GA's stream changes.
+  const SolveResult x = solve(c.instance, c.relation, quick(Method::SyncGa, 1), no_progress());
+  const SolveResult y = solve(c.instance, c.relation, quick(Method::SyncGa, 2), no_progress());
+  CHECK(x.file.meta["seed"] == 1);
+  CHECK(y.file.meta["seed"] == 2);
+  CHECK(derive_seed(1, "ga") != derive_seed(2, "ga"));
+  CHECK(derive_seed(1, "ga") != derive_seed(1, "search"));
+  CHECK(derive_seed(1, "ga") == derive_seed(1, "ga"));
+}
+
+TEST_CASE("solve: a time limit is honoured and reported, the best plan kept", "[pipeline]") {
+  const Cell& c = cell();
+  SolveOptions o = quick(Method::Memetic);
+  o.children = SolveOptions{}.children;  // only the clock stops it
+  o.time_limit = 2.0;
+  const auto t0 = std::chrono::steady_clock::now();
+  const SolveResult r = solve(c.instance, c.relation, o, no_progress());
+  const double seconds =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  CHECK(seconds < 2.0 * 1.05 + 0.5);
+  CHECK(r.status == SolveStatus::TimeLimit);
+  CHECK(r.file.meta["settings"]["time_limit"] == 2.0);
+  CHECK(verify_schedule(c.instance, c.relation, r.file.plan, r.file.schedule).ok());
+}
+
+TEST_CASE("solve: an interrupt stops the search and is reported as interrupted", "[pipeline]") {
+  const Cell& c = cell();
+  SolveOptions o = quick(Method::Memetic);
+  o.children = SolveOptions{}.children;
+  o.time_limit = 60.0;
+  SolveControl ctl;
+  // Interrupted once the search phase has polled a while (the GA and the start ignore it).
+  std::uint64_t polls = 0;
+  ctl.stop =
+      Termination([&polls] { return ++polls > 3000 ? StopReason::Interrupted : StopReason::None; });
+  const auto t0 = std::chrono::steady_clock::now();
+  const SolveResult r = solve(c.instance, c.relation, o, ctl);
+  CHECK(std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count() < 30.0);
+  CHECK(r.status == SolveStatus::Interrupted);
+  CHECK(r.file.meta["status"] == "interrupted");
+  CHECK(verify_schedule(c.instance, c.relation, r.file.plan, r.file.schedule).ok());
+}
+
+TEST_CASE("solve: options are validated with errors naming the option", "[pipeline]") {
+  const Cell& c = cell();
+  auto rejects = [&](SolveOptions o, const std::string& option) {
+    INFO(option);
+    try {
+      (void)solve(c.instance, c.relation, o, no_progress());
+      FAIL("accepted");
+    } catch (const UsageError& e) {
+      CHECK(e.option() == option);
+    }
+  };
+  SolveOptions o = quick(Method::Paper);
+  o.plans = 0;
+  rejects(o, "--plans");
+  o = quick(Method::SyncGa);
+  o.ga.population = 1;
+  rejects(o, "--population");
+  o = quick(Method::Memetic);
+  o.memetic.mutation_rate = 1.5;
+  rejects(o, "--mutation-rate");
+  o = quick(Method::Memetic);
+  o.time_limit = std::nan("");
+  rejects(o, "--time-limit");
+  // Parsing goes through the same table.
+  SolveOptions p;
+  auto tables = p.tables();
+  auto& entries = tables[0].entries();
+  auto method = std::find_if(entries.begin(), entries.end(),
+                             [](const auto& e) { return e.name == "method"; });
+  REQUIRE(method != entries.end());
+  CHECK_THROWS_AS(method->parse("simulated-annealing"), UsageError);
+  method->parse("exact");
+  CHECK(p.method == Method::Exact);
+  CHECK(p.non_defaults().size() == 1);
+}
+
+TEST_CASE("solve: relaxation needs closed tours; open paths solve without a bound", "[pipeline]") {
+  nlohmann::json j = cell().instance.to_json();
+  j["return_home"] = false;
+  const Cell open(Instance::from_json(j));
+  CHECK_THROWS_AS(solve(open.instance, open.relation, quick(Method::Relaxation), no_progress()),
+                  UsageError);
+  const SolveResult r = solve(open.instance, open.relation, quick(Method::Memetic), no_progress());
+  CHECK_FALSE(r.lower_bound);
+  CHECK(verify_schedule(open.instance, open.relation, r.file.plan, r.file.schedule).ok());
+}
+
+TEST_CASE("reproduce: the tables agree with solve on the same GA plans", "[pipeline]") {
+  const Cell& c = cell();
+  ReproduceOptions o;
+  o.plans = 6;
+  o.ga = quick(Method::Exact).ga;
+  o.relaxation.iterations = 200;
+  o.memetic = quick(Method::Memetic).memetic;
+  o.bound_time = 2.0;
+  o.memetic_time = 1.0;
+  const ReproduceResult r = reproduce(c.instance, c.relation, o, no_progress());
+  REQUIRE(r.rows.size() == r.ga.best.size());
+  for (const ReproduceRow& row : r.rows) {
+    CHECK(row.paper <= row.sync + 1e-9);
+    CHECK(row.exact <= row.paper + 1e-9);
+    CHECK(r.bound.lower_bound <= row.exact + 1e-9);
+  }
+  // solve --method exact with the same GA keeps the same best exact timing.
+  const SolveResult s = solve(c.instance, c.relation, quick(Method::Exact), no_progress());
+  CHECK(s.makespan() == Approx(r.rows[r.best_exact].exact).epsilon(1e-12));
+  CHECK(r.bound.lower_bound <= r.memetic.makespan + 1e-9);
+  for (const PlanFile* f : {&r.best_sync, &r.best_paper_file, &r.best_exact_file, &r.best_memetic})
+    CHECK(verify_schedule(c.instance, c.relation, f->plan, f->schedule).ok());
+  const std::string md = reproduction_markdown(c.instance, r, o, "duet reproduce x");
+  CHECK(md.find("### Table 3") != std::string::npos);
+  CHECK(reproduction_csv(r).find("ga_rank,") == 0);
+}
