@@ -217,7 +217,6 @@ std::unique_ptr<ConflictRelation> ConflictRelation::from_cached_bits(
   std::unique_ptr<ConflictRelation> rel(new ConflictRelation(instance, options, l));
   rel->bits_ = std::move(bits);
   rel->build_seconds_ = load_seconds;
-  rel->from_cache_ = true;
   return rel;
 }
 

@@ -124,7 +124,6 @@ class ConflictRelation {
   [[nodiscard]] double tolerance() const { return options_.tolerance_mm; }
   // Seconds spent on the sweeps and, when dense, the full relation (or the cache load).
   [[nodiscard]] double build_seconds() const { return build_seconds_; }
-  [[nodiscard]] bool loaded_from_cache() const { return from_cache_; }
   // Pair tests run so far (build plus on-demand), for statistics.
   [[nodiscard]] std::uint64_t pair_tests() const { return tests_.load(); }
 
@@ -152,7 +151,6 @@ class ConflictRelation {
   std::size_t row_words_ = 0;
   std::vector<std::uint64_t> bits_;
   double build_seconds_ = 0.0;
-  bool from_cache_ = false;
   mutable std::atomic<std::uint64_t> tests_{0};
   mutable std::mutex memo_mutex_;
   // On-demand memo: per A state a row of known bits and value bits over the B states, made on

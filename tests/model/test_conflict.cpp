@@ -278,7 +278,6 @@ TEST_CASE("a relation made from stored bits is checked against the instance's si
   CHECK(layout.words() == built.bits().size());
 
   const auto copy = ConflictRelation::from_cached_bits(inst, opts, built.bits(), 0.5);
-  CHECK(copy->loaded_from_cache());
   CHECK(copy->build_seconds() == 0.5);
   CHECK(copy->bits() == built.bits());
   for (const ArmState a : all_states(inst.nodes(0).size()))

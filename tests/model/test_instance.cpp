@@ -45,6 +45,23 @@ TEST_CASE("instances round-trip through JSON", "[model][instance]") {
   for (int a = 0; a < kArms; ++a) CHECK(back.nodes(a).travel == inst.nodes(a).travel);
 }
 
+TEST_CASE("instance files keep the angles as written", "[model][instance]") {
+  const nlohmann::json j = paper102().to_json();
+  const auto& limits = j["arms"]["A"]["joint_limits_deg"];
+  CHECK(limits[0][1].dump() == "240.0");
+  CHECK(j["arms"]["B"]["joint_limits_deg"][0][0].dump() == "-60.0");
+  CHECK(j["arms"]["A"]["joint_limits_deg"][1][0].dump() == "-150.0");
+  // Any angle written comes back as the same radians, awkward decimals included.
+  nlohmann::json odd = j;
+  odd["arms"]["A"]["joint_limits_deg"][0][1] = 239.123456789012345;
+  odd["arms"]["B"]["max_speed_deg_s"][1] = 1.0 / 3.0;
+  const Instance x = Instance::from_json(odd);
+  const Instance y = Instance::from_json(x.to_json());
+  CHECK(y.fingerprint() == x.fingerprint());
+  CHECK(y.arm(0).limits[0].hi.value() == x.arm(0).limits[0].hi.value());
+  CHECK(y.arm(1).joints[1].max_speed == x.arm(1).joints[1].max_speed);
+}
+
 TEST_CASE("random cells are reproducible and restricted as asked", "[model][instance]") {
   const Instance x = random_cell(100, 42, 0.3);
   const Instance y = random_cell(100, 42, 0.3);
