@@ -60,7 +60,10 @@ const CommandRegistrar reg{
           ->capture_default_str();
       sub->add_flag("--three", f->three, "also 3 vehicles");
       sub->add_option("--seed", f->seed, "heuristic seed")->capture_default_str();
-      sub->callback([f] { run(*f); });
+      sub->callback([f] {
+        stop_on_signals();
+        run(*f);
+      });
     }};
 
 }  // namespace

@@ -244,6 +244,7 @@ const CommandRegistrar reg{
       sub->add_flag("--quiet", f->quiet, "no progress on stderr");
       add_options(sub, f->ga.table());
       sub->callback([f] {
+        stop_on_signals();
         if (!f->cell_only) run(*f);
         if (!f->instance.empty()) run_cell(*f);
       });

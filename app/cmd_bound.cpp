@@ -109,7 +109,10 @@ const CommandRegistrar reg{
       add_options(sub, f->options.table());
       sub->add_flag("--json", f->json, "machine-readable output");
       sub->add_option("--out", f->out, "write the report and the tours (JSON) to this file");
-      sub->callback([f] { run(*f); });
+      sub->callback([f] {
+        stop_on_signals();
+        run(*f);
+      });
     }};
 
 }  // namespace

@@ -50,7 +50,7 @@ const CommandRegistrar reg{
           "export", "per-arm nodes, IK joint angles and travel-time matrices as JSON");
       sub->add_option("instance", *path, "instance JSON file")->required();
       sub->add_flag("--json", *json, "accepted for uniformity: the output is always JSON");
-      sub->callback([path] { print_json(export_instance(Instance::load(*path))); });
+      sub->callback([path, json] { print_json(export_instance(Instance::load(*path))); });
     }};
 
 }  // namespace

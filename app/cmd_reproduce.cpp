@@ -47,10 +47,7 @@ void run(const ReproduceFlags& f) {
       dir + "/best_memetic_coordination.svg",
       plot::coordination_figure(timed_event_problem(instance, rel, mem.plan), &r.memetic_timing));
 
-  const std::string command =
-      "duet reproduce " + f.instance + " --plans " + std::to_string(f.options.plans) + " --seed " +
-      std::to_string(f.options.seed) + " --generations " + std::to_string(f.options.ga.generations);
-  const std::string md = reproduction_markdown(instance, r, f.options, command);
+  const std::string md = reproduction_markdown(instance, r, f.options, command_line());
   write_file_atomic(dir + "/reproduce.md", md);
   write_file_atomic(dir + "/reproduce.csv", reproduction_csv(r));
   std::cout << md.substr(0, md.find("### Table 3")) << "Tables, CSV and plans written to " << dir
@@ -67,8 +64,13 @@ const CommandRegistrar reg{
       sub->add_flag("--quiet", f->quiet, "no progress on stderr");
       add_options(sub, f->options.table());
       add_options(sub, f->options.ga.table());
+      add_options(sub, f->options.relaxation.table());
+      add_options(sub, f->options.memetic.table());
       add_options(sub, f->relation.table());
-      sub->callback([f] { run(*f); });
+      sub->callback([f] {
+        stop_on_signals();
+        run(*f);
+      });
     }};
 
 }  // namespace

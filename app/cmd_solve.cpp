@@ -52,7 +52,10 @@ const CommandRegistrar reg{
       sub->add_flag("--quiet", f->quiet, "no progress on stderr");
       for (OptionTable& t : f->options.tables()) add_options(sub, t);
       add_options(sub, f->relation.table());
-      sub->callback([f] { run(*f); });
+      sub->callback([f] {
+        stop_on_signals();
+        run(*f);
+      });
     }};
 
 }  // namespace

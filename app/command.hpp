@@ -17,6 +17,14 @@ struct CommandSpec {
 
 std::vector<CommandSpec>& command_registry();
 
+// For commands whose loops poll Termination::interrupted(): the first SIGINT or SIGTERM asks
+// them to stop and write what they have; a second one ends the process as usual. Commands
+// that do not call this keep the default signal behaviour.
+void stop_on_signals();
+
+// The command line as typed, for reports.
+const std::string& command_line();
+
 struct CommandRegistrar {
   CommandRegistrar(int order, std::function<void(CLI::App&)> setup) {
     command_registry().push_back({order, std::move(setup)});

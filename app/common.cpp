@@ -18,12 +18,12 @@ void add_options(CLI::App* sub, OptionTable table) {
       }
       continue;
     }
-    const std::string help =
-        e.help + (e.text().empty()
-                      ? ""
-                      : " (default " + e.text() + (e.unit.empty() ? "" : " ") + e.unit + ")");
+    std::string help = e.help + " (default " + (e.text().empty() ? "none" : e.text());
+    if (!e.unit.empty()) help += " " + e.unit;
+    if (!e.range().empty()) help += "; " + e.range();
     sub->add_option_function<std::string>(
-        e.flag(), [e](const std::string& value) mutable { e.parse(value); }, help);
+           e.flag(), [e](const std::string& value) mutable { e.parse(value); }, help + ")")
+        ->type_name(e.type());
   }
 }
 

@@ -13,17 +13,35 @@
 #include "app/command.hpp"
 #include "solvers/core/termination.hpp"
 
+namespace {
+extern "C" void on_signal(int sig) {
+  duet::interrupt_flag().store(true);
+  std::signal(sig, SIG_DFL);  // a second signal ends the process
+}
+
+std::string& command_line_text() {
+  static std::string text;
+  return text;
+}
+}  // namespace
+
 namespace duet::app {
 std::vector<CommandSpec>& command_registry() {
   static std::vector<CommandSpec> registry;
   return registry;
 }
+
+void stop_on_signals() {
+  std::signal(SIGINT, on_signal);
+  std::signal(SIGTERM, on_signal);
+}
+
+const std::string& command_line() {
+  return command_line_text();
+}
 }  // namespace duet::app
 
 namespace {
-extern "C" void on_signal(int) {
-  duet::interrupt_flag().store(true);
-}
 
 // One line: CLI11's and the libraries' messages never span lines on stderr.
 std::string one_line(std::string s) {
@@ -41,8 +59,8 @@ int main(int argc, char** argv) {
   std::sort(registry.begin(), registry.end(),
             [](const auto& a, const auto& b) { return a.order < b.order; });
   for (const auto& spec : registry) spec.setup(app);
-  std::signal(SIGINT, on_signal);
-  std::signal(SIGTERM, on_signal);
+  for (int k = 0; k < argc; ++k)
+    command_line_text() += (k ? " " : "") + std::string(k ? argv[k] : "duet");
   try {
     app.parse(argc, argv);
   } catch (const CLI::Success& e) {  // --help, --version

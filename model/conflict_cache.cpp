@@ -49,7 +49,9 @@ std::string read_cache(const std::string& path, const ConflictRelation::Layout& 
 
 void write_cache(const std::string& path, const ConflictRelation& rel, std::uint64_t key) {
   namespace fs = std::filesystem;
-  fs::create_directories(fs::path(path).parent_path());
+  std::error_code ec;
+  fs::create_directories(fs::path(path).parent_path(), ec);
+  if (ec) return;  // a cache that cannot be written is only a lost speed-up
   Header h{};
   std::memcpy(h.magic, kMagic, sizeof kMagic);
   h.key = key;
@@ -65,12 +67,12 @@ void write_cache(const std::string& path, const ConflictRelation& rel, std::uint
     out.write(reinterpret_cast<const char*>(rel.bits().data()),
               static_cast<std::streamsize>(rel.bits().size() * sizeof(std::uint64_t)));
     if (!out) {
-      std::error_code ec;
       fs::remove(tmp, ec);
-      return;  // a cache that cannot be written is only a lost speed-up
+      return;
     }
   }
-  fs::rename(tmp, path);  // atomic: readers see the old file or the whole new one
+  fs::rename(tmp, path, ec);  // atomic: readers see the old file or the whole new one
+  if (ec) fs::remove(tmp, ec);
 }
 
 }  // namespace

@@ -72,6 +72,35 @@ std::string OptionTable::Entry::text() const {
       field);
 }
 
+std::string OptionTable::Entry::type() const {
+  return std::visit(
+      [](const auto& p) -> std::string {
+        using P = std::decay_t<decltype(p)>;
+        if constexpr (std::is_same_v<P, bool*>)
+          return "BOOL";
+        else if constexpr (std::is_same_v<P, double*>)
+          return "FLOAT";
+        else if constexpr (std::is_same_v<P, std::string*>)
+          return "TEXT";
+        else if constexpr (std::is_same_v<P, std::uint64_t*>)
+          return "UINT";
+        else if constexpr (std::is_same_v<P, Choice>) {
+          std::string all;
+          for (const auto& n : p.names) all += (all.empty() ? "{" : ",") + n;
+          return all + "}";
+        } else
+          return "INT";
+      },
+      field);
+}
+
+std::string OptionTable::Entry::range() const {
+  const bool numeric = std::holds_alternative<double*>(field) ||
+                       std::holds_alternative<int*>(field) || std::holds_alternative<long*>(field);
+  if (!numeric || (std::isinf(lo) && std::isinf(hi))) return "";
+  return range_text(*this);
+}
+
 void OptionTable::Entry::check() const {
   auto in_range = [&](double v) { return (lo_open ? v > lo : v >= lo) && v <= hi; };
   std::visit(
@@ -97,6 +126,18 @@ void OptionTable::Entry::check() const {
 }
 
 void OptionTable::Entry::parse(const std::string& value) {
+  // A rejected value leaves the field as it was.
+  const std::string before = text();
+  store(value);
+  try {
+    check();
+  } catch (const UsageError&) {
+    store(before);
+    throw;
+  }
+}
+
+void OptionTable::Entry::store(const std::string& value) {
   std::visit(
       [&](auto& p) {
         using P = std::decay_t<decltype(p)>;
@@ -127,7 +168,6 @@ void OptionTable::Entry::parse(const std::string& value) {
         }
       },
       field);
-  check();
 }
 
 nlohmann::json OptionTable::Entry::to_json() const {

@@ -35,11 +35,16 @@ class OptionTable {
     bool infinite = false;  // doubles: +infinity allowed ("no limit", written as null)
     std::string unit;       // shown in the help text ("s", "mm")
     [[nodiscard]] std::string flag() const;
-    [[nodiscard]] std::string text() const;  // current value as the CLI would take it
-    void parse(const std::string& text);     // throws UsageError
-    void check() const;                      // throws UsageError
+    [[nodiscard]] std::string text() const;   // current value as the CLI would take it
+    [[nodiscard]] std::string type() const;   // INT, UINT, FLOAT, TEXT, BOOL or {a,b,c}
+    [[nodiscard]] std::string range() const;  // "in [2, 100000]", "> 0", or "" (any)
+    void parse(const std::string& text);      // throws UsageError, leaving the field unchanged
+    void check() const;                       // throws UsageError
     [[nodiscard]] nlohmann::json to_json() const;
     void from_json(const nlohmann::json& j);  // throws UsageError
+
+   private:
+    void store(const std::string& text);  // parses into the field, no range check
   };
 
   explicit OptionTable(std::string component) : component_(std::move(component)) {}

@@ -10,7 +10,6 @@
 
 #include "model/conflict.hpp"  // ArmState
 #include "model/instance.hpp"
-#include "model/rng.hpp"
 
 namespace duet {
 

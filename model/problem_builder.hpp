@@ -1,6 +1,6 @@
 #pragma once
 // Timed-event problems of plans: one at a time, or many related plans as a local search
-// evaluates them., as a local search evaluates them.
+// evaluates them.
 // timed_event_problem() looks up all 4 (n+1)(m+1) pairs in the relation; this builder keeps,
 // for a base plan set by the caller, each seen state's conflict bits against the base's chain
 // of the other arm. A plan that differs from the base in one arm's sequence then costs

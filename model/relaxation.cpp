@@ -11,7 +11,7 @@ constexpr double kUnusable = 1e6;  // seconds
 
 RoutingProblem relaxation_of(const Instance& instance) {
   if (!instance.return_home())
-    throw UsageError("return_home",
+    throw InputError("return_home",
                      "the relaxation of open paths (return_home false) is not supported yet");
   const int n = instance.num_tasks();
   std::vector<VehicleData> vehicles(kArms);

@@ -9,7 +9,8 @@ enum class SolveStatus {
   Optimal,         // proven optimal
   Feasible,        // a feasible solution, optimality not proven, the solver ended on its own
   TimeLimit,       // stopped by the time limit (the best solution, if any, is returned)
-  IterationLimit,  // stopped by an iteration limit (children, nodes) set by the user
+  IterationLimit,  // a search cut by a limit on its iterations (the memetic's --children); a
+                   // GA that ran its --generations ended on its own: Feasible
   Interrupted,     // stopped by SIGINT or SIGTERM (the best solution, if any, is returned)
   Infeasible,      // proven to have no feasible solution
 };

@@ -42,9 +42,10 @@ struct SyncGaOptions {
 };
 
 struct SyncGaResult {
-  SolveStatus status = SolveStatus::Infeasible;  // Feasible, TimeLimit (stopped early), Infeasible
-  std::vector<SyncPlan> best;                    // distinct, feasible, best first
-  std::vector<double> makespans;                 // of `best`
+  // Feasible (its generations done), TimeLimit or Interrupted (stopped early), Infeasible
+  SolveStatus status = SolveStatus::Infeasible;
+  std::vector<SyncPlan> best;     // distinct, feasible, best first
+  std::vector<double> makespans;  // of `best`
   long generations = 0;
   std::uint64_t evaluations = 0;  // O(M) fitness evaluations
   double seconds = 0.0;

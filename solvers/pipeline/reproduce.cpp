@@ -46,7 +46,7 @@ OptionTable ReproduceOptions::table() {
   return OptionTable("reproduce")
       .integer("seed", seed, "random seed")
       .integer("plans", plans, "GA plans in the tables", 1, 100000)
-      .number("time_limit", ga_time_limit, "seconds for the GA (default: its generation limit)",
+      .number("ga_time_limit", ga_time_limit, "seconds for the GA (default: its generation limit)",
               0.0, 1e9, true, true, "s")
       .number("memetic_time", memetic_time, "seconds for the memetic search", 0.0, 1e9, true, false,
               "s")
@@ -104,30 +104,22 @@ ReproduceResult reproduce(const Instance& instance, const ConflictRelation& rela
   }
 
   // The collision-free relaxation: the heuristic value the paper calls "ideal", and a
-  // proven lower bound (every plan's makespan is at least this).
-  BoundOptions bopt;
-  bopt.time_limit = options.bound_time;
-  bopt.seed = derive_seed(options.seed, kBoundSeed);
-  r.bound = relaxation_bound(instance, bopt, control.stop).value_or(BoundReport{});
+  // proven lower bound (every plan's makespan is at least this); then duet's own search on the
+  // exact objective, started from the relaxation's tours and all the GA plans.
+  MemeticStageOptions so;
+  so.seed = options.seed;
+  so.bound.time_limit = options.bound_time;
+  so.relaxation = options.relaxation;
+  so.memetic = options.memetic;
+  MemeticStage stage = run_memetic_stage(
+      instance, relation, r.ga.best, so, control.stop, [&] { return control.stop; },
+      [&] { return Termination::after_seconds(options.memetic_time) || control.stop; }, nullptr);
+  r.bound = stage.bound.value_or(BoundReport{});
   const double lb = r.bound.lower_bound;
-
-  // duet's own search on the exact objective, started from the relaxation's tours and all the
-  // GA plans; and what the "ideal" tours give once collisions count.
-  RelaxationSeedOptions so = options.relaxation;
-  so.seed = derive_seed(options.seed, kRelaxationSeed);
-  r.relaxation_runs = so.runs;
-  const StartPlans start = start_plans(instance, r.ga.best, so, control.stop);
-  ExactPlanTimer timer(instance, relation);
-  r.tours_exact = std::numeric_limits<double>::infinity();
-  for (std::size_t k = 0; k < start.relaxation_count; ++k)
-    r.tours_exact = std::min(r.tours_exact, timer.makespan(start.plans[k]));
-  MemeticOptions mo = options.memetic;
-  mo.seed = derive_seed(options.seed, kSearchSeed);
-  mo.lower_bound = lb;
-  r.memetic =
-      run_memetic(timer, start.plans, mo,
-                  Termination::after_seconds(options.memetic_time) || control.stop, nullptr);
-  r.memetic_timing = timer.schedule(r.memetic.best);
+  r.relaxation_runs = so.relaxation.runs;
+  r.tours_exact = stage.relaxation_exact;
+  r.memetic = std::move(stage.result);
+  r.memetic_timing = stage.timing;
   nlohmann::json m = meta;
   m["method"] = "memetic";
   m["lower_bound"] = lb;
@@ -185,8 +177,9 @@ std::string reproduction_markdown(const Instance& instance, const ReproduceResul
      << "| memetic search on the exact makespan (" << fmt(options.memetic_time, 0)
      << " s, from the relaxation's tours and all GA plans) | " << fmt(mem.makespan) << " s ("
      << fmt(100.0 * (mem.makespan - r1.sync) / r1.sync, 1)
-     << " % vs the best GA plan; gap to the bound " << fmt(100.0 * (mem.makespan - lb) / lb, 2)
-     << " %; " << mem.evaluations << " exact timings) |\n"
+     << " % vs the best GA plan; gap to the bound "
+     << (lb > 0 ? fmt(100.0 * (mem.makespan - lb) / lb, 2) + " %" : std::string("-")) << "; "
+     << mem.evaluations << " exact timings) |\n"
      << "| \"ideal\" (heuristic value of the collision-free relaxation, not a bound) | "
      << fmt(bound.upper_bound) << " s (" << fmt(100.0 * (bound.upper_bound - r1.sync) / r1.sync, 1)
      << " % vs the best GA plan) |\n"

@@ -29,6 +29,8 @@ class Solver {
     meta_["settings"]["time_limit"] =
         std::isfinite(limit_) ? nlohmann::json(limit_) : nlohmann::json(nullptr);
     res_.method = options.method;
+    mark_ = elapsed();  // phases count from the solve's start, not the caller's clock
+    if (mark_ > 0) res_.phases.push_back({"load", mark_});
   }
 
   SolveResult run() {
@@ -140,48 +142,47 @@ class Solver {
       if (ms < best_ms) best_ms = ms, best = p;
     }
     phase("relaxation_starts");
+    const Termination& stop = ctl_.stop;
     if (!(best_ms < std::numeric_limits<double>::infinity()))
-      throw NoSolution("every pair of relaxation tours deadlocks");
-    res_.status = SolveStatus::Feasible;
+      throw NoSolution(stop.should_stop() || so.runs == 0
+                           ? "no relaxation tours within the limits"
+                           : "every pair of relaxation tours deadlocks");
+    res_.status = stop.status_if_stopped(elapsed() >= limit_ ? SolveStatus::TimeLimit
+                                                             : SolveStatus::Feasible);
+    meta_["status"] = to_string(res_.status);
     exact_finish(timer, best);
   }
 
   void memetic() {
     ga_start(opt_.plans, opt_.ga_share);
-    // A proven lower bound of the relaxation, for the gap and an early stop.
-    BoundOptions bopt;
-    bopt.time_limit = std::max(0.1, std::min(opt_.bound_time, opt_.bound_share * limit_));
-    bopt.seed = derive_seed(opt_.seed, kBoundSeed);
-    bopt.branch_and_cut = false;
-    const std::optional<BoundReport> bound = relaxation_bound(inst_, bopt, ctl_.stop);
-    const double lb = bound ? bound->lower_bound : 0.0;
-    phase("bound");
-    RelaxationSeedOptions so = opt_.relaxation;
-    so.seed = derive_seed(opt_.seed, kRelaxationSeed);
-    const StartPlans start =
-        start_plans(inst_, res_.ga->best, so, within(opt_.relaxation_share * limit_));
-    phase("relaxation_starts");
-    ExactPlanTimer timer(inst_, rel_);
-    MemeticOptions mo = opt_.memetic;
-    mo.seed = derive_seed(opt_.seed, kSearchSeed);
-    mo.generations = opt_.children;
-    mo.lower_bound = lb;
-    res_.search = run_memetic(timer, start.plans, mo, within(std::max(0.0, limit_ - elapsed())),
-                              ctl_.progress);
-    phase("search");
-    const MemeticResult& r = *res_.search;
+    MemeticStageOptions so;
+    so.seed = opt_.seed;
+    so.bound.time_limit = std::max(0.1, std::min(opt_.bound_time, opt_.bound_share * limit_));
+    so.bound.branch_and_cut = false;
+    so.relaxation = opt_.relaxation;
+    so.memetic = opt_.memetic;
+    so.memetic.generations = opt_.children;
+    MemeticStage stage = run_memetic_stage(
+        inst_, rel_, res_.ga->best, so, ctl_.stop,
+        [&] { return within(opt_.relaxation_share * limit_); },
+        [&] { return within(std::max(0.0, limit_ - elapsed())); }, ctl_.progress);
+    for (const PhaseTime& p : stage.phases) res_.phases.push_back(p);
+    mark_ = elapsed();
+    const MemeticResult& r = stage.result;
     res_.status = r.status;
     res_.history = r.history;
     res_.seconds_to_best = r.seconds_to_best;
-    if (lb > 0) res_.lower_bound = lb;
+    if (stage.bound && stage.bound->lower_bound > 0) res_.lower_bound = stage.bound->lower_bound;
     meta_["status"] = to_string(r.status);
     meta_["children"] = r.generations;
     meta_["timings"] = r.evaluations;
-    exact_finish(timer, r.best);
+    finish(r.best, schedule_from_starts(inst_, r.best, stage.timing.start_a, stage.timing.start_b),
+           "exact-async");
     if (ctl_.progress)
       *ctl_.progress << "memetic: " << r.generations << " children, " << r.evaluations
                      << " exact timings (" << r.skipped << " moves pruned by the bound) in "
                      << r.seconds << " s; best found after " << r.seconds_to_best << " s\n";
+    res_.search = std::move(stage.result);
   }
 
   const Instance& inst_;

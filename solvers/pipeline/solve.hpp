@@ -2,8 +2,8 @@
 // Solving a cell as one library call: `solve(instance, relation, options, control)` runs one
 // method from start to verified plan. Everything that composes the solvers lives here once:
 // the time budget split, the best-of-N loops of the paper heuristic and the exact timing, the
-// memetic search's start plans and its bound. The CLI, the layout search and the sweeps all
-// call this; none of them composes solvers themselves.
+// memetic search's start plans and its bound (stages.hpp). `duet solve` and `duet reproduce`
+// only parse, call and print; whatever solves cells in a loop calls this too.
 //
 // Methods (papers/model.md 4b-4d for the timings):
 //   sync-ga     the synchronized GA's best plan, timed in synchronized steps;
@@ -72,8 +72,8 @@ struct SolveOptions {
   [[nodiscard]] bool children_limited() const { return children < SolveOptions{}.children; }
 };
 
-// How a caller controls a running solve: an external stop (SIGINT, a layout search's own
-// budget), where progress lines go, and when the clock started (a CLI starts it before
+// How a caller controls a running solve: an external stop (SIGINT, a caller's own budget),
+// where progress lines go, and when the clock started (a CLI starts it before
 // loading the instance, so that --time-limit covers the whole command).
 struct SolveControl {
   Termination stop = Termination::interrupted();
@@ -108,7 +108,7 @@ struct SolveResult {
 SolveResult solve(const Instance& instance, const ConflictRelation& relation,
                   const SolveOptions& options, const SolveControl& control = {});
 
-// The machine-readable summary of a solve (`duet solve --json`, sweep records): method,
+// The machine-readable summary of a solve (`duet solve --json`): method,
 // status, makespan, bound and gap, history, phases and counters. Wall-clock facts live here,
 // not in the plan file, so plan files stay reproducible.
 nlohmann::json summary_json(const SolveResult& result);

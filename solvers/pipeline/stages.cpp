@@ -1,6 +1,11 @@
 #include "solvers/pipeline/stages.hpp"
 
+#include <chrono>
+#include <limits>
 #include <stdexcept>
+
+#include "model/hash.hpp"
+#include "solvers/search/plan_timer.hpp"
 
 #include "model/errors.hpp"
 #include "model/problem_builder.hpp"
@@ -63,6 +68,46 @@ std::optional<BoundReport> relaxation_bound(const Instance& instance, const Boun
                                             const Termination& stop) {
   if (!instance.return_home()) return std::nullopt;
   return compute_bounds(relaxation_of(instance), options, stop);
+}
+
+MemeticStage run_memetic_stage(const Instance& instance, const ConflictRelation& relation,
+                               const std::vector<SyncPlan>& ga_plans,
+                               const MemeticStageOptions& options, const Termination& bound_stop,
+                               const std::function<Termination()>& start_stop,
+                               const std::function<Termination()>& search_stop,
+                               std::ostream* progress) {
+  using Clock = std::chrono::steady_clock;
+  MemeticStage out;
+  auto mark = Clock::now();
+  auto phase = [&](const char* name) {
+    const auto now = Clock::now();
+    out.phases.push_back({name, std::chrono::duration<double>(now - mark).count()});
+    mark = now;
+  };
+  BoundOptions bopt = options.bound;
+  bopt.seed = derive_seed(options.seed, kBoundSeed);
+  out.bound = relaxation_bound(instance, bopt, bound_stop);
+  const double lb = out.bound ? out.bound->lower_bound : 0.0;
+  phase("bound");
+  RelaxationSeedOptions so = options.relaxation;
+  so.seed = derive_seed(options.seed, kRelaxationSeed);
+  const StartPlans start = start_plans(instance, ga_plans, so, start_stop());
+  out.relaxation_plans = start.relaxation_count;
+  phase("relaxation_starts");
+  // What the relaxation's tours give once collisions count (timed apart from the search, so
+  // that the search's count of exact timings is its own).
+  ExactPlanTimer tours(instance, relation);
+  out.relaxation_exact = std::numeric_limits<double>::infinity();
+  for (std::size_t k = 0; k < start.relaxation_count; ++k)
+    out.relaxation_exact = std::min(out.relaxation_exact, tours.makespan(start.plans[k]));
+  ExactPlanTimer timer(instance, relation);
+  MemeticOptions mo = options.memetic;
+  mo.seed = derive_seed(options.seed, kSearchSeed);
+  mo.lower_bound = lb;
+  out.result = run_memetic(timer, start.plans, mo, search_stop(), progress);
+  out.timing = timer.schedule(out.result.best);
+  phase("search");
+  return out;
 }
 
 PlanFile verified_plan(const Instance& instance, const ConflictRelation& relation, const Plan& plan,

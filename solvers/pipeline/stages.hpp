@@ -2,6 +2,7 @@
 // The stages that solve() and reproduce() compose, each written once: the GA start, the
 // best-of-N timings of the GA's plans, the memetic search's start plans and lower bound,
 // and the verified plan file.
+#include <functional>
 #include <optional>
 #include <string>
 #include <string_view>
@@ -13,6 +14,8 @@
 #include "solvers/bounds/bounds.hpp"
 #include "solvers/paper/paper_heuristic.hpp"
 #include "solvers/paper/sync_ga.hpp"
+#include "solvers/pipeline/solve.hpp"
+#include "solvers/search/memetic.hpp"
 #include "solvers/search/seeding.hpp"
 
 namespace duet {
@@ -50,6 +53,30 @@ StartPlans start_plans(const Instance& instance, const std::vector<SyncPlan>& ga
 // open-path cells, which the relaxation does not model.
 std::optional<BoundReport> relaxation_bound(const Instance& instance, const BoundOptions& options,
                                             const Termination& stop);
+
+// The memetic search from the relaxation's tours and the GA's plans, with the relaxation's
+// proven bound for the gap and an early stop: the bound, then the start plans, then the
+// search. Each stop condition is made when its phase begins (a budget counts from there).
+struct MemeticStageOptions {
+  std::uint64_t seed = 1;  // the user's: each part derives its own
+  BoundOptions bound;
+  RelaxationSeedOptions relaxation;
+  MemeticOptions memetic;
+};
+struct MemeticStage {
+  std::optional<BoundReport> bound;  // none for open paths
+  std::size_t relaxation_plans = 0;  // how many start plans came from the relaxation
+  double relaxation_exact = 0.0;     // their best exact makespan (+inf: all deadlock)
+  MemeticResult result;
+  TimedEventSchedule timing;  // of result.best
+  std::vector<PhaseTime> phases;
+};
+MemeticStage run_memetic_stage(const Instance& instance, const ConflictRelation& relation,
+                               const std::vector<SyncPlan>& ga_plans,
+                               const MemeticStageOptions& options, const Termination& bound_stop,
+                               const std::function<Termination()>& start_stop,
+                               const std::function<Termination()>& search_stop,
+                               std::ostream* progress);
 
 // Verifies the schedule (throws std::logic_error naming the first violation: a bug, since
 // every solver's schedule must pass) and returns the plan file.
