@@ -111,6 +111,7 @@ ReproduceResult reproduce(const Instance& instance, const ConflictRelation& rela
   so.bound.time_limit = options.bound_time;
   so.relaxation = options.relaxation;
   so.memetic = options.memetic;
+  so.time_relaxation_tours = true;
   MemeticStage stage = run_memetic_stage(
       instance, relation, r.ga.best, so, control.stop, [&] { return control.stop; },
       [&] { return Termination::after_seconds(options.memetic_time) || control.stop; }, nullptr);

@@ -98,7 +98,7 @@ MemeticStage run_memetic_stage(const Instance& instance, const ConflictRelation&
   // that the search's count of exact timings is its own).
   ExactPlanTimer tours(instance, relation);
   out.relaxation_exact = std::numeric_limits<double>::infinity();
-  for (std::size_t k = 0; k < start.relaxation_count; ++k)
+  for (std::size_t k = 0; options.time_relaxation_tours && k < start.relaxation_count; ++k)
     out.relaxation_exact = std::min(out.relaxation_exact, tours.makespan(start.plans[k]));
   ExactPlanTimer timer(instance, relation);
   MemeticOptions mo = options.memetic;

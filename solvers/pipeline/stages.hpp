@@ -62,11 +62,14 @@ struct MemeticStageOptions {
   BoundOptions bound;
   RelaxationSeedOptions relaxation;
   MemeticOptions memetic;
+  // Also time the relaxation's tours on their own (reproduce's "ideal, exactly timed" row);
+  // on large cells that costs as much as the search's own start, so solve does not.
+  bool time_relaxation_tours = false;
 };
 struct MemeticStage {
   std::optional<BoundReport> bound;  // none for open paths
   std::size_t relaxation_plans = 0;  // how many start plans came from the relaxation
-  double relaxation_exact = 0.0;     // their best exact makespan (+inf: all deadlock)
+  double relaxation_exact = 0.0;     // their best exact makespan (+inf: all deadlock or untimed)
   MemeticResult result;
   TimedEventSchedule timing;  // of result.best
   std::vector<PhaseTime> phases;
