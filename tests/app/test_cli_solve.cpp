@@ -16,8 +16,7 @@ namespace {
 const std::string kQuick = " --generations 2 --population 6 --offspring 6 --ls-moves 300 --quiet ";
 }
 
-TEST_CASE("solve writes verified plans; same seed and generations give identical files",
-          "[app]") {
+TEST_CASE("solve writes verified plans; same seed and generations give identical files", "[app]") {
   const std::string dir = duet::test::temp_dir("solve");
   const std::string inst = source_path("instances/paper102.json");
   const std::string cache = " --cache-dir " + dir + "/cache";
@@ -83,21 +82,25 @@ TEST_CASE("a time limit is honoured and the best plan so far is written", "[app]
             .exit_code == 0);
 }
 
-TEST_CASE("SIGINT stops the search and the best plan is still written", "[app]") {
-  const std::string dir = duet::test::temp_dir("sigint");
-  const std::string inst = source_path("instances/paper102.json");
-  // timeout sends SIGINT after 6 s; the run would otherwise take 600 s.
-  const std::string cmd = "timeout --preserve-status -s INT 6 " + std::string(DUET_BINARY) +
-                          " solve " + inst +
-                          " --time-limit 600 --generations 3 --quiet --bound-time 1 --cache-dir " +
-                          dir + " --out " + dir + "/p.json > /dev/null 2>&1";
-  const auto t0 = std::chrono::steady_clock::now();
-  const int status = std::system(cmd.c_str());
-  CHECK(std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count() < 60.0);
-  CHECK(WEXITSTATUS(status) == 0);
-  REQUIRE(std::filesystem::exists(dir + "/p.json"));
-  CHECK(nlohmann::json::parse(read_text(dir + "/p.json"))["status"] == "interrupted");
-  CHECK(run_duet("verify " + inst + " " + dir + "/p.json --cache-dir " + dir).exit_code == 0);
+TEST_CASE("SIGINT and SIGTERM stop the search and the best plan is still written", "[app]") {
+  for (const std::string signal : {"INT", "TERM"}) {
+    INFO("SIG" << signal);
+    const std::string dir = duet::test::temp_dir("signal");
+    const std::string inst = source_path("instances/paper102.json");
+    // timeout sends the signal after 6 s; the run would otherwise take 600 s.
+    const std::string cmd =
+        "timeout --preserve-status -s " + signal + " 6 " + std::string(DUET_BINARY) + " solve " +
+        inst + " --time-limit 600 --generations 3 --quiet --bound-time 1 --cache-dir " + dir +
+        " --out " + dir + "/p.json > /dev/null 2>&1";
+    const auto t0 = std::chrono::steady_clock::now();
+    const int status = std::system(cmd.c_str());
+    CHECK(std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count() < 60.0);
+    CHECK(WIFEXITED(status));
+    CHECK(WEXITSTATUS(status) == 0);
+    REQUIRE(std::filesystem::exists(dir + "/p.json"));
+    CHECK(nlohmann::json::parse(read_text(dir + "/p.json"))["status"] == "interrupted");
+    CHECK(run_duet("verify " + inst + " " + dir + "/p.json --cache-dir " + dir).exit_code == 0);
+  }
 }
 
 TEST_CASE("reproduce writes the tables, the CSV and verified plans", "[app]") {
