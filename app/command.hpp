@@ -17,9 +17,9 @@ struct CommandSpec {
 
 std::vector<CommandSpec>& command_registry();
 
-// For commands whose loops poll Termination::interrupted(): the first SIGINT or SIGTERM asks
-// them to stop and write what they have; a second one ends the process as usual. Commands
-// that do not call this keep the default signal behaviour.
+// For commands whose loops poll Termination::interrupted(): SIGINT or SIGTERM asks them to
+// stop and write what they have (SIGKILL still ends them at once). Commands that do not call
+// this keep the default signal behaviour.
 void stop_on_signals();
 
 // The command line as typed, for reports.

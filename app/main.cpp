@@ -14,9 +14,10 @@
 #include "solvers/core/termination.hpp"
 
 namespace {
-extern "C" void on_signal(int sig) {
+// The handler stays installed: `timeout` and batch schedulers signal the command and its
+// process group, so one stop request can arrive twice.
+extern "C" void on_signal(int) {
   duet::interrupt_flag().store(true);
-  std::signal(sig, SIG_DFL);  // a second signal ends the process
 }
 
 std::string& command_line_text() {
