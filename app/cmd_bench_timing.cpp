@@ -21,7 +21,7 @@
 #include "model/problem_builder.hpp"
 #include "model/rng.hpp"
 #include "solvers/core/termination.hpp"
-#include "solvers/paper/sync_ga.hpp"
+#include "solvers/pipeline/stages.hpp"
 #include "solvers/timing/coordination.hpp"
 #include "solvers/timing/milp.hpp"
 
@@ -96,12 +96,10 @@ void run_cell(const BenchFlags& f) {
   const ConflictRelation& rel = *loaded.relation;
   const SyncEvaluator eval(instance, rel);
   SyncGaOptions go = f.ga;
-  go.seed = f.seed;
-  go.keep_best = 80;
-  const SyncGaResult ga =
-      run_sync_ga(eval, go, Termination::after_seconds(f.time_limit) || Termination::interrupted(),
-                  f.quiet ? nullptr : &std::cerr);
-  if (ga.best.empty()) throw NoSolution("the GA found no plan");
+  go.seed = f.seed;  // as given, so that the table's plans stay those of earlier runs
+  const SyncGaResult ga = run_ga_start(
+      eval, go, 80, Termination::after_seconds(f.time_limit) || Termination::interrupted(),
+      f.quiet ? nullptr : &std::cerr);
   Rng rng(f.seed);
   std::vector<std::pair<std::string, std::vector<TimedEventProblem>>> rows(3);
   rows[0].first = "sync GA's best plans";
