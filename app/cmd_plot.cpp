@@ -47,6 +47,7 @@ TimedEventSchedule timed_schedule(const Instance& instance, const PlanFile& file
 }
 
 void run(const PlotFlags& f) {
+  check_writable(f.out);
   const Instance instance = Instance::load(f.instance);
   const PlanFile file = read_plan_file(instance, f.plan);
   std::string svg;

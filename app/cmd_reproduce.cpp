@@ -26,9 +26,10 @@ void run(const ReproduceFlags& f) {
   const Instance instance = Instance::load(f.instance);
   const LoadedRelation loaded = load_relation(instance, f.relation);
   const ConflictRelation& rel = *loaded.relation;
+  const std::string dir = f.out_dir.empty() ? "out/" + instance.name() : f.out_dir;
+  check_writable(dir + "/reproduce.md");  // before the runs, not after them
   const ReproduceResult r = reproduce(instance, rel, f.options, control);
 
-  const std::string dir = f.out_dir.empty() ? "out/" + instance.name() : f.out_dir;
   write_plan_file(instance, r.best_sync, dir + "/best_sync.json");
   write_plan_file(instance, r.best_paper_file, dir + "/best_paper.json");
   write_plan_file(instance, r.best_exact_file, dir + "/best_exact.json");

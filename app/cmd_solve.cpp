@@ -19,7 +19,8 @@ struct SolveFlags {
 };
 
 void run(const SolveFlags& f) {
-  SolveControl control;  // the time limit counts from here, loading included
+  SolveControl control;                       // the time limit counts from here, loading included
+  if (!f.out.empty()) check_writable(f.out);  // before the search, not after its time limit
   if (!f.quiet) {
     control.progress = &std::cerr;
     std::vector<std::string> changed = f.options.non_defaults();

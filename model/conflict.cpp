@@ -182,10 +182,38 @@ ConflictRelation::ConflictRelation(const Instance& instance, const ConflictOptio
       row_words_(layout.row_words) {
   if (!dense_) {
     const auto start = std::chrono::steady_clock::now();
-    make_sweeps(0);
+    for (int arm = 0; arm < kArms; ++arm) lazy_sweeps_[arm].resize(count_[arm]);
     build_seconds_ =
         std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   }
+}
+
+const StateSweep& ConflictRelation::sweep_on_demand(int arm, ArmState s) const {
+  std::lock_guard lock(sweep_mutex_);
+  auto& slot = lazy_sweeps_[arm][state_index(s)];
+  if (!slot) {
+    const auto& nodes = instance_->nodes(arm);
+    slot = std::make_unique<StateSweep>(make_sweep(instance_->arm(arm), nodes.config[s.u],
+                                                   nodes.config[s.v],
+                                                   instance_->safety_margin().value(), 0));
+  }
+  return *slot;
+}
+
+bool ConflictRelation::compute(ArmState a, ArmState b) const {
+  tests_.fetch_add(1, std::memory_order_relaxed);
+  return sweeps_conflict(instance_->arm(0), sweep_on_demand(0, a), instance_->arm(1),
+                         sweep_on_demand(1, b), instance_->safety_margin().value(),
+                         options_.tolerance_mm);
+}
+
+bool ConflictRelation::conflict_unmemoized(ArmState a, ArmState b) const {
+  if (dense_) return conflict(a, b);
+  // The monotone rule of conflict(): a move conflicts whenever one of its end poses does.
+  return (!a.is_pose() && !b.is_pose() &&
+          (conflict_unmemoized({a.u, a.u}, b) || conflict_unmemoized({a.v, a.v}, b) ||
+           conflict_unmemoized(a, {b.u, b.u}) || conflict_unmemoized(a, {b.v, b.v}))) ||
+         compute(a, b);
 }
 
 void ConflictRelation::make_sweeps(int table_depth) {
@@ -291,6 +319,12 @@ std::uint64_t* ConflictRelation::memo_row(std::uint32_t ia, bool create) const {
       memo_used_.clear();
       memo_bits_.clear();
     }
+    // All the memo's capacity at once: growing by doubling would copy it and peak at 1.5 times
+    // memo_bytes.
+    if (memo_bits_.capacity() == 0)
+      memo_bits_.reserve(std::min(options_.memo_bytes / sizeof(std::uint64_t) / row,
+                                  static_cast<std::size_t>(count_[0])) *
+                         row);
     memo_slot_[ia] = static_cast<std::int32_t>(memo_used_.size());
     memo_used_.push_back(ia);
     memo_bits_.resize(memo_bits_.size() + row, 0);
@@ -314,7 +348,7 @@ bool ConflictRelation::conflict(ArmState a, ArmState b) const {
   const bool c = (!a.is_pose() && !b.is_pose() &&
                   (conflict({a.u, a.u}, b) || conflict({a.v, a.v}, b) || conflict(a, {b.u, b.u}) ||
                    conflict(a, {b.v, b.v}))) ||
-                 compute(ia, ib);
+                 compute(a, b);
   std::lock_guard lock(memo_mutex_);
   std::uint64_t* row = memo_row(ia, true);
   row[w] |= bit;

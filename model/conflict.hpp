@@ -111,6 +111,9 @@ class ConflictRelation {
       double load_seconds);
 
   [[nodiscard]] bool conflict(ArmState a, ArmState b) const;
+  // The same answer as conflict(), without the on-demand memo: for one-off look-ups spread over
+  // many A states (sampling), which would otherwise fill the memo with a row per sample.
+  [[nodiscard]] bool conflict_unmemoized(ArmState a, ArmState b) const;
   // Dense relations only: the bits of A's state `a` against every B state, for callers that
   // test one A state against many B states (`row_conflict(row, state_index(b))`).
   [[nodiscard]] const std::uint64_t* dense_row(ArmState a) const {
@@ -140,13 +143,19 @@ class ConflictRelation {
   // Sizes, and the sweeps when on demand; the dense bits are left to the caller.
   ConflictRelation(const Instance& instance, const ConflictOptions& options, const Layout& layout);
   void build_dense();
-  bool compute(std::uint32_t ia, std::uint32_t ib) const;
+  bool compute(std::uint32_t ia, std::uint32_t ib) const;  // dense build: sweeps_ made
+  bool compute(ArmState a, ArmState b) const;              // on demand: sweeps made on use
+  const StateSweep& sweep_on_demand(int arm, ArmState s) const;
   void make_sweeps(int table_depth);
 
   const Instance* instance_;
   ConflictOptions options_;
   std::array<std::uint32_t, kArms> count_{};
-  std::array<std::vector<StateSweep>, kArms> sweeps_;  // on demand, or during the dense build
+  std::array<std::vector<StateSweep>, kArms> sweeps_;  // during the dense build only
+  // On demand, a state's sweep is made at its first pair test: a 3 000-task cell has millions
+  // of states, and making every sweep up front took longer than a search's whole time limit.
+  mutable std::mutex sweep_mutex_;
+  mutable std::array<std::vector<std::unique_ptr<StateSweep>>, kArms> lazy_sweeps_;
   bool dense_ = true;
   std::size_t row_words_ = 0;
   std::vector<std::uint64_t> bits_;

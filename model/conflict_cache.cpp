@@ -6,6 +6,8 @@
 #include <filesystem>
 #include <fstream>
 
+#include "model/errors.hpp"
+#include "model/files.hpp"
 #include "model/hash.hpp"
 
 namespace duet {
@@ -29,8 +31,13 @@ std::uint64_t checksum(const std::vector<std::uint64_t>& words) {
 // Reads and checks a cache file; returns the reason on rejection.
 std::string read_cache(const std::string& path, const ConflictRelation::Layout& layout,
                        std::uint64_t key, std::vector<std::uint64_t>& out) {
+  std::error_code ec;
+  const auto status = std::filesystem::status(path, ec);
+  if (ec || !std::filesystem::exists(status)) return "missing";
+  // A FIFO would block the read and a folder cannot be one; both are rebuilt around.
+  if (!std::filesystem::is_regular_file(status)) return "not a regular file";
   std::ifstream in(path, std::ios::binary);
-  if (!in) return "missing";
+  if (!in) return "unreadable";
   Header h{};
   if (!in.read(reinterpret_cast<char*>(&h), sizeof h)) return "truncated header";
   if (std::memcmp(h.magic, kMagic, sizeof kMagic) != 0) return "not a duet relation cache";
@@ -48,10 +55,6 @@ std::string read_cache(const std::string& path, const ConflictRelation::Layout& 
 }
 
 void write_cache(const std::string& path, const ConflictRelation& rel, std::uint64_t key) {
-  namespace fs = std::filesystem;
-  std::error_code ec;
-  fs::create_directories(fs::path(path).parent_path(), ec);
-  if (ec) return;  // a cache that cannot be written is only a lost speed-up
   Header h{};
   std::memcpy(h.magic, kMagic, sizeof kMagic);
   h.key = key;
@@ -59,20 +62,16 @@ void write_cache(const std::string& path, const ConflictRelation& rel, std::uint
   h.states_b = rel.states(1);
   h.words = rel.bits().size();
   h.checksum = checksum(rel.bits());
-  const std::string tmp =
-      path + ".tmp" + std::to_string(std::chrono::steady_clock::now().time_since_epoch().count());
-  {
-    std::ofstream out(tmp, std::ios::binary | std::ios::trunc);
-    out.write(reinterpret_cast<const char*>(&h), sizeof h);
-    out.write(reinterpret_cast<const char*>(rel.bits().data()),
-              static_cast<std::streamsize>(rel.bits().size() * sizeof(std::uint64_t)));
-    if (!out) {
-      fs::remove(tmp, ec);
-      return;
-    }
+  std::string bytes(sizeof h + rel.bits().size() * sizeof(std::uint64_t), '\0');
+  std::memcpy(bytes.data(), &h, sizeof h);
+  std::memcpy(bytes.data() + sizeof h, rel.bits().data(),
+              rel.bits().size() * sizeof(std::uint64_t));
+  try {
+    write_file_atomic(path, bytes);  // readers see the old file or the whole new one
+  } catch (const InputError&) {
+    // A cache that cannot be written (a read-only or full disk, a folder in the way) is only a
+    // lost speed-up; the writer has removed its temporary file.
   }
-  fs::rename(tmp, path, ec);  // atomic: readers see the old file or the whole new one
-  if (ec) fs::remove(tmp, ec);
 }
 
 }  // namespace

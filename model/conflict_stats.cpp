@@ -72,7 +72,7 @@ std::array<PairDensity, 4> conflict_densities(const Instance& instance,
       const ArmState a = random_state(rng, na, a_pose);
       const ArmState b = random_state(rng, nb, b_pose);
       ++d.tested;
-      d.conflicts += relation.conflict(a, b);
+      d.conflicts += relation.conflict_unmemoized(a, b);
     }
   }
   return out;

@@ -114,6 +114,13 @@ TimedEventProblem::TimedEventProblem(std::vector<double> a, std::vector<double> 
   check_durations(a_, "A");
   check_durations(b_, "B");
   const int n_ = n(), m_ = m();
+  // Before the (n+1) x (m+1) allocation, and before n * m overflows an int anywhere.
+  const double cells = (static_cast<double>(n_) + 1) * (static_cast<double>(m_) + 1);
+  if (cells > static_cast<double>(kMaxTimedEventCells))
+    throw TimedEventError("problem: " + std::to_string(n_) + " x " + std::to_string(m_) +
+                          " operations make " + std::to_string(static_cast<long long>(cells)) +
+                          " (i, j) pairs, more than the limit of " +
+                          std::to_string(kMaxTimedEventCells));
   mask_.assign(static_cast<std::size_t>(n_ + 1) * static_cast<std::size_t>(m_ + 1), 0);
   for (ConflictKind kind : kKinds) {
     auto& pairs = conflicts_.list(kind);

@@ -48,13 +48,18 @@ struct TimedEventConflicts {
   friend bool operator==(const TimedEventConflicts&, const TimedEventConflicts&) = default;
 };
 
+// The largest problem: (n + 1)(m + 1) pairs (i, j) of operation or point indices. The conflict
+// mask takes one byte per pair and the exact method about 125 bytes (papers/formats.md).
+inline constexpr long long kMaxTimedEventCells = 10'000'000;
+
 class TimedEventProblem {
  public:
   // Bits of the per-(i, j) conflict mask, see conflict_mask().
   static constexpr std::uint8_t kOpOp = 1, kPointOp = 2, kOpPoint = 4, kPointPoint = 8;
 
   TimedEventProblem() : TimedEventProblem({}, {}, {}) {}
-  // Validates (throws TimedEventError) and normalizes: every list sorted, duplicates removed.
+  // Validates (throws TimedEventError, also when the problem exceeds kMaxTimedEventCells) and
+  // normalizes: every list sorted, duplicates removed.
   TimedEventProblem(std::vector<double> a, std::vector<double> b, TimedEventConflicts conflicts);
 
   int n() const { return static_cast<int>(a_.size()); }

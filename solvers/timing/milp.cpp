@@ -7,12 +7,30 @@
 #include <OsiClpSolverInterface.hpp>
 #include <algorithm>
 #include <cmath>
+#include <sstream>
+#include <stdexcept>
+#include <string>
 #include <vector>
+
+#include "model/errors.hpp"
 
 namespace duet {
 
+std::optional<std::string> milp_precision_problem(const TimedEventProblem& p) {
+  const double H = p.horizon();
+  if (!(H <= kMilpMaxHorizon)) {
+    std::ostringstream why;
+    why << "the sum of durations, " << H << " s, exceeds " << kMilpMaxHorizon
+        << " s: CBC's absolute tolerances on big-M rows of that size would lose precision";
+    return why.str();
+  }
+  return std::nullopt;
+}
+
 TimedEventSchedule solve_timed_event_milp(const TimedEventProblem& p,
                                           const TimingMilpOptions& options) {
+  if (const auto problem = milp_precision_problem(p))
+    throw UsageError("--method", "milp cannot time this problem: " + *problem + " (use exact)");
   const int n = p.n(), m = p.m();
   const double H = p.horizon();
   std::vector<double> X(static_cast<std::size_t>(n + 1), 0.0),
@@ -150,6 +168,9 @@ TimedEventSchedule solve_timed_event_milp(const TimedEventProblem& p,
   const double ea = n > 0 ? out.start_a.back() + p.a(n) : 0.0;
   const double fb = m > 0 ? out.start_b.back() + p.b(m) : 0.0;
   out.makespan = std::max(ea, fb);
+  // Never report a schedule the definition rejects: CBC works within tolerances.
+  if (const auto violation = check_schedule(p, out, 1e-6))
+    throw std::logic_error("MILP schedule fails the timed-event check: " + *violation);
   return out;
 }
 

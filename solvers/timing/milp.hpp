@@ -4,6 +4,8 @@
 // earliest-start schedule (every event of it lies within the sum of all durations, H):
 // s_i in [X_{i-1}, H - X_n + X_{i-1}] with X the prefix sums of A's durations, likewise u_j.
 #include <limits>
+#include <optional>
+#include <string>
 
 #include "model/timed_event.hpp"
 
@@ -14,7 +16,18 @@ struct TimingMilpOptions {
   int log_level = 0;                                            // CBC's log (0 = silent)
 };
 
-// Status Optimal, Infeasible, or TimeLimit (with the incumbent if CBC found one).
+// CBC's tolerances are absolute (primal 1e-7, integrality 1e-9) and the big-M values reach the
+// horizon H (the sum of all durations): beyond kMilpMaxHorizon seconds a fractional z within
+// the integrality tolerance would move an event by more than the verifier's tolerance, and
+// beyond about 1e15 the bounds themselves lose the durations (1e99 + 1 == 1e99), which once
+// made CBC answer "infeasible" for a feasible problem. The MILP refuses such problems.
+inline constexpr double kMilpMaxHorizon = 1e6;
+
+// Why the MILP cannot time `problem` precisely, or nothing.
+std::optional<std::string> milp_precision_problem(const TimedEventProblem& problem);
+
+// Status Optimal, Infeasible, or TimeLimit (with the incumbent if CBC found one). Throws
+// UsageError("--method", ...) when milp_precision_problem() names a reason.
 TimedEventSchedule solve_timed_event_milp(const TimedEventProblem& problem,
                                           const TimingMilpOptions& options = {});
 

@@ -1,5 +1,7 @@
 // End-to-end tests of the duet command line on small instances.
 #include <catch2/catch.hpp>
+#include <chrono>
+#include <cstdlib>
 #include <fstream>
 #include <nlohmann/json.hpp>
 
@@ -124,4 +126,31 @@ TEST_CASE("open paths (return_home false): memetic without a bound, relaxation r
   const auto r = run_duet("solve " + args + " --method relaxation");
   CHECK(r.exit_code == 2);
   CHECK(r.err.find("return_home") != std::string::npos);
+}
+
+TEST_CASE("info on large cells answers quickly in little memory", "[app]") {
+  // Found by a hostile run: `info` on a 500-task cell peaked at 443 MB (each sampled pair made a
+  // row of the on-demand memo) and failed under a 500 MB address-space limit; on 3 000 tasks it
+  // made every state's sweep up front and had not answered after 30 s.
+  const std::string dir = duet::test::temp_dir("large-info");
+  for (const int tasks : {500, 3000}) {
+    const std::string cell = dir + "/r" + std::to_string(tasks) + ".json";
+    REQUIRE(run_duet("generate random --tasks " + std::to_string(tasks) + " --seed 1 --out " + cell)
+                .exit_code == 0);
+    INFO(tasks << " tasks");
+    const auto t0 = std::chrono::steady_clock::now();
+    const auto r = run_duet("info --json --no-cache " + cell);
+    const int limited = std::system(("sh -c 'ulimit -v 400000; exec " + std::string(DUET_BINARY) +
+                                     " info --no-cache " + cell + "' >/dev/null 2>&1")
+                                        .c_str());
+    const double seconds =
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    CHECK(WIFEXITED(limited));
+    CHECK(WEXITSTATUS(limited) == 0);
+    CHECK(r.exit_code == 0);
+    CHECK(r.err.empty());
+    CHECK(seconds < 30.0);
+    const auto j = nlohmann::json::parse(r.out);
+    CHECK(j["relation"]["mode"] == "on-demand");
+  }
 }

@@ -175,6 +175,8 @@ TEST_CASE("dense and on-demand relations agree on every pair", "[model][conflict
       for (const ArmState b : all_states(inst.nodes(1).size())) {
         CHECK(dense.conflict(a, b) == lazy.conflict(a, b));
         CHECK(dense.conflict(a, b) == flushing.conflict(a, b));
+        CHECK(dense.conflict(a, b) == lazy.conflict_unmemoized(a, b));
+        CHECK(dense.conflict(a, b) == dense.conflict_unmemoized(a, b));
       }
   for (const ArmState a : all_states(inst.nodes(0).size()))
     for (const ArmState b : all_states(inst.nodes(1).size())) {

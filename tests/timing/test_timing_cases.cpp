@@ -239,3 +239,40 @@ TEST_CASE("duet coordinate end to end", "[timing]") {
   CHECK(run_cli("coordinate " + data("missing.json")).code == 1);
   CHECK(run_cli("coordinate " + data("blocked_wait.json") + " --method nope").code != 0);
 }
+
+TEST_CASE("the MILP refuses horizons its tolerances cannot time; the exact method does not",
+          "[timing]") {
+  // Found by fuzzing: with durations 1e99 and 1 the MILP's bounds lost the 1 and CBC answered
+  // "infeasible" for a problem whose optimum is 1e99 + 1. Above kMilpMaxHorizon it refuses.
+  TimedEventConflicts c;
+  c.op_op = {{1, 1}};
+  const TimedEventProblem big({2e6}, {1.0}, c);
+  REQUIRE(milp_precision_problem(big).has_value());
+  CHECK_THROWS_AS(solve_timed_event_milp(big), UsageError);
+  const auto exact = solve_timed_event_exact(big);
+  CHECK(exact.status == SolveStatus::Optimal);
+  CHECK(exact.makespan == Approx(2e6 + 1.0));
+  // Just inside the limit the MILP still agrees with the exact method.
+  const TimedEventProblem inside({9e5}, {1.0}, c);
+  CHECK_FALSE(milp_precision_problem(inside).has_value());
+  const auto milp = solve_timed_event_milp(inside);
+  CHECK(milp.status == SolveStatus::Optimal);
+  CHECK(milp.makespan == Approx(solve_timed_event_exact(inside).makespan).epsilon(1e-9));
+}
+
+TEST_CASE("a timed-event problem beyond the size limit is refused before it is allocated",
+          "[timing]") {
+  // Found by fuzzing: 20 000 operations a chain asked for one 4e8-byte allocation (and
+  // (n + 1) * (m + 1) overflowed an int in the exact method beyond 46 340 a chain).
+  const std::vector<double> ones(20'000, 1.0);
+  try {
+    const TimedEventProblem p(ones, ones, {});
+    FAIL("accepted a problem of 20000 x 20000 operations");
+  } catch (const TimedEventError& e) {
+    const std::string what = e.what();
+    CHECK(what.find("20000 x 20000") != std::string::npos);
+    CHECK(what.find(std::to_string(kMaxTimedEventCells)) != std::string::npos);
+  }
+  const std::vector<double> fits(3'000, 1.0);
+  CHECK_NOTHROW(TimedEventProblem(fits, fits, {}));
+}
