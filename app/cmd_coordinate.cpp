@@ -1,5 +1,6 @@
 // duet coordinate PROBLEM.json: the optimal timing of two chains of operations with conflicts
 // (model.md 4a), by the exact coordination-diagram algorithm or the CBC MILP.
+#include <chrono>
 #include <cstdio>
 #include <iostream>
 #include <memory>
@@ -28,13 +29,17 @@ void print_times(const char* arm, const std::vector<double>& t) {
 }
 
 void run(const CoordinateFlags& f) {
+  // The limit counts from here, reading the problem included.
+  const auto start = Termination::Clock::now();
+  const Termination stop = Termination::after_seconds(f.time_limit);
   const TimedEventProblem p = parse_timed_event_problem(read_text_file(f.problem));
   TimedEventSchedule s;
   if (f.method == "exact") {
-    s = solve_timed_event_exact(p);
+    s = solve_timed_event_exact(p, &stop);
   } else {
     TimingMilpOptions o;
-    o.time_limit = f.time_limit;
+    o.time_limit =
+        f.time_limit - std::chrono::duration<double>(Termination::Clock::now() - start).count();
     s = solve_timed_event_milp(p, o);
   }
   if (f.json) {
@@ -64,7 +69,7 @@ const CommandRegistrar reg{
       sub->add_option("--method", f->method, "exact (coordination diagram) or milp (CBC)")
           ->check(CLI::IsMember({"exact", "milp"}))
           ->capture_default_str();
-      sub->add_option("--time-limit", f->time_limit, "seconds (milp only)")
+      sub->add_option("--time-limit", f->time_limit, "seconds, reading the problem included")
           ->check(CLI::PositiveNumber)
           ->capture_default_str();
       sub->add_flag("--json", f->json, "print the result as JSON");

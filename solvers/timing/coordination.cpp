@@ -227,10 +227,14 @@ double CoordinationSolver::run(double bound) {
   }
   std::fill(reached_.begin(), reached_.end(), 0ULL);
   relax<Record>(0, 0, D, 0.0, -1, 0, 0.0);  // both at their start points at 0, both "arrived"
-  if constexpr (Record) pred_[D] = Pred{};
+  if constexpr (Record) pred_[D] = Pred{-1, 0, 0.0};
   // Reached grid points in index order (every piece increases i or j, so a point is final when
   // its turn comes); a row's bits can still grow while the row is scanned.
   for (int i = 0; i <= n_; ++i) {
+    if (stop_ && i % 16 == 0 && stop_->should_stop()) {
+      stopped_ = true;
+      return kInf;
+    }
     const std::uint64_t* row = &reached_[static_cast<std::size_t>(i) * row_words_];
     for (std::size_t w = 0; w < row_words_; ++w) {
       std::uint64_t done = 0;  // bits of this word already processed
@@ -306,10 +310,8 @@ void CoordinationSolver::setup(const TimedEventProblem& p) {
   for (int j = 1; j <= m_; ++j)
     y_[static_cast<std::size_t>(j)] = y_[static_cast<std::size_t>(j - 1)] + p.b(j);
   const auto cells = static_cast<std::size_t>((n_ + 1) * stride_);
-  if (time_.size() < cells * kModes) {
-    time_.resize(cells * kModes);
-    pred_.resize(cells * kModes);
-  }
+  time_.reserve(cells * kModes);
+  pred_.reserve(cells * kModes);
   last_b_.assign(static_cast<std::size_t>(n_ + 2), -1);
   last_a_.assign(static_cast<std::size_t>(m_ + 2), -1);
   for (const auto* list : {&p.conflicts().op_op, &p.conflicts().point_op, &p.conflicts().op_point,
@@ -330,6 +332,7 @@ void CoordinationSolver::setup(const TimedEventProblem& p) {
 template <bool Record>
 double CoordinationSolver::solve_bounded(const TimedEventProblem& p, double cutoff) {
   setup(p);
+  stopped_ = false;
   const double xn = x_[static_cast<std::size_t>(n_)], ym = y_[static_cast<std::size_t>(m_)];
   const double lb = std::max(xn, ym), horizon = xn + ym;
   // Slack for rounding in f: a state of an optimal path has f <= opt up to a few ulps.
@@ -347,6 +350,7 @@ double CoordinationSolver::solve_bounded(const TimedEventProblem& p, double cuto
     // rounding puts an ulp above a bound equal to it).
     const bool last = !capped && (!(target < horizon) || runs >= kMaxBoundedRuns);
     const double mk = run<Record>(last ? kInf : target + slack);
+    if (stopped_) return kInf;
     if (!pruned_ || mk <= target || last || capped) return mk;
     best = std::min(best, mk);
     target = std::min(best, lb + step);
@@ -361,6 +365,10 @@ double CoordinationSolver::makespan(const TimedEventProblem& problem, double cut
 TimedEventSchedule CoordinationSolver::solve(const TimedEventProblem& problem) {
   TimedEventSchedule out;
   const double mk = solve_bounded<true>(problem, kInf);
+  if (stopped_) {
+    out.status = stop_->status_if_stopped(SolveStatus::TimeLimit);
+    return out;
+  }
   if (!(mk < kInf)) {
     out.status = SolveStatus::Infeasible;
     return out;
@@ -392,8 +400,10 @@ TimedEventSchedule CoordinationSolver::solve(const TimedEventProblem& problem) {
   return out;
 }
 
-TimedEventSchedule solve_timed_event_exact(const TimedEventProblem& problem) {
+TimedEventSchedule solve_timed_event_exact(const TimedEventProblem& problem,
+                                           const Termination* stop) {
   CoordinationSolver solver;
+  solver.set_termination(stop);
   return solver.solve(problem);
 }
 

@@ -21,9 +21,11 @@
 // Reuse one solver object for many solves: its buffers are kept between calls.
 #include <cstdint>
 #include <limits>
+#include <memory>
 #include <vector>
 
 #include "model/timed_event.hpp"
+#include "solvers/core/termination.hpp"
 
 namespace duet {
 
@@ -37,12 +39,29 @@ class CoordinationSolver {
   // decides it).
   double makespan(const TimedEventProblem& problem,
                   double cutoff = std::numeric_limits<double>::infinity());
+  // A condition polled every few rows of the diagram (nullptr: none, the search's hot path).
+  // When it stops a solve, solve() returns its status (TimeLimit, Interrupted) with no schedule
+  // and makespan() returns +infinity with stopped() true.
+  void set_termination(const Termination* stop) { stop_ = stop; }
+  [[nodiscard]] bool stopped() const { return stopped_; }
 
  private:
+  // Trivial, so that the per-state buffers below are allocated without being written: only the
+  // states a run reaches are ever touched (stamp_ says which hold this run's values).
   struct Pred {
-    std::int32_t source = -1;  // state index (cell * kModes + mode) the piece starts from
-    std::int8_t who = 0;       // 0: no wait inside; 1: A's last op starts at `release`; 2: B's
-    double release = 0.0;
+    std::int32_t source;  // state index (cell * kModes + mode) the piece starts from; -1: none
+    std::int8_t who;      // 0: no wait inside; 1: A's last op starts at `release`; 2: B's
+    double release;
+  };
+  template <class T>
+  struct Buffer {  // a grow-only array whose elements start indeterminate
+    std::unique_ptr<T[]> data;
+    std::size_t size = 0;
+    void reserve(std::size_t n) {
+      if (n > size) data.reset(new T[n]), size = n;
+    }
+    T& operator[](std::size_t i) { return data[i]; }
+    const T& operator[](std::size_t i) const { return data[i]; }
   };
   static constexpr int kModes = 5;
   // Bound schedule: first max(X_n, Y_m), then that plus kBoundStep * it, growing by
@@ -78,17 +97,20 @@ class CoordinationSolver {
   // Wait filter (exact_timing.md 2.2): last_b_[i] = the largest j with any conflict of A's op i
   // or point i against B's op or point j (-1: none), i = 1..n; last_a_[j] likewise for B.
   std::vector<int> last_b_, last_a_;
-  std::vector<double> time_;          // earliest time per state, valid where stamp_ == gen_
+  Buffer<double> time_;               // earliest time per state, valid where stamp_ == gen_
   std::vector<std::uint32_t> stamp_;  // per grid point: the run that initialised its times
   std::uint32_t gen_ = 0;
   std::vector<std::uint64_t> reached_;  // per row, bit j: grid point (i, j) stamped in this run
   std::size_t row_words_ = 1;
-  std::vector<Pred> pred_;
-  double limit_ = 0.0;   // states with t + max(X_n - X_i, Y_m - Y_j) > limit_ are dropped
-  bool pruned_ = false;  // some state was dropped in this run
+  Buffer<Pred> pred_;
+  const Termination* stop_ = nullptr;
+  bool stopped_ = false;  // the last solve was cut short by stop_
+  double limit_ = 0.0;    // states with t + max(X_n - X_i, Y_m - Y_j) > limit_ are dropped
+  bool pruned_ = false;   // some state was dropped in this run
 };
 
-// Convenience wrapper (one solve, fresh buffers).
-TimedEventSchedule solve_timed_event_exact(const TimedEventProblem& problem);
+// Convenience wrapper (one solve, fresh buffers), optionally under a stop condition.
+TimedEventSchedule solve_timed_event_exact(const TimedEventProblem& problem,
+                                           const Termination* stop = nullptr);
 
 }  // namespace duet

@@ -55,11 +55,17 @@ TimedEventSchedule solve_timed_event_milp(const TimedEventProblem& p,
   obj.assign(lb.size(), 0.0);
   obj[static_cast<std::size_t>(col_c)] = 1.0;
 
-  CoinPackedMatrix rows(false, 0, 0);
+  // Rows in compressed form, made into one matrix at the end: appending to a CoinPackedMatrix
+  // row by row copies it every time (quadratic: 45 000 rows took over a minute).
+  std::vector<CoinBigIndex> row_start{0};
+  std::vector<int> row_index;
+  std::vector<double> row_value;
   std::vector<double> row_lb, row_ub;
   const double inf = COIN_DBL_MAX;
   auto add_row = [&](const std::vector<int>& idx, const std::vector<double>& val, double hi) {
-    rows.appendRow(CoinPackedVector(static_cast<int>(idx.size()), idx.data(), val.data()));
+    row_index.insert(row_index.end(), idx.begin(), idx.end());
+    row_value.insert(row_value.end(), val.begin(), val.end());
+    row_start.push_back(static_cast<CoinBigIndex>(row_index.size()));
     row_lb.push_back(-inf);
     row_ub.push_back(hi);
   };
@@ -137,7 +143,12 @@ TimedEventSchedule solve_timed_event_milp(const TimedEventProblem& p,
     out.status = SolveStatus::Infeasible;
     return out;
   }
-  rows.setDimensions(static_cast<int>(row_lb.size()), static_cast<int>(lb.size()));
+  std::vector<int> row_length;
+  for (std::size_t r = 0; r + 1 < row_start.size(); ++r)
+    row_length.push_back(static_cast<int>(row_start[r + 1] - row_start[r]));
+  const CoinPackedMatrix rows(false, static_cast<int>(lb.size()), static_cast<int>(row_lb.size()),
+                              static_cast<CoinBigIndex>(row_index.size()), row_value.data(),
+                              row_index.data(), row_start.data(), row_length.data());
 
   OsiClpSolverInterface si;
   si.messageHandler()->setLogLevel(0);

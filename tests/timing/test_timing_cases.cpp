@@ -1,6 +1,7 @@
 // Hand-made timed-event cases (model.md 4a), JSON errors, and the `duet coordinate` CLI.
 #include <sys/wait.h>
 #include <catch2/catch.hpp>
+#include <chrono>
 #include <cmath>
 #include <cstdio>
 #include <fstream>
@@ -8,8 +9,10 @@
 #include <sstream>
 #include <string>
 
+#include "model/rng.hpp"
 #include "solvers/timing/coordination.hpp"
 #include "solvers/timing/milp.hpp"
+#include "tests/support.hpp"
 #include "tests/timing/brute_force.hpp"
 
 using namespace duet;
@@ -275,4 +278,35 @@ TEST_CASE("a timed-event problem beyond the size limit is refused before it is a
   }
   const std::vector<double> fits(3'000, 1.0);
   CHECK_NOTHROW(TimedEventProblem(fits, fits, {}));
+}
+
+TEST_CASE("coordinate honours --time-limit with either method", "[timing]") {
+  // Found by a hostile run: 2 000 x 2 000 operations with 1 % conflicts had no answer in 30 s
+  // (the exact method took no limit). A 1 500 x 1 500 problem needs a few seconds here.
+  Rng rng(3);
+  const int n = 1500;
+  std::vector<double> a(n), b(n);
+  for (auto* chain : {&a, &b})
+    for (double& d : *chain) d = 0.1 + 0.9 * rng.uniform();
+  TimedEventConflicts c;
+  for (ConflictKind kind :
+       {ConflictKind::OpOp, ConflictKind::PointOp, ConflictKind::OpPoint, ConflictKind::PointPoint})
+    for (int i = 1; i <= n; ++i)
+      for (int j = 1; j <= n; ++j)
+        if (rng.uniform() < 0.0025) c.list(kind).push_back({i, j});
+  const std::string file = duet::test::temp_dir("coordinate-limit") + "/big.json";
+  std::ofstream(file) << TimedEventProblem(a, b, c).to_json().dump();
+  for (const char* method : {"exact", "milp"}) {
+    INFO(method);
+    const double limit = 0.3;
+    const auto t0 = std::chrono::steady_clock::now();
+    const auto r = run_cli("coordinate " + file + " --json --time-limit 0.3 --method " + method);
+    const double wall =
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    CHECK(wall <= 1.05 * limit + 0.5 + 0.3);  // + 0.3 s for starting the process
+    if (r.code == 3)
+      CHECK(nlohmann::json::parse(r.out)["status"] == "time_limit");
+    else
+      CHECK(r.code == 0);  // a machine fast enough to finish in time
+  }
 }
