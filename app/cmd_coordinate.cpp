@@ -28,7 +28,7 @@ void print_times(const char* arm, const std::vector<double>& t) {
 }
 
 void run(const CoordinateFlags& f) {
-  const TimedEventProblem p = parse_timed_event_problem(read_text_file(f.problem));
+  const TimedEventProblem p = read_timed_event_problem(f.problem);
   TimedEventSchedule s;
   if (f.method == "exact") {
     s = solve_timed_event_exact(p);

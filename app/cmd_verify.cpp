@@ -5,6 +5,7 @@
 #include "app/common.hpp"
 #include "model/hash.hpp"
 #include "model/plan_file.hpp"
+#include "model/printable.hpp"
 #include "model/verify.hpp"
 
 namespace duet::app {
@@ -23,7 +24,8 @@ void run(const VerifyFlags& f) {
   std::vector<std::string> errors;
   const auto fp = file.meta.find("instance_fingerprint");
   if (fp != file.meta.end() && *fp != to_hex(instance.fingerprint()))
-    errors.push_back("the plan was made for another instance (fingerprint " + fp->dump() + ")");
+    errors.push_back("the plan was made for another instance (fingerprint " +
+                     printable(fp->dump(), 40) + ")");
   const LoadedRelation rel = load_relation(instance, f.relation);
   const VerifyReport rep = verify_schedule(instance, *rel.relation, file.plan, file.schedule);
   errors.insert(errors.end(), rep.errors.begin(), rep.errors.end());
@@ -31,7 +33,8 @@ void run(const VerifyFlags& f) {
     print_json(
         {{"valid", errors.empty()}, {"makespan", file.schedule.makespan}, {"errors", errors}});
   } else if (errors.empty()) {
-    std::cout << "valid: makespan " << file.schedule.makespan << " s (" << file.timing << ")\n";
+    std::cout << "valid: makespan " << file.schedule.makespan << " s (" << printable(file.timing)
+              << ")\n";
   } else {
     for (const auto& e : errors) std::cout << "invalid: " << e << "\n";
   }

@@ -28,7 +28,9 @@ void add_options(CLI::App* sub, OptionTable table) {
 }
 
 void print_json(const nlohmann::json& j) {
-  std::cout << j.dump(2) << "\n";
+  // Strings from the input are valid UTF-8 by the time they get here; should one not be,
+  // it is printed with U+FFFD in its place rather than throwing type_error.316.
+  std::cout << j.dump(2, ' ', false, nlohmann::json::error_handler_t::replace) << "\n";
 }
 
 void log_settings(const std::vector<std::string>& non_defaults) {

@@ -16,7 +16,7 @@ namespace duet::app {
 // is a UsageError naming the flag. The table's fields must outlive the parse.
 void add_options(CLI::App* sub, OptionTable table);
 
-// Prints JSON to stdout (pretty, newline-terminated).
+// Prints JSON to stdout (pretty, newline-terminated); never throws on invalid UTF-8.
 void print_json(const nlohmann::json& j);
 
 // The non-default settings of the given tables, one line on stderr ("settings: ...").

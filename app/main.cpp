@@ -11,6 +11,7 @@
 #include <new>
 
 #include "app/command.hpp"
+#include "model/printable.hpp"
 #include "solvers/core/termination.hpp"
 
 namespace {
@@ -44,11 +45,10 @@ const std::string& command_line() {
 
 namespace {
 
-// One line: CLI11's and the libraries' messages never span lines on stderr.
-std::string one_line(std::string s) {
-  for (char& c : s)
-    if (c == '\n' || c == '\r') c = ' ';
-  return s;
+// Every message is one line of at most duet::kMaxMessageBytes: control bytes and invalid
+// UTF-8 from the input (a key, a TSPLIB line, a path) are escaped as \xNN, never printed raw.
+std::string one_line(const std::string& s) {
+  return duet::message_line(s);
 }
 }  // namespace
 

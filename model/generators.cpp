@@ -1,5 +1,7 @@
 #include "model/generators.hpp"
+
 #include "model/errors.hpp"
+#include "model/limits.hpp"
 
 #include <cmath>
 #include <stdexcept>
@@ -53,6 +55,9 @@ Instance paper102() {
 
 Instance random_cell(int count, std::uint64_t seed, double restricted) {
   if (count < 1) throw UsageError("--tasks", "must be >= 1");
+  if (count > limits::kMaxTasks)
+    throw UsageError("--tasks", "must be at most " + std::to_string(limits::kMaxTasks) +
+                                    " (the instance limit)");
   if (!(restricted >= 0.0 && restricted <= 1.0))
     throw UsageError("--restricted", "must be in [0, 1]");
   const auto arms = paper102_arms();

@@ -9,6 +9,9 @@
 #include <sstream>
 
 #include "model/hash.hpp"
+#include "model/json_input.hpp"
+#include "model/limits.hpp"
+#include "model/printable.hpp"
 
 namespace duet {
 namespace {
@@ -23,7 +26,10 @@ using nlohmann::json;
 void check_keys(const json& j, const std::string& path, const std::set<std::string>& allowed) {
   if (!j.is_object()) fail(path.empty() ? "instance" : path, "expected an object");
   for (const auto& [key, _] : j.items())
-    if (!allowed.count(key)) fail(path.empty() ? key : path + "." + key, "unknown field");
+    if (!allowed.count(key)) {
+      const std::string shown = printable(key, 60);  // a 1 MB key is not echoed whole
+      fail(path.empty() ? shown : path + "." + shown, "unknown field");
+    }
 }
 
 const json& member(const json& j, const std::string& path, const char* key) {
@@ -38,30 +44,30 @@ double number(const json& j, const std::string& path) {
   return v;
 }
 
-double positive(const json& j, const std::string& path) {
+// A number in [lo, hi] (limits.hpp; papers/formats.md, "Limits").
+double number_in(const json& j, const std::string& path, double lo, double hi, const char* unit) {
   const double v = number(j, path);
-  if (!(v > 0.0)) fail(path, "must be > 0 (got " + j.dump() + ")");
+  if (!(v >= lo && v <= hi))
+    fail(path, "must be in [" + limits::text(lo) + ", " + limits::text(hi) + "]" +
+                   (*unit ? std::string(" ") + unit : "") + " (got " + j.dump() + ")");
   return v;
 }
 
-double non_negative(const json& j, const std::string& path) {
-  const double v = number(j, path);
-  if (!(v >= 0.0)) fail(path, "must be >= 0 (got " + j.dump() + ")");
-  return v;
+double coordinate(const json& j, const std::string& path) {
+  return number_in(j, path, -limits::kMaxCoordinate, limits::kMaxCoordinate, "mm");
 }
 
-std::vector<double> numbers(const json& j, const std::string& path, std::size_t n) {
-  if (!j.is_array() || j.size() != n)
-    fail(path, "expected an array of " + std::to_string(n) + " numbers");
-  std::vector<double> out;
-  for (std::size_t i = 0; i < n; ++i)
-    out.push_back(number(j[i], path + "[" + std::to_string(i) + "]"));
-  return out;
+double length(const json& j, const std::string& path) {
+  return number_in(j, path, limits::kMinLength, limits::kMaxLength, "mm");
+}
+
+double joint_deg(const json& j, const std::string& path) {
+  return number_in(j, path, -limits::kMaxJointDeg, limits::kMaxJointDeg, "deg");
 }
 
 Vec2 point(const json& j, const std::string& path) {
-  const auto v = numbers(j, path, 2);
-  return {v[0], v[1]};
+  if (!j.is_array() || j.size() != 2) fail(path, "expected an array of 2 numbers");
+  return {coordinate(j[0], path + "[0]"), coordinate(j[1], path + "[1]")};
 }
 
 ArmModel parse_arm(const json& j, const std::string& path, std::optional<Vec2>& home_point) {
@@ -72,15 +78,15 @@ ArmModel parse_arm(const json& j, const std::string& path, std::optional<Vec2>& 
   arm.base = point(member(j, path, "base"), path + ".base");
   const auto& links = member(j, path, "links");
   if (!links.is_array() || links.size() != 2) fail(path + ".links", "expected [L1, L2]");
-  arm.link1 = Millimetres(positive(links[0], path + ".links[0]"));
-  arm.link2 = Millimetres(positive(links[1], path + ".links[1]"));
+  arm.link1 = Millimetres(length(links[0], path + ".links[0]"));
+  arm.link2 = Millimetres(length(links[1], path + ".links[1]"));
 
   const std::string rpath = path + ".radii";
   const auto& radii = member(j, path, "radii");
   check_keys(radii, rpath, {"base", "link1", "link2"});
-  arm.base_radius = Millimetres(positive(member(radii, rpath, "base"), rpath + ".base"));
-  arm.link1_radius = Millimetres(positive(member(radii, rpath, "link1"), rpath + ".link1"));
-  arm.link2_radius = Millimetres(positive(member(radii, rpath, "link2"), rpath + ".link2"));
+  arm.base_radius = Millimetres(length(member(radii, rpath, "base"), rpath + ".base"));
+  arm.link1_radius = Millimetres(length(member(radii, rpath, "link1"), rpath + ".link1"));
+  arm.link2_radius = Millimetres(length(member(radii, rpath, "link2"), rpath + ".link2"));
 
   const auto& elbow = member(j, path, "elbow");
   if (elbow == "positive")
@@ -96,7 +102,8 @@ ArmModel parse_arm(const json& j, const std::string& path, std::optional<Vec2>& 
     fail(lpath, "expected [[q1min, q1max], [q2min, q2max]]");
   for (std::size_t k = 0; k < 2; ++k) {
     const std::string p = lpath + "[" + std::to_string(k) + "]";
-    const auto lim = numbers(limits[k], p, 2);
+    if (!limits[k].is_array() || limits[k].size() != 2) fail(p, "expected an array of 2 numbers");
+    const double lim[2] = {joint_deg(limits[k][0], p + "[0]"), joint_deg(limits[k][1], p + "[1]")};
     if (!(lim[0] < lim[1])) fail(p, "min must be below max");
     if (lim[1] - lim[0] > 360.0) fail(p, "wider than 360 degrees");
     arm.limits[k] = {degrees(lim[0]), degrees(lim[1])};
@@ -105,15 +112,17 @@ ArmModel parse_arm(const json& j, const std::string& path, std::optional<Vec2>& 
   const auto& speed = member(j, path, "max_speed_deg_s");
   if (!speed.is_array() || speed.size() != 2) fail(spath, "expected [joint 1, joint 2]");
   for (std::size_t k = 0; k < 2; ++k)
-    arm.joints[k].max_speed =
-        degrees(positive(speed[k], spath + "[" + std::to_string(k) + "]")).value();
+    arm.joints[k].max_speed = degrees(number_in(speed[k], spath + "[" + std::to_string(k) + "]",
+                                                limits::kMinSpeed, limits::kMaxSpeed, "deg/s"))
+                                  .value();
   if (j.contains("max_accel_deg_s2")) {
     const std::string apath = path + ".max_accel_deg_s2";
     const auto& accel = j.at("max_accel_deg_s2");
     if (!accel.is_array() || accel.size() != 2) fail(apath, "expected [joint 1, joint 2]");
     for (std::size_t k = 0; k < 2; ++k)
-      arm.joints[k].max_accel =
-          degrees(positive(accel[k], apath + "[" + std::to_string(k) + "]")).value();
+      arm.joints[k].max_accel = degrees(number_in(accel[k], apath + "[" + std::to_string(k) + "]",
+                                                  limits::kMinAccel, limits::kMaxAccel, "deg/s^2"))
+                                    .value();
   }
 
   const std::string hpath = path + ".home";
@@ -127,7 +136,10 @@ ArmModel parse_arm(const json& j, const std::string& path, std::optional<Vec2>& 
     if (!q) fail(hpath + ".point", "not reachable within the joint limits");
     arm.home = *q;
   } else {
-    const auto q = numbers(home.at("joints_deg"), hpath + ".joints_deg", 2);
+    const std::string qpath = hpath + ".joints_deg";
+    const auto& joints = home.at("joints_deg");
+    if (!joints.is_array() || joints.size() != 2) fail(qpath, "expected an array of 2 numbers");
+    const double q[2] = {joint_deg(joints[0], qpath + "[0]"), joint_deg(joints[1], qpath + "[1]")};
     arm.home = {degrees(q[0]).value(), degrees(q[1]).value()};
     if (!within_limits(arm, arm.home)) fail(hpath + ".joints_deg", "outside the joint limits");
   }
@@ -139,9 +151,19 @@ Task parse_task(const json& j, const std::string& path) {
   Task t;
   const auto& id = member(j, path, "id");
   if (!id.is_number_integer()) fail(path + ".id", "expected an integer");
-  t.id = id.get<int>();
-  t.point = {number(member(j, path, "x"), path + ".x"), number(member(j, path, "y"), path + ".y")};
-  if (j.contains("work")) t.work = Seconds(non_negative(j.at("work"), path + ".work"));
+  // Read as 64 bits first: get<int>() would wrap 4294967296 to 0.
+  const bool fits = id.is_number_unsigned()
+                        ? id.get<std::uint64_t>() <= static_cast<std::uint64_t>(limits::kMaxTaskId)
+                        : id.get<std::int64_t>() >= limits::kMinTaskId &&
+                              id.get<std::int64_t>() <= limits::kMaxTaskId;
+  if (!fits)
+    fail(path + ".id", "must be a 32-bit integer, in [" + std::to_string(limits::kMinTaskId) +
+                           ", " + std::to_string(limits::kMaxTaskId) + "] (got " + id.dump() + ")");
+  t.id = static_cast<int>(id.get<std::int64_t>());
+  t.point = {coordinate(member(j, path, "x"), path + ".x"),
+             coordinate(member(j, path, "y"), path + ".y")};
+  if (j.contains("work"))
+    t.work = Seconds(number_in(j.at("work"), path + ".work", 0.0, limits::kMaxWork, "s"));
   if (j.contains("arms")) {
     const auto& arms = j.at("arms");
     if (!arms.is_array() || arms.empty())
@@ -153,7 +175,7 @@ Task parse_task(const json& j, const std::string& path) {
       else if (a == "B")
         t.allowed[1] = true;
       else
-        fail(path + ".arms", "unknown arm " + a.dump());
+        fail(path + ".arms", "unknown arm " + printable(a.dump(), 40));
     }
   }
   return t;
@@ -232,9 +254,12 @@ Instance::Instance(std::string name, std::array<ArmModel, kArms> arms,
       tasks_(std::move(tasks)),
       margin_(margin),
       return_home_(return_home) {
-  if (!(margin_.value() >= 0.0) || !std::isfinite(margin_.value()))
-    fail("safety_margin", "must be a finite number >= 0");
+  if (!(margin_.value() >= 0.0 && margin_.value() <= limits::kMaxLength))
+    fail("safety_margin", "must be in [0, " + limits::text(limits::kMaxLength) + "] mm");
   if (tasks_.empty()) fail("tasks", "no tasks");
+  if (tasks_.size() > static_cast<std::size_t>(limits::kMaxTasks))
+    fail("tasks", std::to_string(tasks_.size()) + " tasks, more than the limit of " +
+                      std::to_string(limits::kMaxTasks));
   std::set<int> ids;
   for (std::size_t t = 0; t < tasks_.size(); ++t)
     if (!ids.insert(tasks_[t].id).second)
@@ -266,6 +291,10 @@ Instance Instance::from_json(const json& j) {
   if (j.contains("name")) {
     if (!j.at("name").is_string()) fail("name", "expected a string");
     name = j.at("name").get<std::string>();
+    // A label shown in titles and messages: one short line.
+    if (name.size() > 200) fail("name", "longer than 200 bytes");
+    if (printable(name, name.size()) != name)
+      fail("name", "contains a control character (got \"" + printable(name, 60) + "\")");
   }
   const auto& arms = member(j, "", "arms");
   check_keys(arms, "arms", {"A", "B"});
@@ -277,7 +306,8 @@ Instance Instance::from_json(const json& j) {
   }
   Millimetres margin{0.0};
   if (j.contains("safety_margin"))
-    margin = Millimetres(non_negative(j.at("safety_margin"), "safety_margin"));
+    margin = Millimetres(
+        number_in(j.at("safety_margin"), "safety_margin", 0.0, limits::kMaxLength, "mm"));
   bool return_home = true;
   if (j.contains("return_home")) {
     if (!j.at("return_home").is_boolean()) fail("return_home", "expected true or false");
@@ -285,6 +315,9 @@ Instance Instance::from_json(const json& j) {
   }
   const auto& tasks = member(j, "", "tasks");
   if (!tasks.is_array()) fail("tasks", "expected an array");
+  if (tasks.size() > static_cast<std::size_t>(limits::kMaxTasks))
+    fail("tasks", std::to_string(tasks.size()) + " tasks, more than the limit of " +
+                      std::to_string(limits::kMaxTasks));
   std::vector<Task> parsed;
   for (std::size_t t = 0; t < tasks.size(); ++t)
     parsed.push_back(parse_task(tasks[t], "tasks[" + std::to_string(t) + "]"));
@@ -292,15 +325,7 @@ Instance Instance::from_json(const json& j) {
 }
 
 Instance Instance::from_text(const std::string& text) {
-  json j;
-  try {
-    j = json::parse(text);
-  } catch (const json::exception& e) {  // parse errors and number overflow (1e999)
-    // nlohmann's message carries the byte position; keep it on one line.
-    std::string what = e.what();
-    throw InstanceError("instance: malformed JSON (" + what + ")");
-  }
-  return from_json(j);
+  return from_json(parse_json_as<InstanceError>(text, "instance"));
 }
 
 Instance Instance::load(const std::string& path) {
@@ -355,7 +380,15 @@ int Instance::node_of_name(int arm, const json& name, const std::string& field) 
     ok = !text.empty() && used == text.size();
   }
   if (!ok) throw InputError(field, "expected a task id or \"home\"");
-  const int t = id >= INT32_MIN && id <= INT32_MAX ? task_index(static_cast<int>(id)) : -1;
+  // 18446744073709551615 reads as -1 through get<long long>(): check the unsigned value.
+  if ((name.is_number_unsigned() &&
+       name.get<std::uint64_t>() > static_cast<std::uint64_t>(limits::kMaxTaskId)) ||
+      id < limits::kMinTaskId || id > limits::kMaxTaskId)
+    throw InputError(field,
+                     "task id " +
+                         printable(name.is_string() ? name.get<std::string>() : name.dump(), 40) +
+                         " is not a 32-bit integer");
+  const int t = task_index(static_cast<int>(id));
   if (t < 0) throw InputError(field, "no task with id " + std::to_string(id));
   if (!serves(arm, t))
     throw InputError(

@@ -5,6 +5,7 @@
 #include <cmath>
 
 #include "model/errors.hpp"
+#include "model/printable.hpp"
 
 namespace duet {
 namespace {
@@ -21,7 +22,7 @@ T parse_integer(const std::string& text, const std::string& flag) {
   T v{};
   const auto r = std::from_chars(text.data(), text.data() + text.size(), v);
   if (text.empty() || r.ec != std::errc() || r.ptr != text.data() + text.size())
-    throw UsageError(flag, "expected a whole number, got '" + text + "'");
+    throw UsageError(flag, "expected a whole number, got '" + printable(text) + "'");
   return v;
 }
 
@@ -147,12 +148,12 @@ void OptionTable::Entry::store(const std::string& value) {
           else if (value == "false" || value == "0")
             *p = false;
           else
-            throw UsageError(flag(), "expected true or false, got '" + value + "'");
+            throw UsageError(flag(), "expected true or false, got '" + printable(value) + "'");
         } else if constexpr (std::is_same_v<P, double*>) {
           double v = 0;
           const auto r = std::from_chars(value.data(), value.data() + value.size(), v);
           if (value.empty() || r.ec != std::errc() || r.ptr != value.data() + value.size())
-            throw UsageError(flag(), "expected a number, got '" + value + "'");
+            throw UsageError(flag(), "expected a number, got '" + printable(value) + "'");
           *p = v;
         } else if constexpr (std::is_same_v<P, std::string*>) {
           *p = value;
@@ -160,7 +161,8 @@ void OptionTable::Entry::store(const std::string& value) {
           if (std::find(p.names.begin(), p.names.end(), value) == p.names.end()) {
             std::string all;
             for (const auto& n : p.names) all += (all.empty() ? "" : ", ") + n;
-            throw UsageError(flag(), "unknown value '" + value + "' (expected one of " + all + ")");
+            throw UsageError(
+                flag(), "unknown value '" + printable(value) + "' (expected one of " + all + ")");
           }
           p.set(value);
         } else {
@@ -195,7 +197,7 @@ void OptionTable::Entry::from_json(const nlohmann::json& j) {
     return;
   }
   if (j.is_number()) return parse(j.dump());
-  throw UsageError(flag(), "unexpected JSON value " + j.dump().substr(0, 40));
+  throw UsageError(flag(), "unexpected JSON value " + printable(j.dump(), 40));
 }
 
 OptionTable& OptionTable::flag(std::string name, bool& field, std::string help) {
@@ -250,7 +252,7 @@ void OptionTable::from_json(const nlohmann::json& j) {
     auto it = std::find_if(entries_.begin(), entries_.end(),
                            [&](const Entry& e) { return e.name == key; });
     if (it == entries_.end())
-      throw UsageError(component_ + "." + key.substr(0, 60), "unknown option");
+      throw UsageError(component_ + "." + printable(key, 60), "unknown option");
     it->from_json(value);
   }
 }

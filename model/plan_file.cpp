@@ -5,6 +5,8 @@
 #include "model/errors.hpp"
 #include "model/files.hpp"
 #include "model/hash.hpp"
+#include "model/json_input.hpp"
+#include "model/limits.hpp"
 
 namespace duet {
 namespace {
@@ -12,7 +14,10 @@ namespace {
 double time_of(const nlohmann::json& j, const std::string& field) {
   if (!j.is_number()) throw PlanError(field, "expected a number");
   const double v = j.get<double>();
-  if (!std::isfinite(v)) throw PlanError(field, "not finite");
+  // Bounded so that no reader (verify, plot's time axis) meets an absurd span.
+  if (!(v >= 0.0 && v <= limits::kMaxPlanTime))
+    throw PlanError(field, "must be in [0, " + limits::text(limits::kMaxPlanTime) + "] s (got " +
+                               j.dump() + ")");
   return v;
 }
 
@@ -94,15 +99,7 @@ PlanFile plan_from_json(const Instance& instance, const nlohmann::json& j) {
 
 PlanFile read_plan_file(const Instance& instance, const std::string& path) {
   const std::string text = read_text_file(path);
-  nlohmann::json j;
-  try {
-    j = nlohmann::json::parse(text);
-  } catch (const nlohmann::json::exception& e) {
-    std::string what = e.what();
-    for (char& c : what)
-      if (c == '\n' || c == '\r') c = ' ';
-    throw PlanError(path, "malformed JSON (" + what + ")");
-  }
+  const nlohmann::json j = parse_json_as<PlanError>(text, path);
   try {
     return plan_from_json(instance, j);
   } catch (const InputError& e) {

@@ -4,6 +4,11 @@
 #include <cmath>
 #include <sstream>
 
+#include "model/files.hpp"
+#include "model/json_input.hpp"
+#include "model/limits.hpp"
+#include "model/printable.hpp"
+
 namespace duet {
 
 namespace {
@@ -45,7 +50,14 @@ std::vector<double> parse_durations(const nlohmann::json& j, const char* name) {
     if (!j[k].is_number())
       throw TimedEventError(std::string(name) + "[" + std::to_string(k) +
                             "]: expected a number, got " + j[k].type_name());
-    d.push_back(j[k].get<double>());
+    // Bounded at the input (limits.hpp): 1e99 or 1.7976931348623157e308 would make every
+    // sum of times, and the MILP's big-M, meaningless.
+    const double v = j[k].get<double>();
+    if (!(v >= 0.0 && v <= limits::kMaxDuration))
+      throw TimedEventError(std::string(name) + "[" + std::to_string(k) +
+                            "]: duration must be in [0, " + limits::text(limits::kMaxDuration) +
+                            "] s (got " + j[k].dump() + ")");
+    d.push_back(v);
   }
   return d;
 }
@@ -64,6 +76,8 @@ std::vector<ConflictPair> parse_pairs(const nlohmann::json& j, const std::string
         throw TimedEventError(where + ": expected integer indices, got " +
                               std::string(p[c].type_name()) +
                               (p[c].is_number_float() ? " " + fmt(p[c].get<double>()) : ""));
+      if (p[c].is_number_unsigned() && p[c].get<std::uint64_t>() > 1000000000u)
+        throw TimedEventError(where + ": index " + p[c].dump() + " out of range");
       const auto x = p[c].get<std::int64_t>();
       if (x < -1000000000 || x > 1000000000)
         throw TimedEventError(where + ": index " + std::to_string(x) + " out of range");
@@ -157,7 +171,8 @@ TimedEventProblem TimedEventProblem::from_json(const nlohmann::json& j) {
     throw TimedEventError("problem: expected a JSON object with keys A, B, conflicts");
   for (const auto& [key, value] : j.items())
     if (key != "A" && key != "B" && key != "conflicts")
-      throw TimedEventError("problem: unknown key \"" + key + "\" (expected A, B, conflicts)");
+      throw TimedEventError("problem: unknown key \"" + printable(key, 60) +
+                            "\" (expected A, B, conflicts)");
   if (!j.contains("A")) throw TimedEventError("A: missing (the durations of chain A)");
   if (!j.contains("B")) throw TimedEventError("B: missing (the durations of chain B)");
   auto a = parse_durations(j.at("A"), "A");
@@ -174,7 +189,7 @@ TimedEventProblem TimedEventProblem::from_json(const nlohmann::json& j) {
           known = true;
         }
       if (!known)
-        throw TimedEventError("conflicts: unknown list \"" + key +
+        throw TimedEventError("conflicts: unknown list \"" + printable(key, 60) +
                               "\" (expected op_op, point_op, op_point, point_point)");
     }
   }
@@ -196,15 +211,18 @@ nlohmann::json TimedEventProblem::to_json() const {
 }
 
 TimedEventProblem parse_timed_event_problem(std::string_view text) {
-  nlohmann::json j;
+  return TimedEventProblem::from_json(parse_json_as<TimedEventError>(text, "problem"));
+}
+
+TimedEventProblem read_timed_event_problem(const std::string& path) {
+  const std::string text = read_text_file(path);
   try {
-    j = nlohmann::json::parse(text);
-  } catch (const nlohmann::json::parse_error& e) {
-    std::string what = e.what();
-    std::replace(what.begin(), what.end(), '\n', ' ');
-    throw TimedEventError("problem: malformed JSON: " + what);
+    return TimedEventProblem::from_json(parse_json_as<TimedEventError>(text, path));
+  } catch (const TimedEventError& e) {
+    const std::string what = e.what();
+    if (what.rfind(path + ": ", 0) == 0) throw;
+    throw TimedEventError(path, what);
   }
-  return TimedEventProblem::from_json(j);
 }
 
 nlohmann::json to_json(const TimedEventSchedule& s) {

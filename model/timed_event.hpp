@@ -90,8 +90,11 @@ class TimedEventProblem {
   std::vector<std::uint8_t> mask_;
 };
 
-// Parses problem JSON text; malformed JSON is reported as a TimedEventError too.
+// Parses problem JSON text; malformed JSON is reported as a TimedEventError too (through
+// parse_json: depth limit, duplicate keys). Durations must lie in [0, limits::kMaxDuration].
 TimedEventProblem parse_timed_event_problem(std::string_view text);
+// Reads a problem file; every error starts with the path ("p.json: A[0]: ...").
+TimedEventProblem read_timed_event_problem(const std::string& path);
 
 // A solution: status and, when a schedule exists (Optimal/Feasible/TimeLimit with an incumbent),
 // the makespan and the start times s_1..s_n (start_a[i-1]) and u_1..u_m (start_b[j-1]).

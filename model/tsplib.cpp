@@ -5,6 +5,9 @@
 #include <sstream>
 #include <stdexcept>
 
+#include "model/limits.hpp"
+#include "model/printable.hpp"
+
 namespace duet {
 
 namespace {
@@ -14,6 +17,16 @@ std::string trim(const std::string& s) {
   if (b == std::string::npos) return "";
   const auto e = s.find_last_not_of(" \t\r");
   return s.substr(b, e - b + 1);
+}
+
+// The first control byte of a line (tabs and a final CR of CRLF files are fine), or -1.
+int control_byte(const std::string& raw) {
+  const std::size_t n = !raw.empty() && raw.back() == '\r' ? raw.size() - 1 : raw.size();
+  for (std::size_t k = 0; k < n; ++k) {
+    const auto b = static_cast<unsigned char>(raw[k]);
+    if ((b < 0x20 && b != '\t') || b == 0x7F) return b;
+  }
+  return -1;
 }
 
 [[noreturn]] void fail_at(const std::string& source, const std::string& what, int line) {
@@ -34,6 +47,12 @@ TsplibInstance parse_tsplib(const std::string& text, const std::string& source) 
   int line_no = 0;
   while (std::getline(in, raw)) {
     ++line_no;
+    // istream would read \x0b as a blank and keep \x1c in NAME: reject them all.
+    if (const int b = control_byte(raw); b >= 0)
+      fail_at(source,
+              "control byte " + escape_bytes(std::string(1, static_cast<char>(b))) +
+                  " in the line (only tabs and line ends are allowed)",
+              line_no);
     const std::string line = trim(raw);
     if (line.empty()) continue;
     if (line == "EOF") break;
@@ -46,13 +65,18 @@ TsplibInstance parse_tsplib(const std::string& text, const std::string& source) 
         double cx, cy;
         std::string extra;
         if (!(ls >> id >> cx >> cy) || (ls >> extra))
-          fail_at(source, "malformed node line '" + line + "' (expected: id x y)", line_no);
+          fail_at(source, "malformed node line '" + printable(line) + "' (expected: id x y)",
+                  line_no);
         if (id < 1 || id > dimension)
           fail_at(source,
                   "node id " + std::to_string(id) + " outside 1.." + std::to_string(dimension),
                   line_no);
-        if (!std::isfinite(cx) || !std::isfinite(cy))
-          fail_at(source, "non-finite coordinate", line_no);
+        if (!(std::abs(cx) <= limits::kMaxTsplibCoordinate &&
+              std::abs(cy) <= limits::kMaxTsplibCoordinate))
+          fail_at(source,
+                  "coordinate out of range (|x|, |y| <= " +
+                      limits::text(limits::kMaxTsplibCoordinate) + ")",
+                  line_no);
         const auto i = static_cast<std::size_t>(id - 1);
         if (have[i]) fail_at(source, "node " + std::to_string(id) + " listed twice", line_no);
         have[i] = true;
@@ -70,24 +94,31 @@ TsplibInstance parse_tsplib(const std::string& text, const std::string& source) 
     const auto colon = line.find(':');
     if (colon == std::string::npos) {
       if (saw_coords) continue;  // e.g. DISPLAY_DATA_SECTION lines after the coordinates
-      fail_at(source, "unexpected line '" + line + "'", line_no);
+      fail_at(source, "unexpected line '" + printable(line) + "'", line_no);
     }
     const std::string key = trim(line.substr(0, colon));
     const std::string value = trim(line.substr(colon + 1));
     if (key == "NAME") {
-      inst.name = value;
+      // A label: kept, with bytes that are not UTF-8 written as \xNN so that it prints.
+      inst.name = escape_bytes(value);
     } else if (key == "DIMENSION") {
       std::istringstream vs(value);
       std::string extra;
-      if (!(vs >> dimension) || (vs >> extra) || dimension < 1 || dimension > 1000000)
-        fail_at(source, "bad DIMENSION '" + value + "'", line_no);
+      if (!(vs >> dimension) || (vs >> extra) || dimension < 1)
+        fail_at(source, "bad DIMENSION '" + printable(value) + "'", line_no);
+      if (dimension > limits::kMaxTsplibDimension)
+        fail_at(source,
+                "DIMENSION " + std::to_string(dimension) + " above the limit of " +
+                    std::to_string(limits::kMaxTsplibDimension) + " nodes",
+                line_no);
       inst.x.assign(static_cast<std::size_t>(dimension), 0.0);
       inst.y.assign(static_cast<std::size_t>(dimension), 0.0);
       have.assign(static_cast<std::size_t>(dimension), false);
     } else if (key == "EDGE_WEIGHT_TYPE") {
       weight_type = value;
       if (weight_type != "EUC_2D")
-        fail_at(source, "unsupported EDGE_WEIGHT_TYPE '" + value + "' (only EUC_2D)", line_no);
+        fail_at(source, "unsupported EDGE_WEIGHT_TYPE '" + printable(value) + "' (only EUC_2D)",
+                line_no);
     }
   }
   if (dimension < 0) fail_at(source, "missing DIMENSION", 0);
@@ -98,7 +129,7 @@ TsplibInstance parse_tsplib(const std::string& text, const std::string& source) 
             "truncated NODE_COORD_SECTION: " + std::to_string(count) + " of " +
                 std::to_string(dimension) + " nodes",
             0);
-  if (inst.name.empty()) inst.name = source;
+  if (inst.name.empty()) inst.name = escape_bytes(source);
   return inst;
 }
 

@@ -37,12 +37,17 @@ std::string fixed(double v, int digits) {
   return buf;
 }
 
-// Tick values k * step within [lo, hi].
+// Tick values k * step within [lo, hi]. Counted first: whatever the span (1.8e308 once made
+// `hi + 1e-9 * step` infinite, so the loop never ended), never more than kMaxTicks.
 std::vector<double> ticks(double lo, double hi, double step) {
+  constexpr double kMaxTicks = 1000;
   std::vector<double> out;
-  if (!(step > 0.0) || !(hi >= lo)) return out;
-  for (double k = std::ceil(lo / step - 1e-9); k * step <= hi + 1e-9 * step; k += 1.0)
-    out.push_back(k * step);
+  if (!(step > 0.0) || !(hi >= lo) || !std::isfinite(lo) || !std::isfinite(hi) ||
+      !std::isfinite(step))
+    return out;
+  const double first = std::ceil(lo / step - 1e-9), last = std::floor(hi / step + 1e-9);
+  if (!(last - first < kMaxTicks)) return out;
+  for (double k = first; k <= last; k += 1.0) out.push_back(k * step);
   return out;
 }
 

@@ -3,6 +3,7 @@
 #include <catch2/catch.hpp>
 #include <filesystem>
 #include <fstream>
+#include <limits>
 #include <string>
 
 #include "app/plot/figures.hpp"
@@ -230,4 +231,18 @@ TEST_CASE("plot command writes the SVG and fails cleanly on a bad plan file", "[
   fails(dir + "/shape.json", "999");
   CHECK(test::run_duet("plot " + tiny + " " + plan_path + " --out " + dir + "/x.svg --kind pie")
             .exit_code != 0);
+}
+
+TEST_CASE("plot: the Gantt time axis is bounded whatever the span", "[app]") {
+  // Issue 11: a makespan of 1.7976931348623157e308 made the tick loop run until memory ran
+  // out (hi + 1e-9 * step overflowed to infinity). The figure is drawn, with a bounded axis.
+  const Instance tiny = Instance::load(test::source_path("tests/data/tiny.json"));
+  for (const double span : {std::numeric_limits<double>::max(), 1e300, 1e12, 1e-300}) {
+    INFO(span);
+    Schedule s;
+    s.makespan = span;
+    const std::string svg = plot::gantt_figure(tiny, s);
+    check_well_formed(svg);
+    CHECK(svg.size() < 100000);
+  }
 }

@@ -299,3 +299,46 @@ TEST_CASE("TSPLIB reader: malformed input", "[bounds]") {
                     Catch::Contains("unsupported EDGE_WEIGHT_TYPE"));
   CHECK_THROWS_WITH(read_tsplib(kTsplib + "no_such_file.tsp"), Catch::Contains("cannot read"));
 }
+
+TEST_CASE("TSPLIB reader: control bytes, invalid UTF-8 and magnitudes", "[bounds]") {
+  const std::string rest =
+      "DIMENSION: 3\nEDGE_WEIGHT_TYPE: EUC_2D\nNODE_COORD_SECTION\n1 0 0\n2 1 0\n3 0 1\nEOF\n";
+  auto error = [](const std::string& text) -> std::string {
+    try {
+      (void)parse_tsplib(text, "t");
+    } catch (const TsplibError& e) {
+      return e.what();
+    }
+    return "";
+  };
+  // Issue 11: \r, \x0b and \x1c inside a line reached the terminal raw.
+  CHECK(error("NAME: a\rb\n" + rest) ==
+        "t:1: control byte \\x0d in the line (only tabs and line ends are allowed)");
+  CHECK(error("NAME: a\x0b"
+              "b\n" +
+              rest)
+            .rfind("t:1: control byte \\x0b", 0) == 0);
+  CHECK(error("NAME: t\n" + rest.substr(0, rest.find("2 1 0")) + "2 1\x1c 0\n3 0 1\n")
+            .rfind("t:6: control byte \\x1c", 0) == 0);
+  // CRLF files and tabs are fine.
+  std::string crlf = "NAME:\tt\n" + rest;
+  for (std::size_t k = 0; (k = crlf.find('\n', k)) != std::string::npos; k += 2)
+    crlf.replace(k, 1, "\r\n");
+  CHECK(error(crlf).empty());
+  // Issue 11: a non-UTF-8 NAME made `bound --tsplib FILE --json` throw type_error.316.
+  CHECK(parse_tsplib("NAME: caf\xe9\n" + rest, "t").name == "caf\\xe9");
+  CHECK(parse_tsplib("NAME: caf\xc3\xa9\n" + rest, "t").name == "caf\xc3\xa9");
+  // Quoted input is escaped and cut.
+  const std::string junk = error("NAME: t\n" + std::string(100000, '\xff') + "\n");
+  CHECK(junk.size() < 200);
+  CHECK(junk.rfind("t:2: unexpected line '\\xff\\xff", 0) == 0);
+  // DIMENSION and coordinates within the documented limits.
+  CHECK(error("NAME: t\nDIMENSION: 10002\n") ==
+        "t:2: DIMENSION 10002 above the limit of 10001 nodes");
+  CHECK(error("NAME: t\nDIMENSION: 99999999999999999999999\n").find("bad DIMENSION") !=
+        std::string::npos);
+  CHECK(error("NAME: t\n" + rest.substr(0, rest.find("2 1 0")) + "2 1e10 0\n3 0 1\n") ==
+        "t:6: coordinate out of range (|x|, |y| <= 1e9)");
+  CHECK(error("NAME: t\n" + rest.substr(0, rest.find("2 1 0")) + "2 1e999 0\n3 0 1\n")
+            .find("malformed node line") != std::string::npos);
+}

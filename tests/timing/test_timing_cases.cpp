@@ -136,7 +136,21 @@ TEST_CASE("timed-event: validation and JSON", "[timing]") {
         "conflicts.point_op[0]: operation index 0 of B out of range 1..1");
   CHECK(err(R"({"A":[1,2],"B":[1],"conflicts":{"point_point":[[3,0]]}})") ==
         "conflicts.point_point[0]: point index 3 of A out of range 0..2");
-  CHECK(err(R"({"A":[1,-2],"B":[1]})") == "A[1]: duration must be finite and >= 0 (got -2)");
+  CHECK(err(R"({"A":[1,-2],"B":[1]})") == "A[1]: duration must be in [0, 1e7] s (got -2)");
+  // Issue 11: 1e99 made the MILP answer "infeasible", 1.7976931348623157e308 aborted inside CLP,
+  // 1e999 gave a raw "[json.exception.out_of_range.406]".
+  CHECK(err(R"({"A":[1e99],"B":[1],"conflicts":{"op_op":[[1,1]]}})") ==
+        "A[0]: duration must be in [0, 1e7] s (got 1e+99)");
+  CHECK(err(R"({"A":[1.7976931348623157e308],"B":[1],"conflicts":{"op_op":[[1,1]]}})")
+            .rfind("A[0]: duration must be in [0, 1e7] s", 0) == 0);
+  CHECK(err(R"({"A":[1e999],"B":[1]})") ==
+        "problem: A[0]: number 1e999 is out of range (line 1, column 12)");
+  CHECK(err(R"({"A":[1],"B":[1],"A":[2]})") == "problem: duplicate key \"A\" at the top level");
+  CHECK(err(R"({"A":[1],"B":[1],"conflicts":{"op_op":[[18446744073709551615,1]]}})") ==
+        "conflicts.op_op[0]: index 18446744073709551615 out of range");
+  CHECK(err("{\"A\":[1],\"B\":[1],\"conflicts\":" + std::string(100000, '['))
+            .find("nested deeper than 64 levels") != std::string::npos);
+  CHECK(err(R"({"A":[1e7],"B":[0]})").empty());
   CHECK(err(R"({"A":"x","B":[1]})") == "A: expected an array of durations");
   CHECK(err(R"({"A":[1],"B":[true]})") == "B[0]: expected a number, got boolean");
   CHECK(err(R"({"A":[1]})") == "B: missing (the durations of chain B)");
