@@ -293,7 +293,7 @@ Instance Instance::from_json(const json& j) {
     name = j.at("name").get<std::string>();
     // A label shown in titles and messages: one short line.
     if (name.size() > 200) fail("name", "longer than 200 bytes");
-    if (printable(name, name.size()) != name)
+    if (escape_bytes(name) != name)
       fail("name", "contains a control character (got \"" + printable(name, 60) + "\")");
   }
   const auto& arms = member(j, "", "arms");

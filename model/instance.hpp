@@ -43,7 +43,8 @@ struct ArmNodes {
 
 class Instance {
  public:
-  // Parses and validates; throws InstanceError naming the field.
+  // Parses and validates; throws InstanceError naming the field. from_text reads through
+  // parse_json (depth limit, duplicate keys); every number must lie within model/limits.hpp.
   static Instance from_json(const nlohmann::json& j);
   static Instance from_text(const std::string& text);
   static Instance load(const std::string& path);

@@ -24,11 +24,12 @@ struct PlanFile {
 
 nlohmann::json plan_to_json(const Instance& instance, const PlanFile& file);
 // Parses a plan file against the instance: node names must exist and belong to the arm.
-// Durations and times are read as written (the verifier checks them). Throws PlanError
-// naming the entry.
+// Times are read as written (the verifier checks them) but must lie in
+// [0, limits::kMaxPlanTime]. Throws PlanError naming the entry.
 PlanFile plan_from_json(const Instance& instance, const nlohmann::json& j);
 
-// Reads a plan file; every error is a PlanError (or InputError) that starts with the path.
+// Reads a plan file through parse_json (depth limit, duplicate keys); every error is a
+// PlanError (or InputError) that starts with the path.
 PlanFile read_plan_file(const Instance& instance, const std::string& path);
 // Writes it atomically.
 void write_plan_file(const Instance& instance, const PlanFile& file, const std::string& path);

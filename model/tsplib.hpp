@@ -17,9 +17,11 @@ struct TsplibInstance {
 };
 
 // Parses TSPLIB text; `source` names the input in errors. Throws TsplibError with a
-// one-line message ("SOURCE: ...") on a missing or bad DIMENSION, an unsupported
+// one-line message ("SOURCE:LINE: ...") on a control byte in a line (tabs and CR LF are
+// fine), a missing or bad DIMENSION (at most limits::kMaxTsplibDimension), an unsupported
 // EDGE_WEIGHT_TYPE, a missing NODE_COORD_SECTION, a malformed, duplicate or out-of-range
-// node line, or a truncated coordinate section.
+// node line (|x|, |y| <= limits::kMaxTsplibCoordinate), or a truncated coordinate section.
+// Bytes of NAME that are not UTF-8 are kept as the text \xNN (the name is printed as JSON).
 TsplibInstance parse_tsplib(const std::string& text, const std::string& source);
 // Reads and parses a file ("cannot read PATH" if it cannot be opened).
 TsplibInstance read_tsplib(const std::string& path);
