@@ -186,7 +186,8 @@ TEST_CASE("hostile plan files: one short line, exit 1, fast", "[app]") {
   const std::string dir = duet::test::temp_dir("hostile-plan");
   const std::string tiny = source_path("tests/data/tiny.json");
   const std::string cache = " --cache-dir " + dir;
-  REQUIRE(run_duet("solve " + tiny + " --method exact --quiet --out " + dir + "/p.json" + cache)
+  REQUIRE(run_duet("solve " + tiny + " --method exact --generations 3 --plans 3 --quiet --out " +
+                   dir + "/p.json" + cache)
               .exit_code == 0);
   const std::string plan = duet::test::read_text(dir + "/p.json");
   auto file = [&](const std::string& name, const std::string& text) {
