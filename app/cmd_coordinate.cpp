@@ -32,7 +32,7 @@ void run(const CoordinateFlags& f) {
   // The limit counts from here, reading the problem included.
   const auto start = Termination::Clock::now();
   const Termination stop = Termination::after_seconds(f.time_limit);
-  const TimedEventProblem p = parse_timed_event_problem(read_text_file(f.problem));
+  const TimedEventProblem p = read_timed_event_problem(f.problem);
   TimedEventSchedule s;
   if (f.method == "exact") {
     s = solve_timed_event_exact(p, &stop);

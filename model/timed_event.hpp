@@ -48,17 +48,13 @@ struct TimedEventConflicts {
   friend bool operator==(const TimedEventConflicts&, const TimedEventConflicts&) = default;
 };
 
-// The largest problem: (n + 1)(m + 1) pairs (i, j) of operation or point indices. The conflict
-// mask takes one byte per pair and the exact method about 125 bytes (papers/formats.md).
-inline constexpr long long kMaxTimedEventCells = 10'000'000;
-
 class TimedEventProblem {
  public:
   // Bits of the per-(i, j) conflict mask, see conflict_mask().
   static constexpr std::uint8_t kOpOp = 1, kPointOp = 2, kOpPoint = 4, kPointPoint = 8;
 
   TimedEventProblem() : TimedEventProblem({}, {}, {}) {}
-  // Validates (throws TimedEventError, also when the problem exceeds kMaxTimedEventCells) and
+  // Validates (throws TimedEventError, also when the problem exceeds limits::kMaxTimedEventCells) and
   // normalizes: every list sorted, duplicates removed.
   TimedEventProblem(std::vector<double> a, std::vector<double> b, TimedEventConflicts conflicts);
 
@@ -95,8 +91,11 @@ class TimedEventProblem {
   std::vector<std::uint8_t> mask_;
 };
 
-// Parses problem JSON text; malformed JSON is reported as a TimedEventError too.
+// Parses problem JSON text; malformed JSON is reported as a TimedEventError too (through
+// parse_json: depth limit, duplicate keys). Durations must lie in [0, limits::kMaxDuration].
 TimedEventProblem parse_timed_event_problem(std::string_view text);
+// Reads a problem file; every error starts with the path ("p.json: A[0]: ...").
+TimedEventProblem read_timed_event_problem(const std::string& path);
 
 // A solution: status and, when a schedule exists (Optimal/Feasible/TimeLimit with an incumbent),
 // the makespan and the start times s_1..s_n (start_a[i-1]) and u_1..u_m (start_b[j-1]).
