@@ -9,6 +9,7 @@
 #include <sstream>
 #include <string>
 
+#include "model/limits.hpp"
 #include "model/rng.hpp"
 #include "solvers/timing/coordination.hpp"
 #include "solvers/timing/milp.hpp"
