@@ -51,8 +51,9 @@ const CommandRegistrar reg{
                          "output file ('-' for stdout; default instances/NAME.json)");
       random->callback([flags] {
         const Instance instance = random_cell(flags->tasks, flags->seed, flags->restricted);
-        write_instance(instance,
-                       flags->out.empty() ? "instances/" + instance.name() + ".json" : flags->out);
+        write_instance(instance, flags->out.empty()
+                                     ? "instances/" + file_name_part(instance.name()) + ".json"
+                                     : flags->out);
       });
     }};
 

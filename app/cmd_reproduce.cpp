@@ -26,7 +26,7 @@ void run(const ReproduceFlags& f) {
   const Instance instance = Instance::load(f.instance);
   const LoadedRelation loaded = load_relation(instance, f.relation);
   const ConflictRelation& rel = *loaded.relation;
-  const std::string dir = f.out_dir.empty() ? "out/" + instance.name() : f.out_dir;
+  const std::string dir = f.out_dir.empty() ? "out/" + file_name_part(instance.name()) : f.out_dir;
   check_writable(dir + "/reproduce.md");  // before the runs, not after them
   const ReproduceResult r = reproduce(instance, rel, f.options, control);
 

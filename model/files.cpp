@@ -85,6 +85,17 @@ void write_file_atomic(const std::string& path, const std::string& text) {
   }
 }
 
+std::string file_name_part(const std::string& name) {
+  std::string out = name;
+  for (char& c : out) {
+    const bool safe = (c >= 'a' && c <= 'z') || (c >= 'A' && c <= 'Z') || (c >= '0' && c <= '9') ||
+                      c == '.' || c == '-' || c == '_';
+    if (!safe) c = '_';
+  }
+  if (out.empty() || out == "." || out == "..") return "_";
+  return out;
+}
+
 void check_writable(const std::string& path) {
   const fs::path target = writable_target(path);
   const fs::path probe = temporary_path(target);

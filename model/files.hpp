@@ -21,4 +21,9 @@ void write_file_atomic(const std::string& path, const std::string& text);
 // would throw.
 void check_writable(const std::string& path);
 
+// `name` (an instance name) made safe as one component of a path: every byte but letters,
+// digits, '.', '-' and '_' becomes '_', and "", "." and ".." become "_", so that a default
+// output path built from a name never leaves its folder.
+std::string file_name_part(const std::string& name);
+
 }  // namespace duet

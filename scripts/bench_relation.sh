@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
 # Conflict-relation build time and memory: paper102 (cold and warm cache) and random cells
-# of 100..500 tasks. Usage: scripts/bench_relation.sh [path/to/duet]
+# of 100..3000 tasks (a row that takes over 120 s is cut and marked). Usage: scripts/bench_relation.sh [path/to/duet]
 set -euo pipefail
 duet=${1:-./build/app/duet}
 tmp=$(mktemp -d)
@@ -8,7 +8,10 @@ trap 'rm -rf "$tmp"' EXIT
 export DUET_CACHE_DIR=$tmp/cache
 row() {  # instance, extra flags
   local out
-  out=$( { /usr/bin/time -f "%e %M" "$duet" info "$1" --json "${@:2}" > "$tmp/info.json"; } 2>&1 | tail -1)
+  if ! out=$( { /usr/bin/time -f "%e %M" timeout 120 "$duet" info "$1" --json "${@:2}" > "$tmp/info.json"; } 2>&1 | tail -1) || [[ ! -s $tmp/info.json ]]; then
+    echo "| ${1##*/} | | | | | | over 120 s (cut) | |"
+    return
+  fi
   python3 - "$tmp/info.json" "$out" "$1" <<'PY'
 import json, sys
 j = json.load(open(sys.argv[1])); wall, kb = sys.argv[2].split()
@@ -21,7 +24,7 @@ echo "| instance | tasks | states A x B | mode | cache | relation | info wall | 
 echo "| --- | --- | --- | --- | --- | --- | --- | --- |"
 row instances/paper102.json
 row instances/paper102.json
-for n in 100 200 300 500; do
+for n in 100 200 300 500 1000 3000; do
   "$duet" generate random --tasks "$n" --seed 1 --out "$tmp/random$n.json" 2>/dev/null
   row "$tmp/random$n.json" --no-cache
 done

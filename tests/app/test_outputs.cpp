@@ -111,3 +111,12 @@ TEST_CASE("a FIFO or a folder at the cache path is rebuilt around, never waited 
   CHECK(fs::is_directory(cache_file));
   CHECK(temporary_files(dir) == 0);
 }
+
+TEST_CASE("a default output path made from an instance name stays in its folder", "[app]") {
+  CHECK(duet::file_name_part("paper102") == "paper102");
+  CHECK(duet::file_name_part("random-500_s1.v2") == "random-500_s1.v2");
+  CHECK(duet::file_name_part("../../etc/cell") == ".._.._etc_cell");
+  CHECK(duet::file_name_part("..") == "_");
+  CHECK(duet::file_name_part("") == "_");
+  CHECK(duet::file_name_part("a b\\c") == "a_b_c");
+}
