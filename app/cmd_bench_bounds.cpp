@@ -48,6 +48,7 @@ void run(const BenchFlags& f) {
                 std::string(to_string(r.status)).c_str(), r.lower_method.c_str(), r.bc_nodes,
                 c.published);
     std::fflush(stdout);
+    if (r.status == SolveStatus::Interrupted) break;  // the row shows it; exit 5 (main.cpp)
   }
 }
 

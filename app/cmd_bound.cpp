@@ -42,6 +42,10 @@ nlohmann::json report_json(const BoundReport& r) {
 }
 
 void run(const BoundFlags& f) {
+  // --time-limit covers the whole command, reading the input included (a 2 000-node TSPLIB
+  // file's matrices take a while to build).
+  const Termination stop =
+      Termination::after_seconds(f.options.time_limit) || Termination::interrupted();
   if (f.tsplib.empty() == f.instance.empty())
     throw UsageError("bound", "give a cell INSTANCE or --tsplib FILE (one of them)");
   std::optional<Instance> cell;
@@ -63,7 +67,7 @@ void run(const BoundFlags& f) {
   }
   const RoutingProblem& p = *problem;
   validate_options(f.options);
-  const BoundReport r = compute_bounds(p, f.options, Termination::interrupted());
+  const BoundReport r = compute_bounds(p, f.options, stop);
   nlohmann::json j = report_json(r);
   j["instance"] = name;
   j["vehicles"] = vehicles;

@@ -17,12 +17,14 @@ BoundReport compute_bounds(const RoutingProblem& p, const BoundOptions& options,
   using Clock = std::chrono::steady_clock;
   const auto start = Clock::now();
   auto elapsed = [&] { return std::chrono::duration<double>(Clock::now() - start).count(); };
+  // `stop` may carry a sooner deadline of its own (a command's limit counted from its start).
   const Termination deadline = Termination::after_seconds(options.time_limit) || stop;
+  const double budget = std::min(options.time_limit, deadline.remaining_seconds());
   BoundReport rep;
 
   // Upper bound. The heuristic stops by its iteration count (deterministic); a guard at
   // 40 % of the budget keeps it from eating branch and cut's time.
-  const Termination heuristic_stop = Termination::after_seconds(0.4 * options.time_limit) || stop;
+  const Termination heuristic_stop = Termination::after_seconds(0.4 * budget) || stop;
   bool have = false;
   for (int run = 0; run < std::max(1, options.heuristic_runs); ++run) {
     HeuristicOptions ho;
@@ -47,14 +49,17 @@ BoundReport compute_bounds(const RoutingProblem& p, const BoundOptions& options,
     }
   };
   offer("round_trip", round_trip_bound(p));
-  offer("dedicated_tasks", dedicated_tasks_bound(p, deadline));
-  const LpBoundResult lp = lp_bound(p, rep.upper_bound * (1 + 1e-9) + 1e-9, {}, deadline);
-  offer("lp_gsec", lp.bound);
+  if (!deadline.should_stop()) offer("dedicated_tasks", dedicated_tasks_bound(p, deadline));
+  if (!deadline.should_stop()) {
+    const LpBoundResult lp = lp_bound(p, rep.upper_bound * (1 + 1e-9) + 1e-9, {}, deadline);
+    offer("lp_gsec", lp.bound);
+  }
 
   bool bc_proven = false;
   if (options.branch_and_cut && !deadline.should_stop()) {
     BranchCutOptions bo;
-    bo.time_limit = std::max(0.1, options.time_limit - elapsed());
+    bo.time_limit =
+        std::max(0.01, std::min(options.time_limit - elapsed(), deadline.remaining_seconds()));
     const BranchCutResult bc = branch_and_cut(p, rep.tours, bo, deadline);
     offer("branch_and_cut", bc.lower_bound);
     rep.bc_nodes = bc.nodes;
@@ -69,10 +74,13 @@ BoundReport compute_bounds(const RoutingProblem& p, const BoundOptions& options,
   // A lower bound can never usefully exceed a feasible value; clamp rounding residue.
   rep.lower_bound = std::min(rep.lower_bound, rep.upper_bound);
   rep.gap = rep.upper_bound > 0 ? (rep.upper_bound - rep.lower_bound) / rep.upper_bound : 0.0;
+  // Not proven: stopped by the deadline or a signal (whichever fired), or, without branch and
+  // cut, done.
   if (bc_proven || rep.gap <= 1e-5)
     rep.status = SolveStatus::Optimal;
   else
-    rep.status = options.branch_and_cut ? SolveStatus::TimeLimit : SolveStatus::Feasible;
+    rep.status = deadline.status_if_stopped(options.branch_and_cut ? SolveStatus::TimeLimit
+                                                                   : SolveStatus::Feasible);
   rep.seconds = elapsed();
   return rep;
 }

@@ -19,6 +19,7 @@
 #include <cmath>
 #include <limits>
 
+#include "solvers/bounds/clp_stop.hpp"
 #include "solvers/bounds/formulation.hpp"
 
 namespace duet {
@@ -28,18 +29,22 @@ namespace {
 constexpr double kInf = std::numeric_limits<double>::infinity();
 constexpr double kCutoffIncrement = 1e-6;
 
+// A separation cut short by `stop` may miss the cut of a subtour; CBC then stops at its next
+// event (StopOnTermination), an incumbent with a subtour is refused by decode(), and the
+// reported bound is min(best possible, incumbent), so a missed cut never makes it unsafe.
 class GsecGenerator : public CglCutGenerator {
  public:
-  explicit GsecGenerator(const RoutingFormulation& f) : f_(&f) {}
+  GsecGenerator(const RoutingFormulation& f, const Termination& stop) : f_(&f), stop_(stop) {}
   void generateCuts(const OsiSolverInterface& si, OsiCuts& cs,
                     const CglTreeInfo /*info*/ = CglTreeInfo()) override {
-    for (auto& cut : f_->separate(si.getColSolution(), 1e-6)) cs.insert(cut);
+    for (auto& cut : f_->separate(si.getColSolution(), 1e-6, stop_)) cs.insert(cut);
   }
   CglCutGenerator* clone() const override { return new GsecGenerator(*this); }
   bool mayGenerateRowCutsInTree() const override { return true; }
 
  private:
   const RoutingFormulation* f_;
+  Termination stop_;
 };
 
 // CBC accepts integer solutions found inside strong branching without calling the cut
@@ -90,28 +95,54 @@ BranchCutResult branch_and_cut(const RoutingProblem& p,
   }
   r.upper_bound = ub;
 
-  RoutingFormulation f(p, ub * (1 + 1e-9) + 1e-9, options.symmetry_breaking);
+  const RoutingFormulation f(p, ub * (1 + 1e-9) + 1e-9, options.symmetry_breaking, halt);
   OsiClpSolverInterface si;
   si.messageHandler()->setLogLevel(0);
   si.getModelPtr()->messageHandler()->setLogLevel(0);
   si.setHintParam(OsiDoReducePrint, true, OsiHintTry);
-  f.load(si, true);
+  auto seconds = [&] {
+    return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  };
+  if (!f.load(si, true, halt)) {  // stopped before the model existed: nothing proven
+    r.status = halt.status_if_stopped(SolveStatus::TimeLimit);
+    r.seconds = seconds();
+    return r;
+  }
   // Root: separate GSECs on the LP to convergence so CBC starts from the strong relaxation.
+  // `root` is the bound of the last root LP solved to optimality (a resolve cut short may
+  // leave weaker duals).
+  double root = 0.0;
+  auto take_root = [&] {
+    if (si.isProvenOptimal()) root = std::max(root, safe_dual_bound(si) - f.bound_slack());
+  };
+  limit_clp(si, halt);
   si.initialSolve();
+  take_root();
   for (int round = 0; round < 1000 && si.isProvenOptimal() && !halt.should_stop(); ++round) {
-    const auto cuts = f.separate(si.getColSolution(), 1e-6);
-    if (cuts.empty()) break;
+    const auto cuts = f.separate(si.getColSolution(), 1e-6, halt);
+    if (cuts.empty() || halt.should_stop()) break;
     std::vector<const OsiRowCut*> ptrs;
     for (const auto& c : cuts) ptrs.push_back(&c);
     si.applyRowCuts(static_cast<int>(ptrs.size()), ptrs.data());
+    limit_clp(si, halt);
     si.resolve();
+    take_root();
+  }
+  unlimit_clp(si);  // CBC keeps its own clock and polls `halt` through its event handler
+  if (halt.should_stop()) {
+    // No time left for CBC (whose setup alone copies the model): the root LP's bound is the
+    // one proof there is.
+    r.lower_bound = std::min(std::max(0.0, root), r.upper_bound);
+    r.status = halt.status_if_stopped(SolveStatus::TimeLimit);
+    r.seconds = seconds();
+    return r;
   }
 
   CbcModel model(si);
   model.setLogLevel(options.log_level);
   model.messageHandler()->setLogLevel(options.log_level);
   model.solver()->messageHandler()->setLogLevel(0);
-  GsecGenerator gsec(f);
+  GsecGenerator gsec(f, halt);
   model.addCutGenerator(&gsec, 1, "GSEC", true, true);
   model.cutGenerator(0)->setMustCallAgain(true);
   model.cutGenerator(0)->setGlobalCuts(true);
@@ -146,10 +177,10 @@ BranchCutResult branch_and_cut(const RoutingProblem& p,
   model.setAllowableGap(1e-9);
   model.setAllowableFractionGap(0.0);
   model.setAllowablePercentageGap(0.0);
-  const double spent =
-      std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   model.setUseElapsedTime(true);  // wall clock, like Termination
-  model.setMaximumSeconds(std::max(0.1, options.time_limit - spent));
+  // What is left of the limit (and of the caller's deadline, if sooner).
+  model.setMaximumSeconds(
+      std::max(0.01, std::min(options.time_limit - seconds(), halt.remaining_seconds())));
   if (r.solution) {
     const auto x = f.encode(*r.solution);
     model.setBestSolution(x.data(), f.num_cols(), x[0], false);
@@ -181,8 +212,9 @@ BranchCutResult branch_and_cut(const RoutingProblem& p,
   r.lower_bound = std::max(
       0.0, best_possible - kCutoffIncrement - 1e-6 * std::abs(best_possible) - f.bound_slack());
   const bool closed = r.upper_bound - r.lower_bound <= 1e-5 * std::max(1.0, r.upper_bound);
-  r.status = closed && proven ? SolveStatus::Optimal : SolveStatus::TimeLimit;
-  r.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  r.status =
+      closed && proven ? SolveStatus::Optimal : halt.status_if_stopped(SolveStatus::TimeLimit);
+  r.seconds = seconds();
   return r;
 }
 

@@ -6,6 +6,7 @@
 #include <OsiSolverInterface.hpp>
 
 #include <algorithm>
+#include <chrono>
 #include <cmath>
 #include <limits>
 #include <set>
@@ -17,24 +18,35 @@ namespace duet {
 namespace {
 constexpr double kInf = std::numeric_limits<double>::infinity();
 
-// Largest violation of d(a,c) <= d(a,b) + d(b,c) over vehicle 0's matrix (0 if metric).
-double triangle_violation(const RoutingProblem& p) {
+// Largest violation of d(a,c) <= d(a,b) + d(b,c) over vehicle 0's matrix (0 if metric), or
+// +infinity as soon as it exceeds `enough` or `stop` fires: O(n^3), so a large problem may not
+// finish it, and then the vehicles are not forced (weaker, still valid).
+double triangle_violation(const RoutingProblem& p, double enough, const Termination& stop) {
   const int m = p.num_tasks() + 1;
+  const auto& d = p.vehicle(0).travel;
   double worst = 0.0;
-  for (int a = 0; a < m; ++a)
+  for (int a = 0; a < m; ++a) {
+    if (stop.should_stop()) return kInf;
+    const double* ra = d[static_cast<std::size_t>(a)].data();
     for (int b = 0; b < m; ++b) {
       if (b == a) continue;
-      for (int c = 0; c < m; ++c) {
-        if (c == a || c == b) continue;
-        worst = std::max(worst, p.travel(0, a, c) - p.travel(0, a, b) - p.travel(0, b, c));
-      }
+      const double* rb = d[static_cast<std::size_t>(b)].data();
+      // max over c != a, b of d(a,c) - d(b,c), then - d(a,b) (the diagonal is not a distance)
+      const int lo = std::min(a, b), hi = std::max(a, b);
+      double gap = -kInf;
+      for (int c = 0; c < lo; ++c) gap = std::max(gap, ra[c] - rb[c]);
+      for (int c = lo + 1; c < hi; ++c) gap = std::max(gap, ra[c] - rb[c]);
+      for (int c = hi + 1; c < m; ++c) gap = std::max(gap, ra[c] - rb[c]);
+      worst = std::max(worst, gap - ra[b]);
     }
+    if (worst > enough) return kInf;
+  }
   return worst;
 }
 }  // namespace
 
 RoutingFormulation::RoutingFormulation(const RoutingProblem& p, double z_upper,
-                                       bool symmetry_breaking)
+                                       bool symmetry_breaking, const Termination& stop)
     : p_(&p), z_upper_(z_upper), symmetry_(symmetry_breaking && p.identical()) {
   const int K = p.num_vehicles(), n = p.num_tasks();
   int col = 1;  // column 0 = z
@@ -64,13 +76,15 @@ RoutingFormulation::RoutingFormulation(const RoutingProblem& p, double z_upper,
     auto& cc = cost_[static_cast<std::size_t>(k)];
     xc.assign(static_cast<std::size_t>(m * m), -1);
     cc.assign(static_cast<std::size_t>(m * m), 0.0);
-    for (int a = 0; a < m; ++a)
+    for (int a = 0; a < m; ++a) {
+      if (stop.should_stop()) return;  // complete() stays false
       for (int b = a + 1; b < m; ++b) {
         const int na = nodes[static_cast<std::size_t>(a)], nb = nodes[static_cast<std::size_t>(b)];
         const double c = std::min(p.travel(k, na, nb), p.travel(k, nb, na));
         xc[static_cast<std::size_t>(a * m + b)] = xc[static_cast<std::size_t>(b * m + a)] = col++;
         cc[static_cast<std::size_t>(a * m + b)] = cc[static_cast<std::size_t>(b * m + a)] = c;
       }
+    }
     auto& yc = y_col_[static_cast<std::size_t>(k)];
     yc.assign(static_cast<std::size_t>(m), -1);
     for (int a = 1; a < m; ++a) yc[static_cast<std::size_t>(a)] = col++;
@@ -84,15 +98,19 @@ RoutingFormulation::RoutingFormulation(const RoutingProblem& p, double z_upper,
     assignment_col_[static_cast<std::size_t>(u_col_[static_cast<std::size_t>(k)])] = 1;
   }
   if (p.identical() && all_eligible && n >= K && K > 1) {
-    const double v = triangle_violation(p);
     double scale = 0.0;
     for (int a = 0; a <= n; ++a)
       for (int b = 0; b <= n; ++b) scale = std::max(scale, p.travel(0, a, b));
-    if (v <= 1e-9 * std::max(1.0, scale)) {
+    const double enough = 1e-9 * std::max(1.0, scale);
+    // At most a fifth of the time left: on a large problem a weaker LP is better than none.
+    const double v = triangle_violation(
+        p, enough, Termination::after_seconds(0.2 * stop.remaining_seconds()) || stop);
+    if (v <= enough) {
       force_all_ = true;
       slack_ = 2.0 * K * (n + 1) * v;
     }
   }
+  complete_ = true;
 }
 
 int RoutingFormulation::x_index(int k, int la, int lb) const {
@@ -100,7 +118,9 @@ int RoutingFormulation::x_index(int k, int la, int lb) const {
   return x_col_[static_cast<std::size_t>(k)][static_cast<std::size_t>(la * m + lb)];
 }
 
-void RoutingFormulation::load(OsiSolverInterface& si, bool integer) const {
+bool RoutingFormulation::load(OsiSolverInterface& si, bool integer, const Termination& stop) const {
+  if (!complete_) return false;
+  const auto arrays_start = std::chrono::steady_clock::now();
   const RoutingProblem& p = *p_;
   const int K = p.num_vehicles(), n = p.num_tasks();
   std::vector<double> lo(static_cast<std::size_t>(num_cols_), 0.0),
@@ -112,21 +132,28 @@ void RoutingFormulation::load(OsiSolverInterface& si, bool integer) const {
     for (int b = 1; b < m; ++b) up[static_cast<std::size_t>(x_index(k, 0, b))] = 2.0;
     if (force_all_) lo[static_cast<std::size_t>(u_col_[static_cast<std::size_t>(k)])] = 1.0;
   }
-  CoinPackedMatrix rows(false, 0, 0);
-  rows.setDimensions(0, num_cols_);
-  std::vector<double> rlo, rup;
-  auto add = [&](const CoinPackedVector& v, double l, double u) {
-    rows.appendRow(v);
+  // Row-major arrays, handed to CLP in one piece (appending rows to a CoinPackedMatrix one
+  // by one copies the whole matrix each time: quadratic on large problems).
+  std::vector<CoinBigIndex> starts;
+  std::vector<int> lengths, indices;
+  std::vector<double> elements, rlo, rup;
+  auto entry = [&](int col, double value) {
+    indices.push_back(col);
+    elements.push_back(value);
+  };
+  auto row = [&](double l, double u) {  // closes the row of the entries since the last one
+    const CoinBigIndex begin = starts.empty() ? 0 : starts.back() + lengths.back();
+    starts.push_back(begin);
+    lengths.push_back(static_cast<int>(static_cast<CoinBigIndex>(indices.size()) - begin));
     rlo.push_back(l);
     rup.push_back(u);
   };
   for (int t = 0; t < n; ++t) {  // assignment
-    CoinPackedVector v;
     for (int k = 0; k < K; ++k) {
       const int l = local_[static_cast<std::size_t>(k)][static_cast<std::size_t>(t + 1)];
-      if (l >= 0) v.insert(y_col_[static_cast<std::size_t>(k)][static_cast<std::size_t>(l)], 1.0);
+      if (l >= 0) entry(y_col_[static_cast<std::size_t>(k)][static_cast<std::size_t>(l)], 1.0);
     }
-    add(v, 1.0, 1.0);
+    row(1.0, 1.0);
   }
   for (int k = 0; k < K; ++k) {
     const auto& nodes = nodes_[static_cast<std::size_t>(k)];
@@ -134,54 +161,66 @@ void RoutingFormulation::load(OsiSolverInterface& si, bool integer) const {
     const int m = static_cast<int>(nodes.size());
     const int u = u_col_[static_cast<std::size_t>(k)];
     for (int a = 0; a < m; ++a) {  // degrees
-      CoinPackedVector v;
+      if (stop.should_stop()) return false;
       for (int b = 0; b < m; ++b)
-        if (b != a) v.insert(x_index(k, a, b), 1.0);
-      v.insert(a == 0 ? u : yc[static_cast<std::size_t>(a)], -2.0);
-      add(v, 0.0, 0.0);
+        if (b != a) entry(x_index(k, a, b), 1.0);
+      entry(a == 0 ? u : yc[static_cast<std::size_t>(a)], -2.0);
+      row(0.0, 0.0);
     }
     for (int a = 1; a < m; ++a) {  // y <= u
-      CoinPackedVector v;
-      v.insert(yc[static_cast<std::size_t>(a)], 1.0);
-      v.insert(u, -1.0);
-      add(v, -kInf, 0.0);
+      entry(yc[static_cast<std::size_t>(a)], 1.0);
+      entry(u, -1.0);
+      row(-kInf, 0.0);
     }
-    {  // makespan
-      CoinPackedVector v;
-      for (int a = 0; a < m; ++a)
-        for (int b = a + 1; b < m; ++b)
-          v.insert(x_index(k, a, b),
-                   cost_[static_cast<std::size_t>(k)][static_cast<std::size_t>(a * m + b)]);
-      for (int a = 1; a < m; ++a) {
-        const double w = p.work(nodes[static_cast<std::size_t>(a)] - 1);
-        if (w != 0.0) v.insert(yc[static_cast<std::size_t>(a)], w);
-      }
-      v.insert(0, -1.0);
-      add(v, -kInf, 0.0);
+    // makespan
+    for (int a = 0; a < m; ++a)
+      for (int b = a + 1; b < m; ++b)
+        entry(x_index(k, a, b),
+              cost_[static_cast<std::size_t>(k)][static_cast<std::size_t>(a * m + b)]);
+    for (int a = 1; a < m; ++a) {
+      const double w = p.work(nodes[static_cast<std::size_t>(a)] - 1);
+      if (w != 0.0) entry(yc[static_cast<std::size_t>(a)], w);
     }
+    entry(0, -1.0);
+    row(-kInf, 0.0);
   }
   if (symmetry_) {
     // Identical vehicles (same local numbering): vehicle k may serve task t only if
     // vehicle k-1 serves a task before t.
     for (int k = 1; k < K; ++k)
       for (int t = 0; t < n; ++t) {
-        CoinPackedVector v;
-        v.insert(y_col_[static_cast<std::size_t>(k)][static_cast<std::size_t>(t + 1)], 1.0);
+        if (stop.should_stop()) return false;
+        entry(y_col_[static_cast<std::size_t>(k)][static_cast<std::size_t>(t + 1)], 1.0);
         for (int s = 0; s < t; ++s)
-          v.insert(y_col_[static_cast<std::size_t>(k - 1)][static_cast<std::size_t>(s + 1)], -1.0);
-        add(v, -kInf, 0.0);
+          entry(y_col_[static_cast<std::size_t>(k - 1)][static_cast<std::size_t>(s + 1)], -1.0);
+        row(-kInf, 0.0);
       }
   }
+  // From here nothing can be interrupted: the copy into a matrix, CLP's own copy and
+  // transpose, its set-up before the first iteration. Measured on 2 000 nodes, 2 vehicles
+  // (14 M nonzeros): the arrays above 4.1 s, the copy 1.9 s, CLP's load 7.3 s, then ~2 s to
+  // the first iteration. Without time for that, the LP could only overrun the limit.
+  const auto since = [](std::chrono::steady_clock::time_point t) {
+    return std::chrono::duration<double>(std::chrono::steady_clock::now() - t).count();
+  };
+  if (stop.should_stop() || stop.remaining_seconds() < 3.0 * since(arrays_start)) return false;
+  const auto copy_start = std::chrono::steady_clock::now();
+  const CoinPackedMatrix rows(false, num_cols_, static_cast<int>(starts.size()),
+                              static_cast<CoinBigIndex>(indices.size()), elements.data(),
+                              indices.data(), starts.data(), lengths.data());
+  if (stop.should_stop() || stop.remaining_seconds() < 6.0 * since(copy_start)) return false;
   si.loadProblem(rows, lo.data(), up.data(), obj.data(), rlo.data(), rup.data());
   si.setObjSense(1.0);
   if (integer)
     for (int c = 1; c < num_cols_; ++c) si.setInteger(c);
+  return true;
 }
 
-std::vector<OsiRowCut> RoutingFormulation::separate(const double* sol, double eps) const {
+std::vector<OsiRowCut> RoutingFormulation::separate(const double* sol, double eps,
+                                                    const Termination& stop) const {
   std::vector<OsiRowCut> cuts;
   const int K = p_->num_vehicles();
-  for (int k = 0; k < K; ++k) {
+  for (int k = 0; k < K && !stop.should_stop(); ++k) {
     const int m = static_cast<int>(nodes_[static_cast<std::size_t>(k)].size());
     const auto& yc = y_col_[static_cast<std::size_t>(k)];
     auto xval = [&](int a, int b) { return sol[x_index(k, a, b)]; };
@@ -193,6 +232,7 @@ std::vector<OsiRowCut> RoutingFormulation::separate(const double* sol, double ep
     for (int i = 1; i < m; ++i) {
       const double yi = sol[yc[static_cast<std::size_t>(i)]];
       if (yi <= eps) continue;
+      if (stop.should_stop()) break;  // one min cut per task: a round can be long
       DenseMaxFlow flow = base;
       const double f = flow.solve(i, 0);
       if (f >= 2.0 * yi - eps) continue;

@@ -16,6 +16,7 @@
 #include <vector>
 
 #include "model/routing.hpp"
+#include "solvers/core/termination.hpp"
 
 class OsiSolverInterface;
 class OsiRowCut;
@@ -26,10 +27,17 @@ class RoutingFormulation {
  public:
   // z_upper must be >= the optimum (e.g. a heuristic makespan): then bounding z keeps the
   // optimum feasible and makes every column bounded, which the safe dual bound needs.
-  RoutingFormulation(const RoutingProblem& p, double z_upper, bool symmetry_breaking = true);
+  // Building takes O(K n^2), plus O(n^3) for the triangle check of forces_all_vehicles, which
+  // gets at most a fifth of the time `stop` leaves (unfinished: the vehicles are not forced).
+  // When `stop` fires first the formulation is left incomplete() and cannot be loaded.
+  RoutingFormulation(const RoutingProblem& p, double z_upper, bool symmetry_breaking = true,
+                     const Termination& stop = {});
+  [[nodiscard]] bool complete() const { return complete_; }
 
-  // Loads the columns and base rows; `integer` marks x, y, u as integer.
-  void load(OsiSolverInterface& si, bool integer) const;
+  // Loads the columns and base rows; `integer` marks x, y, u as integer. Returns false (and
+  // loads nothing) when the formulation is incomplete, `stop` fires while the rows are made,
+  // or `stop` leaves too little time for CLP's own (uninterruptible) copy of a large model.
+  bool load(OsiSolverInterface& si, bool integer, const Termination& stop = {}) const;
   [[nodiscard]] int num_cols() const { return num_cols_; }
   [[nodiscard]] int z_col() const { return 0; }
   // y or u: who serves what (branched on first).
@@ -39,8 +47,10 @@ class RoutingFormulation {
 
   // Exact GSEC separation: for every vehicle and task i with y > eps, a max-flow / min-cut
   // between i and the depot in the support graph; a cut below 2 y_m - eps (m the task of
-  // largest y on i's side) gives a violated GSEC. Distinct sets only.
-  [[nodiscard]] std::vector<OsiRowCut> separate(const double* sol, double eps) const;
+  // largest y on i's side) gives a violated GSEC. Distinct sets only. When `stop` fires the
+  // cuts found so far are returned (each one valid).
+  [[nodiscard]] std::vector<OsiRowCut> separate(const double* sol, double eps,
+                                                const Termination& stop = {}) const;
 
   // The same plan in the model's conventions: every vehicle used if forced (tasks moved
   // from tours with >= 2 tasks), identical vehicles ordered by their smallest task.
@@ -64,6 +74,7 @@ class RoutingFormulation {
   const RoutingProblem* p_;
   double z_upper_;
   bool symmetry_;
+  bool complete_ = false;
   bool force_all_ = false;
   double slack_ = 0.0;
   int num_cols_ = 0;

@@ -85,7 +85,36 @@ class Search {
     recompute(bk);
   }
 
-  // 2-opt and or-opt inside vehicle k's tour until no move shortens it.
+  // Cheapest valid placement of task t: the end of the eligible vehicle with the least time
+  // so far (O(K)), for the tasks still out when the stop fires during a construction.
+  void insert_cheap(int t) {
+    int bk = -1;
+    for (int k = 0; k < K_; ++k)
+      if (p_.eligible(k, t) &&
+          (bk < 0 || times_[static_cast<std::size_t>(k)] < times_[static_cast<std::size_t>(bk)]))
+        bk = k;
+    routes_[static_cast<std::size_t>(bk)].push_back(t);
+    recompute(bk);
+  }
+
+  // Best insertion of each task in turn (O(n K) each); once `stop` fires the rest are placed
+  // by insert_cheap, so that the tours stay a valid solution however early the stop comes.
+  void insert_all(const std::vector<int>& tasks) {
+    for (int t : tasks) {
+      if (!stopped_ && stop_.should_stop()) stopped_ = true;
+      if (stopped_)
+        insert_cheap(t);
+      else
+        insert_best(t);
+    }
+  }
+  [[nodiscard]] bool stopped() {
+    if (!stopped_ && stop_.should_stop()) stopped_ = true;
+    return stopped_;
+  }
+
+  // 2-opt and or-opt inside vehicle k's tour until no move shortens it (or the stop fires:
+  // each scan is O(m^2), and a long tour takes many).
   bool improve_tour(int k) {
     auto& r = routes_[static_cast<std::size_t>(k)];
     bool any = false;
@@ -95,6 +124,7 @@ class Search {
       const int m = static_cast<int>(r.size());
       // 2-opt: reverse r[i..j].
       for (int i = 0; i < m && !improved; ++i) {
+        if (stopped()) return any;
         for (int j = i + 1; j < m && !improved; ++j) {
           const int a = node_at(r, i - 1), b = node_at(r, i), c = node_at(r, j),
                     e = node_at(r, j + 1);
@@ -108,6 +138,7 @@ class Search {
       // or-opt: move r[i..i+len-1] elsewhere, possibly reversed.
       for (int len = 1; len <= 3 && !improved; ++len) {
         for (int i = 0; i + len <= m && !improved; ++i) {
+          if (stopped()) return any;
           const int a = node_at(r, i - 1), f = node_at(r, i), l = node_at(r, i + len - 1),
                     b = node_at(r, i + len);
           const double removed = d(k, a, b) - d(k, a, f) - d(k, l, b);
@@ -149,6 +180,7 @@ class Search {
     for (int a = 0; a < K_; ++a) {
       const auto& ra = routes_[static_cast<std::size_t>(a)];
       for (int i = 0; i < static_cast<int>(ra.size()); ++i) {
+        if (stopped()) return false;
         const int t = ra[static_cast<std::size_t>(i)];
         const int pa = node_at(ra, i - 1), na = node_at(ra, i + 1);
         const double ta = times_[static_cast<std::size_t>(a)] + d(a, pa, na) - d(a, pa, t + 1) -
@@ -192,6 +224,7 @@ class Search {
       for (int b = a + 1; b < K_; ++b) {
         const auto& rb = routes_[static_cast<std::size_t>(b)];
         for (int i = 0; i < static_cast<int>(ra.size()); ++i) {
+          if (stopped()) return false;
           const int t = ra[static_cast<std::size_t>(i)];
           if (!p_.eligible(b, t)) continue;
           const int pa = node_at(ra, i - 1), na = node_at(ra, i + 1);
@@ -239,6 +272,7 @@ class Search {
         const auto ea = tail_eligible(b, ra), eb = tail_eligible(a, rb);
         const int ma = static_cast<int>(ra.size()), mb = static_cast<int>(rb.size());
         for (int i = 0; i <= ma; ++i) {
+          if (stopped()) return false;
           if (!ea[static_cast<std::size_t>(i)]) continue;
           for (int j = 0; j <= mb; ++j) {
             if (!eb[static_cast<std::size_t>(j)] || (i == ma && j == mb)) continue;
@@ -296,7 +330,7 @@ class Search {
 
   void local_search() {
     bool improved = true;
-    while (improved && !stop_.should_stop()) {
+    while (improved && !stopped()) {
       improved = false;
       for (int k = 0; k < K_; ++k) improve_tour(k);
       if (relocate())
@@ -339,11 +373,12 @@ class Search {
       recompute(k);
     }
     rng.shuffle(removed.begin(), removed.end());
-    for (int t : removed) insert_best(t);
+    insert_all(removed);
   }
 
   const RoutingProblem& p_;
   const Termination& stop_;
+  bool stopped_ = false;  // the stop fired (it stays fired: a deadline or an interrupt)
   int K_ = 0, n_ = 0;
   std::vector<std::vector<int>> routes_;
   std::vector<double> times_;
@@ -358,7 +393,7 @@ HeuristicResult solve_heuristic(const RoutingProblem& p, const HeuristicOptions&
   std::vector<int> order(static_cast<std::size_t>(p.num_tasks()));
   std::iota(order.begin(), order.end(), 0);
   rng.shuffle(order.begin(), order.end());
-  for (int t : order) s.insert_best(t);
+  s.insert_all(order);
   s.local_search();
 
   auto best_routes = s.routes_;
@@ -405,6 +440,7 @@ HeuristicResult solve_heuristic(const RoutingProblem& p, const HeuristicOptions&
       cur_times = best_times;
     }
   }
+  if (s.stopped()) result.status = stop.status_if_stopped(SolveStatus::TimeLimit);
   result.iterations = it;
   result.solution.tours = best_routes;
   result.evaluation = evaluate(p, result.solution);

@@ -5,31 +5,64 @@
 
 #include <algorithm>
 #include <limits>
+#include <optional>
 #include <vector>
 
+#include "solvers/bounds/clp_stop.hpp"
 #include "solvers/bounds/formulation.hpp"
 
 namespace duet {
 
 namespace {
 
-// All-pairs shortest paths (Floyd-Warshall) of vehicle k over depot + all tasks.
-std::vector<std::vector<double>> closure(const RoutingProblem& p, int k) {
+// Undirected edge length of vehicle k (the formulation's cost).
+double edge(const RoutingProblem& p, int k, int a, int b) {
+  return std::min(p.travel(k, a, b), p.travel(k, b, a));
+}
+
+// All-pairs shortest paths (Floyd-Warshall) of vehicle k over depot + all tasks; nullopt when
+// `stop` fires first (O(n^3): a large problem may not get through it).
+std::optional<std::vector<std::vector<double>>> closure(const RoutingProblem& p, int k,
+                                                        const Termination& stop) {
   const int m = p.num_tasks() + 1;
   std::vector<std::vector<double>> d(static_cast<std::size_t>(m),
                                      std::vector<double>(static_cast<std::size_t>(m)));
   for (int a = 0; a < m; ++a)
     for (int b = 0; b < m; ++b)
-      d[static_cast<std::size_t>(a)][static_cast<std::size_t>(b)] =
-          a == b ? 0.0 : std::min(p.travel(k, a, b), p.travel(k, b, a));
-  for (int c = 0; c < m; ++c)
+      d[static_cast<std::size_t>(a)][static_cast<std::size_t>(b)] = a == b ? 0.0 : edge(p, k, a, b);
+  for (int c = 0; c < m; ++c) {
+    if (stop.should_stop()) return std::nullopt;
     for (int a = 0; a < m; ++a)
       for (int b = 0; b < m; ++b) {
         auto& ab = d[static_cast<std::size_t>(a)][static_cast<std::size_t>(b)];
         ab = std::min(ab, d[static_cast<std::size_t>(a)][static_cast<std::size_t>(c)] +
                               d[static_cast<std::size_t>(c)][static_cast<std::size_t>(b)]);
       }
+  }
   return d;
+}
+
+// Shortest paths of vehicle k from its depot to every node (Dijkstra on the dense graph,
+// O(n^2)): all the round-trip bound needs of the closure.
+std::vector<double> from_depot(const RoutingProblem& p, int k) {
+  const int m = p.num_tasks() + 1;
+  std::vector<double> dist(static_cast<std::size_t>(m), std::numeric_limits<double>::infinity());
+  std::vector<char> done(static_cast<std::size_t>(m), 0);
+  dist[0] = 0.0;
+  for (int round = 0; round < m; ++round) {
+    int u = -1;
+    for (int v = 0; v < m; ++v)
+      if (!done[static_cast<std::size_t>(v)] &&
+          (u < 0 || dist[static_cast<std::size_t>(v)] < dist[static_cast<std::size_t>(u)]))
+        u = v;
+    done[static_cast<std::size_t>(u)] = 1;
+    for (int v = 0; v < m; ++v)
+      if (!done[static_cast<std::size_t>(v)])
+        dist[static_cast<std::size_t>(v)] =
+            std::min(dist[static_cast<std::size_t>(v)],
+                     dist[static_cast<std::size_t>(u)] + edge(p, k, u, v));
+  }
+  return dist;
 }
 
 void quiet(OsiClpSolverInterface& si) {
@@ -42,18 +75,23 @@ void quiet(OsiClpSolverInterface& si) {
 
 double round_trip_bound(const RoutingProblem& p) {
   const int K = p.num_vehicles(), n = p.num_tasks();
-  std::vector<std::vector<std::vector<double>>> sp;
-  for (int k = 0; k < K; ++k) sp.push_back(closure(p, k));
+  std::vector<std::vector<double>> sp;
+  for (int k = 0; k < K; ++k) {
+    if (k > 0 && p.identical())
+      sp.push_back(sp.front());
+    else
+      sp.push_back(from_depot(p, k));
+  }
   double bound = 0.0;
   for (int t = 0; t < n; ++t) {
     double best = std::numeric_limits<double>::infinity();
     for (int k = 0; k < K; ++k)
       if (p.eligible(k, t))
-        best = std::min(best,
-                        2.0 * sp[static_cast<std::size_t>(k)][0][static_cast<std::size_t>(t + 1)]);
+        best =
+            std::min(best, 2.0 * sp[static_cast<std::size_t>(k)][static_cast<std::size_t>(t + 1)]);
     bound = std::max(bound, best + p.work(t));
   }
-  // The closure is summed in floating point; take off a relative hair for its rounding.
+  // The shortest paths are summed in floating point; take off a relative hair for rounding.
   return bound * (1.0 - 1e-12);
 }
 
@@ -69,7 +107,9 @@ double dedicated_tasks_bound(const RoutingProblem& p, const Termination& stop) {
       if (only) mine.push_back(t);
     }
     if (mine.empty()) continue;
-    const auto sp = closure(p, k);
+    const auto closed = closure(p, k, stop);
+    if (!closed) break;  // the vehicles done so far still bound the makespan
+    const auto& sp = *closed;
     const std::size_t m = mine.size() + 1;
     VehicleData v;
     v.travel.assign(m, std::vector<double>(m, 0.0));
@@ -87,6 +127,7 @@ double dedicated_tasks_bound(const RoutingProblem& p, const Termination& stop) {
     const double z_upper = vehicle_time(single, 0, all);
     const LpBoundResult lp = lp_bound(single, z_upper * (1 + 1e-9) + 1e-9, {}, stop);
     bound = std::max(bound, lp.bound + work * (1.0 - 1e-12));
+    if (stop.should_stop()) break;
   }
   return bound;
 }
@@ -94,11 +135,28 @@ double dedicated_tasks_bound(const RoutingProblem& p, const Termination& stop) {
 LpBoundResult lp_bound(const RoutingProblem& p, double z_upper, const LpBoundOptions& options,
                        const Termination& stop) {
   LpBoundResult r;
-  RoutingFormulation f(p, z_upper, options.symmetry_breaking);
+  const RoutingFormulation f(p, z_upper, options.symmetry_breaking, stop);
   OsiClpSolverInterface si;
   quiet(si);
-  f.load(si, false);
+  if (!f.load(si, false, stop)) {
+    // Stopped before the LP existed: the trivial bound.
+    r.status = stop.status_if_stopped(SolveStatus::TimeLimit);
+    return r;
+  }
+  limit_clp(si, stop);
   si.initialSolve();
+  // The bound of the last LP solved to optimality: a resolve cut short by `stop` may end
+  // with weaker duals than the round before it.
+  double best = 0.0;
+  bool solved = false;
+  auto take_bound = [&] {
+    if (si.isProvenOptimal()) {
+      solved = true;
+      r.lp_value = si.getObjValue();
+      best = std::max(best, safe_dual_bound(si) - f.bound_slack());
+    }
+  };
+  take_bound();
   r.status = SolveStatus::Optimal;
   while (si.isProvenOptimal()) {
     if (!options.separate) break;
@@ -106,14 +164,20 @@ LpBoundResult lp_bound(const RoutingProblem& p, double z_upper, const LpBoundOpt
       r.status = stop.status_if_stopped(SolveStatus::IterationLimit);
       break;
     }
-    const auto cuts = f.separate(si.getColSolution(), options.violation);
+    const auto cuts = f.separate(si.getColSolution(), options.violation, stop);
+    if (stop.should_stop()) {  // an unfinished round: its cuts are not all there
+      r.status = stop.status_if_stopped(SolveStatus::TimeLimit);
+      break;
+    }
     if (cuts.empty()) break;
     ++r.rounds;
     r.cuts += static_cast<int>(cuts.size());
     std::vector<const OsiRowCut*> ptrs;
     for (const auto& c : cuts) ptrs.push_back(&c);
     si.applyRowCuts(static_cast<int>(ptrs.size()), ptrs.data());
+    limit_clp(si, stop);
     si.resolve();
+    take_bound();
   }
   if (si.isProvenPrimalInfeasible()) {
     // z <= z_upper cut off every solution: z_upper was below the optimum, a caller error.
@@ -121,10 +185,13 @@ LpBoundResult lp_bound(const RoutingProblem& p, double z_upper, const LpBoundOpt
     r.bound = z_upper;
     return r;
   }
-  if (!si.isProvenOptimal()) r.status = SolveStatus::Feasible;  // the dual bound still holds
-  r.lp_value = si.getObjValue();
-  // Valid for any multipliers, so even for an unconverged or inaccurate solve.
-  r.bound = std::max(0.0, safe_dual_bound(si) - f.bound_slack());
+  if (!si.isProvenOptimal()) {
+    // Stopped inside CLP (or CLP gave up): the dual bound still holds for any multipliers.
+    r.status = stop.status_if_stopped(SolveStatus::Feasible);
+    if (!solved) r.lp_value = si.getObjValue();
+    best = std::max(best, safe_dual_bound(si) - f.bound_slack());
+  }
+  r.bound = std::max(0.0, best);
   return r;
 }
 

@@ -3,12 +3,16 @@
 // polls `should_stop()`; conditions combine with `||`. Each condition says why it stops
 // (`reason()`), so that a solver reports TimeLimit, IterationLimit or Interrupted as its
 // status. Provided: wall-clock deadlines, iteration limits and the process-wide interrupt
-// flag (set by the CLI on SIGINT and SIGTERM).
+// flag (set by the CLI on SIGINT and SIGTERM). A condition also knows its earliest wall-clock
+// deadline, so that solvers with their own clocks (CLP, CBC) can be given the time that is left.
+#include <algorithm>
 #include <atomic>
 #include <chrono>
 #include <cstdint>
 #include <functional>
+#include <limits>
 #include <memory>
+#include <optional>
 #include <utility>
 
 #include "model/status.hpp"
@@ -38,8 +42,10 @@ class Termination {
               std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(seconds)));
   }
   static Termination at(Clock::time_point deadline) {
-    return Termination(
+    Termination t(
         [deadline] { return Clock::now() >= deadline ? StopReason::TimeLimit : StopReason::None; });
+    t.deadline_ = deadline;
+    return t;
   }
   static Termination interrupted() {
     return Termination([] {
@@ -50,6 +56,15 @@ class Termination {
 
   [[nodiscard]] StopReason reason() const { return (*fn_)(); }
   [[nodiscard]] bool should_stop() const { return reason() != StopReason::None; }
+
+  // The earliest wall-clock deadline of the combined conditions (none for a condition that
+  // is only an interrupt or an iteration count).
+  [[nodiscard]] std::optional<Clock::time_point> deadline() const { return deadline_; }
+  // Seconds left until deadline(): +infinity without one, 0 once it has passed.
+  [[nodiscard]] double remaining_seconds() const {
+    if (!deadline_) return std::numeric_limits<double>::infinity();
+    return std::max(0.0, std::chrono::duration<double>(*deadline_ - Clock::now()).count());
+  }
 
   // The status of a solve that this condition stopped (`fallback` when it did not stop).
   [[nodiscard]] SolveStatus status_if_stopped(SolveStatus fallback) const {
@@ -68,18 +83,24 @@ class Termination {
 
   // The first condition that stops decides the reason; an interrupt is named first.
   friend Termination operator||(const Termination& a, const Termination& b) {
-    return Termination([a, b] {
+    Termination t([a, b] {
       const StopReason ra = a.reason();
       if (ra == StopReason::Interrupted) return ra;
       const StopReason rb = b.reason();
       if (rb == StopReason::Interrupted || ra == StopReason::None) return rb;
       return ra;
     });
+    if (a.deadline_ && b.deadline_)
+      t.deadline_ = std::min(*a.deadline_, *b.deadline_);
+    else
+      t.deadline_ = a.deadline_ ? a.deadline_ : b.deadline_;
+    return t;
   }
 
  private:
   using Fn = std::function<StopReason()>;
   std::shared_ptr<Fn> fn_;
+  std::optional<Clock::time_point> deadline_;
 };
 
 }  // namespace duet

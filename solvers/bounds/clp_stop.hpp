@@ -1,0 +1,21 @@
+#pragma once
+// CLP under a Termination: an event handler polls the condition at every simplex iteration
+// (so SIGINT/SIGTERM and deadlines stop a long LP solve within one iteration), and CLP's own
+// wall-clock limit is set to the time the condition has left, as a second guard. A solve
+// stopped this way is not proven optimal; its duals still give a safe bound
+// (safe_dual_bound in formulation.hpp).
+#include "solvers/core/termination.hpp"
+
+class OsiClpSolverInterface;
+
+namespace duet {
+
+// Call before every initialSolve()/resolve(): installs the handler, sets the wall-clock
+// limit to stop.remaining_seconds(), and asks for the dual simplex without presolve (whose
+// phases have no iteration events).
+void limit_clp(OsiClpSolverInterface& si, const Termination& stop);
+
+// Removes the handler and the limit (before handing the solver to CBC, which has its own).
+void unlimit_clp(OsiClpSolverInterface& si);
+
+}  // namespace duet
