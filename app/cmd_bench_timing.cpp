@@ -99,7 +99,7 @@ void run_cell(const BenchFlags& f) {
   go.seed = f.seed;  // as given, so that the table's plans stay those of earlier runs
   const SyncGaResult ga = run_ga_start(
       eval, go, 80, Termination::after_seconds(f.time_limit) || Termination::interrupted(),
-      f.quiet ? nullptr : &std::cerr);
+      f.quiet ? nullptr : &std::cerr, Termination::interrupted());
   Rng rng(f.seed);
   std::vector<std::pair<std::string, std::vector<TimedEventProblem>>> rows(3);
   rows[0].first = "sync GA's best plans";

@@ -1,6 +1,7 @@
 // duet solve INSTANCE --method memetic|sync-ga|paper|exact|relaxation: plan, time, verify, write
 // the plan file. The solve itself is one library call (solvers/pipeline/solve.hpp).
 #include <iostream>
+#include <optional>
 
 #include "app/command.hpp"
 #include "app/common.hpp"
@@ -28,7 +29,19 @@ void run(const SolveFlags& f) {
   }
   const Instance instance = Instance::load(f.instance);
   const LoadedRelation loaded = load_relation(instance, f.relation);
-  const SolveResult r = solve(instance, *loaded.relation, f.options, control);
+  std::optional<SolveResult> solved;
+  try {
+    solved = solve(instance, *loaded.relation, f.options, control);
+  } catch (const NoSolution& e) {
+    // Scripts reading --json still get a status (time_limit: no plan within the limit).
+    if (f.json)
+      print_json({{"method", std::string(to_string(f.options.method))},
+                  {"status", std::string(to_string(e.status()))},
+                  {"makespan", nullptr},
+                  {"error", e.what()}});
+    throw;
+  }
+  const SolveResult& r = *solved;
   if (!f.out.empty()) write_plan_file(instance, r.file, f.out);
   if (f.json) {
     nlohmann::json summary = summary_json(r);

@@ -3,10 +3,14 @@
 //   InputError (exit 1)  a file or value the user gave is invalid; field() names what
 //                        (an instance key, a plan entry, a TSPLIB line, a path);
 //   UsageError (exit 2)  the command line or an option value is wrong (option() names it);
-//   NoSolution (exit 3)  the input is valid and no solution exists or none was found;
+//   NoSolution (exit 3)  the input is valid and no solution exists or none was found (also
+//                        none within the time limit);
 // anything else is an internal error (exit 4): a bug, or the machine ran out of memory.
+// Exit 5 is no error: a command that catches SIGINT/SIGTERM was stopped by one (app/main.cpp).
 #include <stdexcept>
 #include <string>
+
+#include "model/status.hpp"
 
 namespace duet {
 
@@ -46,8 +50,16 @@ class UsageError : public std::invalid_argument {
   std::string option_;
 };
 
-struct NoSolution : std::runtime_error {
-  using std::runtime_error::runtime_error;
+// `status`: Infeasible (none exists, or none was found by a search that ended on its own),
+// TimeLimit or Interrupted (a stop came before any solution).
+class NoSolution : public std::runtime_error {
+ public:
+  explicit NoSolution(const std::string& message, SolveStatus status = SolveStatus::Infeasible)
+      : std::runtime_error(message), status_(status) {}
+  [[nodiscard]] SolveStatus status() const { return status_; }
+
+ private:
+  SolveStatus status_;
 };
 
 }  // namespace duet

@@ -4,6 +4,7 @@
 #include <chrono>
 #include <cmath>
 #include <map>
+#include <optional>
 #include <ostream>
 #include <set>
 
@@ -39,6 +40,10 @@ void normalize(SyncPlan& p) {
   p.steps[0].resize(w);
   p.steps[1].resize(w);
 }
+
+// Thrown inside the GA when an individual's construction is abandoned (its stop fired in the
+// middle of an alignment); caught in Ga::run.
+struct Abandoned {};
 
 // The home entry (node 0) of an arm must stay its last non-idle step.
 bool home_last(const std::vector<int>& s) {
@@ -83,7 +88,14 @@ class Ga {
       plan.tasks[inst_.tasks()[t].point.x() + rng_.uniform(-noise, noise) < split ? 0 : 1]
           .push_back(t);
     for (int a = 0; a < kArms; ++a) plan.tasks[a] = nearest_neighbour(a, plan.tasks[a]);
-    return educate(make(eval_.align(plan)));
+    return educate(make(align(plan)));
+  }
+
+  // The optimal step layout, or Abandoned when the construction's stop fires first.
+  SyncPlan align(const Plan& plan) {
+    std::optional<SyncPlan> aligned = eval_.align(plan, *halt_);
+    if (!aligned) throw Abandoned{};
+    return std::move(*aligned);
   }
 
   std::vector<int> nearest_neighbour(int a, std::vector<int> tasks) {
@@ -111,14 +123,16 @@ class Ga {
 
   Individual crossover(const Individual& x, const Individual& y) {
     return make(
-        eval_.align(order_crossover(inst_, plan_of(inst_, x.plan), plan_of(inst_, y.plan), rng_)));
+        align(order_crossover(inst_, plan_of(inst_, x.plan), plan_of(inst_, y.plan), rng_)));
   }
 
-  // Local search on the step layout: random moves, kept when the cost does not rise.
+  // Local search on the step layout: random moves, kept when the cost does not rise. When the
+  // construction's stop fires it ends with the layout it has (a valid individual).
   Individual educate(Individual ind) {
     SyncPlan cur = ind.plan;
     double cur_cost = ind.cost;
     for (int it = 0; it < opt_.local_search_moves && cur.size() > 0; ++it) {
+      if (halt_->should_stop()) return make(cur);
       SyncPlan cand = cur;
       if (!mutate(cand)) continue;
       const SyncEvaluation e = eval_.evaluate(cand);
@@ -130,9 +144,11 @@ class Ga {
         cur_cost = c;
       }
     }
-    // Re-lay the idle steps of the improved sequences optimally.
+    // Re-lay the idle steps of the improved sequences optimally (skipped when stopped).
     Individual out = make(cur);
-    Individual aligned = make(eval_.align(plan_of(inst_, out.plan)));
+    std::optional<SyncPlan> relaid = eval_.align(plan_of(inst_, out.plan), *halt_);
+    if (!relaid) return out;
+    Individual aligned = make(std::move(*relaid));
     return aligned.cost < out.cost ? aligned : out;
   }
 
@@ -232,7 +248,7 @@ class Ga {
       archive_.erase(std::prev(archive_.end()));
   }
 
-  SyncGaResult run(const Termination& stop, std::ostream* progress) {
+  SyncGaResult run(const Termination& stop, const Termination& first_stop, std::ostream* progress) {
     const auto t0 = std::chrono::steady_clock::now();
     auto elapsed = [&] {
       return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
@@ -240,10 +256,25 @@ class Ga {
     SyncGaResult res;
     std::vector<Individual> pop;
     bool stopped = false;
-    // At least one individual even when the limit has already passed (a loaded machine, a long
-    // relation build): a run cut short still returns a plan.
-    for (int i = 0; i < opt_.population && (i == 0 || !(stopped = stop.should_stop())); ++i) {
+    // At least one individual even when `stop` has already fired (a loaded machine, a long
+    // relation build): a run cut short still returns a plan, unless `first_stop` (a caller's
+    // hard limit, a signal) ends even that one.
+    halt_ = &first_stop;
+    bool abandoned = false;
+    try {
       pop.push_back(random_individual());
+      remember(pop.back());
+    } catch (const Abandoned&) {
+      abandoned = stopped = true;
+    }
+    halt_ = &stop;
+    for (int i = 1; i < opt_.population && !stopped && !(stopped = stop.should_stop()); ++i) {
+      try {
+        pop.push_back(random_individual());
+      } catch (const Abandoned&) {
+        stopped = true;
+        break;
+      }
       remember(pop.back());
     }
     auto by_cost = [](const Individual& x, const Individual& y) {
@@ -254,12 +285,17 @@ class Ga {
       std::vector<Individual> children;
       for (int c = 0; c < opt_.offspring; ++c) {
         if ((stopped = stop.should_stop())) break;
-        if (rng_.chance(opt_.immigrant_share) || pop.size() < 2) {
-          children.push_back(random_individual());
-        } else {
-          const Individual& x = tournament(pop);
-          const Individual& y = tournament(pop);
-          children.push_back(educate(crossover(x, y)));
+        try {
+          if (rng_.chance(opt_.immigrant_share) || pop.size() < 2) {
+            children.push_back(random_individual());
+          } else {
+            const Individual& x = tournament(pop);
+            const Individual& y = tournament(pop);
+            children.push_back(educate(crossover(x, y)));
+          }
+        } catch (const Abandoned&) {
+          stopped = true;
+          break;
         }
         remember(children.back());
       }
@@ -288,7 +324,9 @@ class Ga {
       res.makespans.push_back(key.first);
     }
     const SolveStatus ended = res.best.empty() ? SolveStatus::Infeasible : SolveStatus::Feasible;
-    res.status = stopped ? stop.status_if_stopped(SolveStatus::TimeLimit) : ended;
+    res.status = abandoned ? first_stop.status_if_stopped(SolveStatus::TimeLimit)
+                 : stopped ? stop.status_if_stopped(SolveStatus::TimeLimit)
+                           : ended;
     return res;
   }
 
@@ -308,14 +346,16 @@ class Ga {
   std::uint64_t evaluations_ = 0;
   std::map<std::pair<double, std::uint64_t>, SyncPlan> archive_;
   std::set<std::uint64_t> seen_;
+  const Termination* halt_ = nullptr;  // the stop of the constructions under way
 };
 
 }  // namespace
 
 SyncGaResult run_sync_ga(const SyncEvaluator& eval, const SyncGaOptions& options,
-                         const Termination& stop, std::ostream* progress) {
+                         const Termination& stop, std::ostream* progress,
+                         const Termination& first_stop) {
   Ga ga(eval, options);
-  return ga.run(stop, progress);
+  return ga.run(stop, first_stop, progress);
 }
 
 }  // namespace duet

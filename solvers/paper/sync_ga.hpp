@@ -51,8 +51,13 @@ struct SyncGaResult {
   double seconds = 0.0;
 };
 
-// `progress` (may be null) receives a line every few generations.
+// `progress` (may be null) receives a line every few generations. `stop` ends the run (every
+// construction under way included) once the first individual exists; `first_stop` abandons
+// even that one (a caller's hard limit or a signal; on a large cell one alignment takes
+// minutes). A run that found no feasible plan returns `best` empty: status Infeasible, or
+// first_stop's reason when it fired first.
 SyncGaResult run_sync_ga(const SyncEvaluator& eval, const SyncGaOptions& options,
-                         const Termination& stop, std::ostream* progress);
+                         const Termination& stop, std::ostream* progress,
+                         const Termination& first_stop = Termination::never());
 
 }  // namespace duet

@@ -48,6 +48,10 @@ StepTimes SyncEvaluator::steps(const SyncPlan& plan) const {
 }
 
 SyncPlan SyncEvaluator::align(const Plan& plan) const {
+  return *align(plan, Termination::never());
+}
+
+std::optional<SyncPlan> SyncEvaluator::align(const Plan& plan, const Termination& stop) const {
   // Destination nodes of each arm's moves (tasks, then home).
   std::array<std::vector<int>, kArms> dest;
   for (int a = 0; a < kArms; ++a) {
@@ -72,7 +76,8 @@ SyncPlan SyncEvaluator::align(const Plan& plan) const {
     if (conflicts < c.conflicts || (conflicts == c.conflicts && time < c.time))
       c = {conflicts, time, from};
   };
-  for (int i = 0; i <= p; ++i)
+  for (int i = 0; i <= p; ++i) {
+    if (stop.should_stop()) return std::nullopt;
     for (int j = 0; j <= q; ++j) {
       const Cell c = cell(i, j);
       if (c.from < 0 && (i | j) != 0) continue;
@@ -93,6 +98,7 @@ SyncPlan SyncEvaluator::align(const Plan& plan) const {
               c.time + step_time(1, ub, vb), 2);
       }
     }
+  }
   SyncPlan out;
   for (int i = p, j = q; i > 0 || j > 0;) {
     const std::int8_t from = cell(i, j).from;

@@ -5,11 +5,13 @@
 // idle arm is a pose). Makespan = sum of step durations.
 #include <array>
 #include <cstdint>
+#include <optional>
 #include <vector>
 
 #include "model/conflict.hpp"
 #include "model/instance.hpp"
 #include "model/plan.hpp"
+#include "solvers/core/termination.hpp"
 
 namespace duet {
 
@@ -53,6 +55,9 @@ class SyncEvaluator {
   // cheapest conflict-free step layout, or, if none exists, the layout with the fewest
   // conflicting steps (then cheapest).
   [[nodiscard]] SyncPlan align(const Plan& plan) const;
+  // The same, abandoned (nullopt) when `stop` fires: the table has (p+1)(q+1) cells, three
+  // conflict look-ups each, which on a large cell computed on demand takes minutes.
+  [[nodiscard]] std::optional<SyncPlan> align(const Plan& plan, const Termination& stop) const;
 
  private:
   const Instance* instance_;

@@ -71,7 +71,7 @@ ReproduceResult reproduce(const Instance& instance, const ConflictRelation& rela
   go.seed = derive_seed(options.seed, kGaSeed);
   r.ga = run_ga_start(eval, go, options.plans,
                       Termination::after_seconds(options.ga_time_limit) || control.stop,
-                      control.progress);
+                      control.progress, control.stop);
   const std::vector<PaperResult> paper = paper_timings(eval, r.ga.best);
   const std::vector<TimedEventSchedule> timed = exact_timings(instance, relation, r.ga.best);
   const nlohmann::json meta = {
@@ -154,8 +154,12 @@ std::string reproduction_markdown(const Instance& instance, const ReproduceResul
   const auto& mem = res.memetic;
   const auto& bound = res.bound;
   std::ostringstream md;
-  md << "# Reproduction of Chung and Hwang (2020) on " << instance.name() << "\n\n"
-     << "Command: `" << command << "` (" << fmt(res.seconds, 1) << " s; GA " << ga.generations
+  md << "# Reproduction of Chung and Hwang (2020) on " << instance.name() << "\n\n";
+  if (ga.status == SolveStatus::Interrupted || mem.status == SolveStatus::Interrupted ||
+      bound.status == SolveStatus::Interrupted)
+    md << "**Interrupted** (SIGINT or SIGTERM): the GA, the bound or the search below stopped "
+          "early.\n\n";
+  md << "Command: `" << command << "` (" << fmt(res.seconds, 1) << " s; GA " << ga.generations
      << " generations, " << ga.evaluations << " fitness evaluations, "
      << static_cast<long>(static_cast<double>(ga.evaluations) / std::max(1e-9, ga.seconds))
      << "/s).\n\n"

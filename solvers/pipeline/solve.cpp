@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <ostream>
+#include <sstream>
 
 #include "model/errors.hpp"
 #include "model/hash.hpp"
@@ -13,6 +14,7 @@ namespace duet {
 namespace {
 
 using Clock = std::chrono::steady_clock;
+constexpr double kFirstPlanGrace = 0.25;  // seconds
 
 const std::vector<std::string> kMethodNames = {"memetic", "sync-ga", "paper", "exact",
                                                "relaxation"};
@@ -70,10 +72,31 @@ class Solver {
     mark_ = now;
   }
 
+  // NoSolution for a solve whose stop came before any plan existed, saying which stop it was.
+  [[noreturn]] void no_plan(const NoSolution& e) const {
+    if (e.status() == SolveStatus::Interrupted)
+      throw NoSolution("no plan found before the interrupt", e.status());
+    if (e.status() == SolveStatus::TimeLimit) {
+      std::ostringstream what;
+      what << "no plan found within the time limit of " << limit_ << " s";
+      throw NoSolution(what.str(), e.status());
+    }
+    throw e;
+  }
+
   void ga_start(int keep_best, double share) {
     SyncGaOptions go = opt_.ga;
     go.seed = derive_seed(opt_.seed, kGaSeed);
-    res_.ga = run_ga_start(eval_, go, keep_best, within(share * limit_ - elapsed()), ctl_.progress);
+    // The GA's share ends its search; only the whole solve's limit (or a signal) abandons its
+    // first plan, which every method needs. That plan gets kFirstPlanGrace even when loading
+    // (a relation built without its cache) used up the limit: on a small cell it takes
+    // milliseconds, and a plan a moment late beats none.
+    try {
+      res_.ga = run_ga_start(eval_, go, keep_best, within(share * limit_ - elapsed()),
+                             ctl_.progress, within(std::max(limit_ - elapsed(), kFirstPlanGrace)));
+    } catch (const NoSolution& e) {
+      no_plan(e);
+    }
     meta_["status"] = to_string(res_.ga->status);
     res_.status = res_.ga->status;
     phase("ga");
@@ -88,11 +111,6 @@ class Solver {
   void finish(const Plan& plan, const Schedule& schedule, const std::string& timing) {
     res_.file = verified_plan(inst_, rel_, plan, schedule, timing, meta_);
     phase("verify");
-  }
-
-  void exact_finish(ExactPlanTimer& timer, const Plan& plan) {
-    const TimedEventSchedule s = timer.schedule(plan);
-    finish(plan, schedule_from_starts(inst_, plan, s.start_a, s.start_b), "exact-async");
   }
 
   void sync_ga() {
@@ -114,11 +132,40 @@ class Solver {
     finish(plan_of(inst_, res_.ga->best[best]), timed[best].schedule, "paper-async");
   }
 
+  // A phase after the GA cut short by the limit or a signal: the solve's status says so.
+  void cut_short(const Termination& stop) {
+    res_.status = stop.status_if_stopped(SolveStatus::TimeLimit);
+    meta_["status"] = to_string(res_.status);
+  }
+
+  // When the limit leaves no time for any exact timing: the GA's best plan with its own
+  // synchronized schedule (verified like every other), the status saying why.
+  void sync_fallback(const Termination& stop) {
+    cut_short(stop);
+    meta_["ga_rank"] = 1;
+    meta_["ga_makespan"] = res_.ga->makespans[0];
+    const SyncPlan& best = res_.ga->best[0];
+    finish(plan_of(inst_, best), sync_schedule(eval_, best), "sync");
+  }
+
   void exact() {
-    ga_start(opt_.plans, 1.0);
-    const std::vector<TimedEventSchedule> timed = exact_timings(inst_, rel_, res_.ga->best);
+    // The GA ends at 90 % of a limit, so that its best plans can still be timed (one exact
+    // timing of a large cell's plan takes a second or more).
+    ga_start(opt_.plans, std::isfinite(limit_) ? 0.9 : 1.0);
+    // Then the plans in rank order until the limit.
+    const Termination limit = within(limit_ - elapsed());
+    const std::vector<TimedEventSchedule> timed = exact_timings(inst_, rel_, res_.ga->best, limit);
+    if (timed.empty()) {
+      phase("timing");
+      sync_fallback(limit);
+      return;
+    }
+    if (timed.size() < res_.ga->best.size()) {
+      cut_short(limit);
+      meta_["timed_plans"] = timed.size();
+    }
     std::vector<double> makespans;
-    for (const TimedEventSchedule& s : timed) makespans.push_back(s.makespan);
+    for (const TimedEventSchedule& t : timed) makespans.push_back(t.makespan);
     const std::size_t best = first_best(makespans);
     phase("timing");
     const Plan plan = plan_of(inst_, res_.ga->best[best]);
@@ -135,22 +182,33 @@ class Solver {
     RelaxationSeedOptions so = opt_.relaxation;
     so.seed = derive_seed(opt_.seed, kRelaxationSeed);
     ExactPlanTimer timer(inst_, rel_);
+    const Termination limit = within(limit_ - elapsed());
     Plan best;
-    double best_ms = std::numeric_limits<double>::infinity();
-    for (const Plan& p : relaxation_plans(inst_, so, within(limit_ - elapsed()))) {
-      const double ms = timer.makespan(p);
-      if (ms < best_ms) best_ms = ms, best = p;
+    TimedEventSchedule best_timing;  // kept, so that the best plan is not timed twice
+    // The tours get 80 % of a limit, their exact timings (a second or more each on a large
+    // cell) the rest, one plan after the other until the limit.
+    const Termination tours = std::isfinite(limit_) ? within(0.8 * limit_ - elapsed()) : limit;
+    const std::vector<Plan> plans = relaxation_plans(inst_, so, tours);
+    const bool cut = tours.should_stop();  // the heuristic runs were stopped
+    std::size_t timed = 0;
+    for (const Plan& p : plans) {
+      if (limit.should_stop()) break;
+      TimedEventSchedule t = timer.schedule(p);
+      ++timed;
+      if (t.makespan < best_timing.makespan) best_timing = std::move(t), best = p;
     }
     phase("relaxation_starts");
-    const Termination& stop = ctl_.stop;
-    if (!(best_ms < std::numeric_limits<double>::infinity()))
-      throw NoSolution(stop.should_stop() || so.runs == 0
-                           ? "no relaxation tours within the limits"
-                           : "every pair of relaxation tours deadlocks");
-    res_.status = stop.status_if_stopped(elapsed() >= limit_ ? SolveStatus::TimeLimit
-                                                             : SolveStatus::Feasible);
+    if (!(best_timing.makespan < std::numeric_limits<double>::infinity())) {
+      if (limit.should_stop())
+        no_plan(NoSolution("no relaxation tours", limit.status_if_stopped(SolveStatus::TimeLimit)));
+      throw NoSolution(so.runs == 0 ? "no relaxation tours within the limits"
+                                    : "every pair of relaxation tours deadlocks");
+    }
+    res_.status = SolveStatus::Feasible;
+    if (cut || timed < plans.size()) cut_short(timed < plans.size() ? limit : tours);
     meta_["status"] = to_string(res_.status);
-    exact_finish(timer, best);
+    finish(best, schedule_from_starts(inst_, best, best_timing.start_a, best_timing.start_b),
+           "exact-async");
   }
 
   void memetic() {
@@ -162,10 +220,21 @@ class Solver {
     so.relaxation = opt_.relaxation;
     so.memetic = opt_.memetic;
     so.memetic.generations = opt_.children;
-    MemeticStage stage = run_memetic_stage(
-        inst_, rel_, res_.ga->best, so, ctl_.stop,
-        [&] { return within(opt_.relaxation_share * limit_); },
-        [&] { return within(std::max(0.0, limit_ - elapsed())); }, ctl_.progress);
+    // Every phase's budget also ends with the whole solve's.
+    std::optional<MemeticStage> run;
+    try {
+      run = run_memetic_stage(
+          inst_, rel_, res_.ga->best, so, within(limit_ - elapsed()),
+          [&] { return within(std::min(opt_.relaxation_share * limit_, limit_ - elapsed())); },
+          [&] { return within(std::max(0.0, limit_ - elapsed())); }, ctl_.progress);
+    } catch (const NoSolution& e) {
+      // Stopped before the search could time a start plan: the GA's best, as it is.
+      if (e.status() != SolveStatus::TimeLimit && e.status() != SolveStatus::Interrupted) throw;
+      mark_ = elapsed();
+      sync_fallback(within(limit_ - elapsed()));
+      return;
+    }
+    MemeticStage& stage = *run;
     for (const PhaseTime& p : stage.phases) res_.phases.push_back(p);
     mark_ = elapsed();
     const MemeticResult& r = stage.result;

@@ -16,12 +16,14 @@
 namespace duet {
 
 SyncGaResult run_ga_start(const SyncEvaluator& eval, SyncGaOptions options, int keep_best,
-                          const Termination& stop, std::ostream* progress) {
+                          const Termination& stop, std::ostream* progress,
+                          const Termination& first_stop) {
   options.keep_best = keep_best;
-  SyncGaResult ga = run_sync_ga(eval, options, stop, progress);
+  SyncGaResult ga = run_sync_ga(eval, options, stop, progress, first_stop);
   if (ga.best.empty())
     throw NoSolution(std::string("no conflict-free synchronized plan found (") +
-                     std::string(to_string(ga.status)) + ")");
+                         std::string(to_string(ga.status)) + ")",
+                     ga.status);
   return ga;
 }
 
@@ -35,11 +37,13 @@ std::vector<PaperResult> paper_timings(const SyncEvaluator& eval,
 
 std::vector<TimedEventSchedule> exact_timings(const Instance& instance,
                                               const ConflictRelation& relation,
-                                              const std::vector<SyncPlan>& plans) {
+                                              const std::vector<SyncPlan>& plans,
+                                              const Termination& stop) {
   CoordinationSolver solver;
   std::vector<TimedEventSchedule> out;
   out.reserve(plans.size());
   for (const SyncPlan& p : plans) {
+    if (stop.should_stop()) break;
     out.push_back(solver.solve(timed_event_problem(instance, relation, plan_of(instance, p))));
     // A synchronized plan is itself a collision-free timing of its sequences.
     if (out.back().status != SolveStatus::Optimal)

@@ -27,16 +27,20 @@ inline constexpr std::string_view kBoundSeed = "bound";
 inline constexpr std::string_view kSearchSeed = "search";
 
 // The synchronized GA keeping its `keep_best` best distinct plans; throws NoSolution when it
-// found none.
+// found none (with the status of the stop that ended it, if one did). `first_stop` abandons
+// even the first plan (run_sync_ga).
 SyncGaResult run_ga_start(const SyncEvaluator& eval, SyncGaOptions options, int keep_best,
-                          const Termination& stop, std::ostream* progress);
+                          const Termination& stop, std::ostream* progress,
+                          const Termination& first_stop = Termination::never());
 
 // The seed's heuristic on each plan (STEP 5-6), and the exact timing of each plan's sequences.
 std::vector<PaperResult> paper_timings(const SyncEvaluator& eval,
                                        const std::vector<SyncPlan>& plans);
+// The exact timings, in order, until `stop` fires: a prefix of `plans` (empty if it had fired).
 std::vector<TimedEventSchedule> exact_timings(const Instance& instance,
                                               const ConflictRelation& relation,
-                                              const std::vector<SyncPlan>& plans);
+                                              const std::vector<SyncPlan>& plans,
+                                              const Termination& stop = Termination::never());
 // Index of the first smallest value (the best-of-N rule: ties go to the better GA rank).
 std::size_t first_best(const std::vector<double>& values);
 

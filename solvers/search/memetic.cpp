@@ -89,6 +89,8 @@ class Memetic {
         continue;
       }
       const double b = busy[0] + busy[1];
+      // Polled before every exact timing too: on a large cell one takes a second or more.
+      if (stop.should_stop()) return;
       // Only whether the candidate reaches the threshold matters: time it with that cutoff.
       const double ms = timer_.makespan(cand, threshold.makespan + opt_.cutoff_slack);
       const Cost c{ms, b};
@@ -119,20 +121,42 @@ class Memetic {
 
   bool bound_met() const { return best_.makespan <= opt_.lower_bound + opt_.bound_tolerance; }
 
-  MemeticResult run(const std::vector<Plan>& initial, const Termination& stop,
+  MemeticResult run(const std::vector<Plan>& initial, const Termination& given_stop,
                     std::ostream* progress) {
     best_.makespan = std::numeric_limits<double>::infinity();
     // Every initial plan is timed; the best `population` of them start (so the result is
     // never worse than the best initial plan).
     std::vector<Member> pop;
+    double longest_timing = 0.0;  // seconds, of one initial plan
     for (const Plan& p : initial) {
-      if (!pop.empty() && stop.should_stop()) break;  // large cells: timing 80 plans takes a while
+      // Large cells: one timing takes a second or more. Stopped before a single start plan
+      // had a timing, the search has nothing to return.
+      if (given_stop.should_stop()) {
+        if (pop.empty())
+          throw NoSolution("memetic: stopped before a start plan was timed",
+                           given_stop.status_if_stopped(SolveStatus::TimeLimit));
+        break;
+      }
+      const auto t = std::chrono::steady_clock::now();
       Member m{p, timer_.makespan(p)};
+      longest_timing =
+          std::max(longest_timing,
+                   std::chrono::duration<double>(std::chrono::steady_clock::now() - t).count());
       if (!std::isfinite(m.makespan)) continue;
       time_busy(m);
       pop.push_back(std::move(m));
     }
-    if (pop.empty()) throw NoSolution("memetic: no feasible initial plan");
+    if (pop.empty())
+      throw NoSolution("memetic: no feasible initial plan",
+                       given_stop.status_if_stopped(SolveStatus::Infeasible));
+    // Under a deadline the search ends early enough for the caller's exact timing of the best
+    // plan (twice the longest initial timing: on a large cell one takes a second or more).
+    Termination stop = given_stop;
+    if (const auto deadline = given_stop.deadline())
+      stop = given_stop ||
+             Termination::at(*deadline -
+                             std::chrono::duration_cast<std::chrono::steady_clock::duration>(
+                                 std::chrono::duration<double>(2.0 * longest_timing)));
     std::stable_sort(pop.begin(), pop.end(),
                      [](const Member& p, const Member& q) { return p.makespan < q.makespan; });
     if (static_cast<int>(pop.size()) > opt_.population)
@@ -142,6 +166,7 @@ class Memetic {
     const auto fill_limit = static_cast<std::size_t>(opt_.fill_attempts) *
                             static_cast<std::size_t>(std::max(0, opt_.population));
     for (std::size_t k = 0; static_cast<int>(pop.size()) < opt_.population && k < fill_limit; ++k) {
+      if (stop.should_stop()) break;
       Member m = pop[k % pop.size()];
       for (int r = 0; r < opt_.fill_perturbation_moves; ++r) neighbour(m.plan, m.arm_busy);
       m.makespan = timer_.makespan(m.plan);
