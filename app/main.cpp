@@ -1,8 +1,10 @@
 // duet: plan, time and bound two-arm task sequences. A thin shell over the libraries:
 // every subcommand lives in its own app/cmd_*.cpp and registers itself.
 //
-// Exit codes (README): 0 ok (also a solve stopped by its time limit or by SIGINT/SIGTERM
-// that wrote its best plan), 1 input error, 2 usage error, 3 no solution, 4 internal error.
+// Exit codes (README): 0 ok (also a solve or bound stopped by its time limit: status
+// time_limit), 1 input error, 2 usage error, 3 no solution, 4 internal error, 5 interrupted:
+// SIGINT or SIGTERM arrived, and the command stopped early after writing what it had (solve:
+// its best plan, bound: its report, both with status interrupted; nothing half-written).
 #include <algorithm>
 #include <csignal>
 #include <cstdio>
@@ -14,6 +16,8 @@
 #include "solvers/core/termination.hpp"
 
 namespace {
+constexpr int kExitInterrupted = 5;
+
 // The handler stays installed: `timeout` and batch schedulers signal the command and its
 // process group, so one stop request can arrive twice.
 extern "C" void on_signal(int) {
@@ -62,6 +66,8 @@ int main(int argc, char** argv) {
   for (const auto& spec : registry) spec.setup(app);
   for (int k = 0; k < argc; ++k)
     command_line_text() += (k ? " " : "") + std::string(k ? argv[k] : "duet");
+  // Only commands that called stop_on_signals() catch signals; the others die by them.
+  auto interrupted = [] { return duet::interrupt_flag().load(); };
   try {
     app.parse(argc, argv);
   } catch (const CLI::Success& e) {  // --help, --version
@@ -76,6 +82,10 @@ int main(int argc, char** argv) {
     std::cerr << "duet: error: " << one_line(e.what()) << "\n";
     return 1;
   } catch (const duet::NoSolution& e) {
+    if (interrupted()) {  // stopped before anything was found: nothing was written
+      std::cerr << "duet: interrupted: " << one_line(e.what()) << "\n";
+      return kExitInterrupted;
+    }
     std::cerr << "duet: " << one_line(e.what()) << "\n";
     return 3;
   } catch (const std::bad_alloc&) {
@@ -84,6 +94,10 @@ int main(int argc, char** argv) {
   } catch (const std::exception& e) {
     std::cerr << "duet: internal error: " << one_line(e.what()) << "\n";
     return 4;
+  }
+  if (interrupted()) {
+    std::cerr << "duet: interrupted by a signal: stopped early with the best result so far\n";
+    return kExitInterrupted;
   }
   return 0;
 }

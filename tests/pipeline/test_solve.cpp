@@ -215,3 +215,31 @@ TEST_CASE("reproduce: the tables agree with solve on the same GA plans", "[pipel
   CHECK(md.find("### Table 3") != std::string::npos);
   CHECK(reproduction_csv(r).find("ga_rank,") == 0);
 }
+
+TEST_CASE("solve: a stop before any plan exists is NoSolution with the stop's status",
+          "[pipeline]") {
+  // The GA's first plan used to be built however long it took (minutes on a large cell);
+  // now the solve's own limit, or a signal, abandons it.
+  const Cell& c = cell();
+  for (const Method m : {Method::SyncGa, Method::Paper, Method::Exact, Method::Memetic}) {
+    INFO(to_string(m));
+    for (const StopReason reason : {StopReason::TimeLimit, StopReason::Interrupted}) {
+      SolveOptions o = quick(m);
+      o.time_limit = 0.5;
+      SolveControl ctl;
+      ctl.stop = Termination([reason] { return reason; });
+      try {
+        (void)solve(c.instance, c.relation, o, ctl);
+        FAIL("a plan was built after the stop");
+      } catch (const NoSolution& e) {
+        if (reason == StopReason::TimeLimit) {
+          CHECK(e.status() == SolveStatus::TimeLimit);
+          CHECK(std::string(e.what()) == "no plan found within the time limit of 0.5 s");
+        } else {
+          CHECK(e.status() == SolveStatus::Interrupted);
+          CHECK(std::string(e.what()) == "no plan found before the interrupt");
+        }
+      }
+    }
+  }
+}

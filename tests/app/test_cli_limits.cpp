@@ -1,0 +1,185 @@
+// Time limits and signals on the command line (issue 11): every --time-limit honoured within
+// 5 % + 0.5 s, measured from outside the process, on inputs large enough to need it; SIGTERM
+// and SIGINT alike make solve and bound write what they have and exit 5.
+#include <catch2/catch.hpp>
+#include <chrono>
+#include <cstdint>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <nlohmann/json.hpp>
+#include <string>
+
+#include "tests/support.hpp"
+
+using duet::test::read_text;
+using duet::test::run_duet;
+using duet::test::source_path;
+
+namespace {
+
+// A random EUC_2D TSPLIB file of `nodes` nodes (deterministic).
+std::string random_tsplib(const std::string& dir, int nodes) {
+  const std::string path = dir + "/rand" + std::to_string(nodes) + ".tsp";
+  std::ofstream out(path);
+  out << "NAME : rand" << nodes << "\nTYPE : TSP\nDIMENSION : " << nodes
+      << "\nEDGE_WEIGHT_TYPE : EUC_2D\nNODE_COORD_SECTION\n";
+  std::uint64_t x = 88172645463325252ULL;  // xorshift64
+  auto next = [&x] {
+    x ^= x << 13;
+    x ^= x >> 7;
+    x ^= x << 17;
+    return static_cast<int>(x % 1000);
+  };
+  for (int i = 1; i <= nodes; ++i) out << i << " " << next() << " " << next() << "\n";
+  out << "EOF\n";
+  return path;
+}
+
+struct Timed {
+  duet::test::RunResult run;
+  double seconds = 0.0;
+};
+
+// duet ARGS with a hard stop (SIGKILL after `kill_after` s), so that a build that ignores the
+// limit fails the test instead of hanging the suite.
+Timed run_limited(const std::string& args, int kill_after) {
+  const auto t0 = std::chrono::steady_clock::now();
+  Timed t;
+  const std::string dir = duet::test::temp_dir("limited");
+  const std::string cmd = "timeout -s KILL " + std::to_string(kill_after) + " " +
+                          std::string(DUET_BINARY) + " " + args + " >" + dir + "/out.txt 2>" + dir +
+                          "/err.txt";
+  const int status = std::system(cmd.c_str());
+  t.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  t.run.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+  t.run.out = read_text(dir + "/out.txt");
+  t.run.err = read_text(dir + "/err.txt");
+  return t;
+}
+
+// `signal` (INT or TERM) to duet ARGS after `after` seconds; SIGKILL 20 s later if it ignores it.
+Timed run_signalled(const std::string& signal, double after, const std::string& args) {
+  const auto t0 = std::chrono::steady_clock::now();
+  Timed t;
+  const std::string dir = duet::test::temp_dir("signalled");
+  const std::string cmd = "timeout --preserve-status -k 20 -s " + signal + " " +
+                          std::to_string(after) + " " + std::string(DUET_BINARY) + " " + args +
+                          " >" + dir + "/out.txt 2>" + dir + "/err.txt";
+  const int status = std::system(cmd.c_str());
+  t.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  t.run.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+  t.run.out = read_text(dir + "/out.txt");
+  t.run.err = read_text(dir + "/err.txt");
+  return t;
+}
+
+double allowed(double limit) {
+  return 1.05 * limit + 0.5;
+}
+
+// paper102's relation, built once for every test here (its build is not interruptible and
+// counts in a solve's limit).
+const std::string& warm_cache() {
+  static const std::string dir = [] {
+    const std::string d = duet::test::temp_dir("limits-cache");
+    (void)run_duet("info --cache-dir " + d + " " + source_path("instances/paper102.json"));
+    return d;
+  }();
+  return dir;
+}
+
+}  // namespace
+
+TEST_CASE("solve: --time-limit is honoured by every method, the GA's first plan included",
+          "[app]") {
+  // From the finding "a 3 000-task cell with --time-limit 1 still building the GA's initial
+  // population after 120 s": the construction of an individual (alignment, then its local
+  // search) never looked at the limit. 10^8 local-search moves per individual make that
+  // construction take minutes on paper102 too, so the limit alone can end it.
+  const std::string inst = source_path("instances/paper102.json");
+  const std::string cache = " --cache-dir " + warm_cache();
+  const double limit = 1.0;
+  for (const char* method : {"sync-ga", "paper", "exact", "memetic", "relaxation"}) {
+    INFO(method);
+    const std::string dir = duet::test::temp_dir("limit-method");
+    const Timed t =
+        run_limited("solve " + inst + " --method " + method +
+                        " --time-limit 1 --ls-moves 100000000 --memetic-ls-moves 100000000"
+                        " --relaxation-iterations 1000000000 --quiet --json --out " +
+                        dir + "/p.json" + cache,
+                    30);
+    INFO(t.run.err);
+    CHECK(t.seconds <= allowed(limit));
+    REQUIRE(t.run.exit_code == 0);
+    const auto j = nlohmann::json::parse(t.run.out);
+    CHECK(j["status"] == "time_limit");
+    CHECK(run_duet("verify " + inst + " " + dir + "/p.json" + cache).exit_code == 0);
+  }
+}
+
+TEST_CASE("solve --json without a plan: exit 3 and a summary with the status", "[app]") {
+  const Timed t = run_limited("solve " + source_path("instances/paper102.json") +
+                                  " --method relaxation --relaxation-runs 0 --quiet --json"
+                                  " --cache-dir " +
+                                  warm_cache(),
+                              30);
+  CHECK(t.run.exit_code == 3);
+  const auto j = nlohmann::json::parse(t.run.out);
+  CHECK(j["status"] == "infeasible");
+  CHECK(j["makespan"].is_null());
+}
+
+TEST_CASE("bound --tsplib: --time-limit is honoured on 500 and 2 000 nodes", "[app]") {
+  // The finding: 500 or 2 000 nodes with --time-limit 1 had not answered after 30 s.
+  const std::string dir = duet::test::temp_dir("bound-limit");
+  for (const int nodes : {500, 2000}) {
+    INFO(nodes << " nodes");
+    const std::string file = random_tsplib(dir, nodes);
+    const Timed t = run_limited("bound --json --time-limit 1 --tsplib " + file, 30);
+    INFO(t.run.err);
+    CHECK(t.seconds <= allowed(1.0));
+    REQUIRE(t.run.exit_code == 0);
+    const auto j = nlohmann::json::parse(t.run.out);
+    CHECK(j["status"] == "time_limit");
+    CHECK(j["lower_bound"].get<double>() > 0.0);
+    CHECK(j["lower_bound"].get<double>() <= j["upper_bound"].get<double>());
+  }
+}
+
+TEST_CASE("bound --tsplib: the LP rounds and branch and cut stop at the limit (76 nodes, m=5)",
+          "[app]") {
+  // The finding: eil76 with m=5 and --time-limit 30 took 38.3 s (the LP's separation rounds
+  // and CBC's root ran past it). 76 random nodes, 5 vehicles: the same shape in 2 s.
+  const std::string dir = duet::test::temp_dir("bound-lp");
+  const std::string file = random_tsplib(dir, 76);
+  const Timed t = run_limited("bound --json --vehicles 5 --time-limit 2 --tsplib " + file, 60);
+  INFO(t.run.err);
+  CHECK(t.seconds <= allowed(2.0));
+  REQUIRE(t.run.exit_code == 0);
+  const auto j = nlohmann::json::parse(t.run.out);
+  CHECK(j["status"] == "time_limit");
+  CHECK(j["lower_bound"].get<double>() <= j["upper_bound"].get<double>());
+}
+
+TEST_CASE("bound: SIGTERM and SIGINT write the report (status interrupted) and exit 5", "[app]") {
+  const std::string dir = duet::test::temp_dir("bound-signal");
+  const std::string file = random_tsplib(dir, 500);
+  for (const std::string signal : {"TERM", "INT"}) {
+    INFO("SIG" << signal);
+    const std::string out = dir + "/report-" + signal + ".json";
+    const Timed t =
+        run_signalled(signal, 1.0, "bound --time-limit 600 --tsplib " + file + " --out " + out);
+    INFO(t.run.err);
+    CHECK(t.seconds < 1.0 + 0.5);
+    CHECK(t.run.exit_code == 5);
+    REQUIRE(std::filesystem::exists(out));
+    const auto j = nlohmann::json::parse(read_text(out));
+    CHECK(j["status"] == "interrupted");
+    CHECK(j["lower_bound"].get<double>() <= j["upper_bound"].get<double>());
+    CHECK(j["tsplib_node_tours"].size() == 2);
+    // Nothing half-written beside it.
+    for (const auto& entry : std::filesystem::directory_iterator(dir))
+      CHECK(entry.path().extension() != ".tmp");
+  }
+}
