@@ -48,6 +48,7 @@ double triangle_violation(const RoutingProblem& p, double enough, const Terminat
 RoutingFormulation::RoutingFormulation(const RoutingProblem& p, double z_upper,
                                        bool symmetry_breaking, const Termination& stop)
     : p_(&p), z_upper_(z_upper), symmetry_(symmetry_breaking && p.identical()) {
+  const auto start = std::chrono::steady_clock::now();
   const int K = p.num_vehicles(), n = p.num_tasks();
   int col = 1;  // column 0 = z
   nodes_.resize(static_cast<std::size_t>(K));
@@ -58,6 +59,7 @@ RoutingFormulation::RoutingFormulation(const RoutingProblem& p, double z_upper,
   u_col_.resize(static_cast<std::size_t>(K));
   bool all_eligible = true;
   for (int k = 0; k < K; ++k) {
+    if (stop.should_stop()) return;  // complete() stays false
     auto& nodes = nodes_[static_cast<std::size_t>(k)];
     auto& local = local_[static_cast<std::size_t>(k)];
     local.assign(static_cast<std::size_t>(n + 1), -1);
@@ -111,6 +113,7 @@ RoutingFormulation::RoutingFormulation(const RoutingProblem& p, double z_upper,
     }
   }
   complete_ = true;
+  build_seconds_ = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
 }
 
 int RoutingFormulation::x_index(int k, int la, int lb) const {
@@ -119,7 +122,10 @@ int RoutingFormulation::x_index(int k, int la, int lb) const {
 }
 
 bool RoutingFormulation::load(OsiSolverInterface& si, bool integer, const Termination& stop) const {
-  if (!complete_) return false;
+  // Allocating the column bounds alone (3 x 8 B a column, not interruptible) takes about as
+  // long as building the formulation did (2 000 nodes, 2 vehicles: 0.3 s each here).
+  if (!complete_ || stop.should_stop() || stop.remaining_seconds() < 2.0 * build_seconds_)
+    return false;
   const auto arrays_start = std::chrono::steady_clock::now();
   const RoutingProblem& p = *p_;
   const int K = p.num_vehicles(), n = p.num_tasks();

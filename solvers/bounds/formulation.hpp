@@ -75,6 +75,7 @@ class RoutingFormulation {
   double z_upper_;
   bool symmetry_;
   bool complete_ = false;
+  double build_seconds_ = 0.0;  // the constructor's, to judge the time load() needs
   bool force_all_ = false;
   double slack_ = 0.0;
   int num_cols_ = 0;

@@ -78,27 +78,21 @@ double allowed(double limit) {
   return 1.05 * limit + 0.5;
 }
 
-// paper102's relation, built once for every test here (its build is not interruptible and
-// counts in a solve's limit).
-const std::string& warm_cache() {
-  static const std::string dir = [] {
-    const std::string d = duet::test::temp_dir("limits-cache");
-    (void)run_duet("info --cache-dir " + d + " " + source_path("instances/paper102.json"));
-    return d;
-  }();
-  return dir;
-}
+// paper102's relation computed on demand: nothing to build up front (a dense build is not
+// interruptible and counts in a solve's limit), so the limit alone decides the run time.
+const std::string kOnDemand = " --no-cache --dense-limit 0";
 
 }  // namespace
 
+// Tagged by the library each test exercises, so that CTest runs them beside [app].
 TEST_CASE("solve: --time-limit is honoured by every method, the GA's first plan included",
-          "[app]") {
+          "[pipeline]") {
   // From the finding "a 3 000-task cell with --time-limit 1 still building the GA's initial
   // population after 120 s": the construction of an individual (alignment, then its local
   // search) never looked at the limit. 10^8 local-search moves per individual make that
   // construction take minutes on paper102 too, so the limit alone can end it.
   const std::string inst = source_path("instances/paper102.json");
-  const std::string cache = " --cache-dir " + warm_cache();
+  const std::string cache = kOnDemand;
   const double limit = 1.0;
   for (const char* method : {"sync-ga", "paper", "exact", "memetic", "relaxation"}) {
     INFO(method);
@@ -119,18 +113,17 @@ TEST_CASE("solve: --time-limit is honoured by every method, the GA's first plan 
 }
 
 TEST_CASE("solve --json without a plan: exit 3 and a summary with the status", "[app]") {
-  const Timed t = run_limited("solve " + source_path("instances/paper102.json") +
-                                  " --method relaxation --relaxation-runs 0 --quiet --json"
-                                  " --cache-dir " +
-                                  warm_cache(),
-                              30);
+  const Timed t =
+      run_limited("solve " + source_path("instances/paper102.json") +
+                      " --method relaxation --relaxation-runs 0 --quiet --json" + kOnDemand,
+                  30);
   CHECK(t.run.exit_code == 3);
   const auto j = nlohmann::json::parse(t.run.out);
   CHECK(j["status"] == "infeasible");
   CHECK(j["makespan"].is_null());
 }
 
-TEST_CASE("bound --tsplib: --time-limit is honoured on 500 and 2 000 nodes", "[app]") {
+TEST_CASE("bound --tsplib: --time-limit is honoured on 500 and 2 000 nodes", "[bounds]") {
   // The finding: 500 or 2 000 nodes with --time-limit 1 had not answered after 30 s.
   const std::string dir = duet::test::temp_dir("bound-limit");
   for (const int nodes : {500, 2000}) {
@@ -148,7 +141,7 @@ TEST_CASE("bound --tsplib: --time-limit is honoured on 500 and 2 000 nodes", "[a
 }
 
 TEST_CASE("bound --tsplib: the LP rounds and branch and cut stop at the limit (76 nodes, m=5)",
-          "[app]") {
+          "[bounds]") {
   // The finding: eil76 with m=5 and --time-limit 30 took 38.3 s (the LP's separation rounds
   // and CBC's root ran past it). 76 random nodes, 5 vehicles: the same shape in 2 s.
   const std::string dir = duet::test::temp_dir("bound-lp");
@@ -162,7 +155,8 @@ TEST_CASE("bound --tsplib: the LP rounds and branch and cut stop at the limit (7
   CHECK(j["lower_bound"].get<double>() <= j["upper_bound"].get<double>());
 }
 
-TEST_CASE("bound: SIGTERM and SIGINT write the report (status interrupted) and exit 5", "[app]") {
+TEST_CASE("bound: SIGTERM and SIGINT write the report (status interrupted) and exit 5",
+          "[bounds]") {
   const std::string dir = duet::test::temp_dir("bound-signal");
   const std::string file = random_tsplib(dir, 500);
   for (const std::string signal : {"TERM", "INT"}) {

@@ -84,25 +84,27 @@ TEST_CASE("a time limit is honoured and the best plan so far is written", "[app]
 
 TEST_CASE("SIGINT and SIGTERM stop the search, the best plan is written, exit 5", "[app]") {
   const std::string inst = source_path("instances/paper102.json");
-  // The relation first: its build cannot be interrupted, and a signal during it leaves no plan.
-  const std::string cache = duet::test::temp_dir("signal-cache");
-  REQUIRE(run_duet("info " + inst + " --cache-dir " + cache).exit_code == 0);
+  // The relation on demand: a dense build cannot be interrupted, and a signal during it
+  // leaves no plan. verify uses the same relation.
+  const std::string relation = " --no-cache --dense-limit 0";
   for (const std::string signal : {"INT", "TERM"}) {
     INFO("SIG" << signal);
     const std::string dir = duet::test::temp_dir("signal");
-    // timeout sends the signal after 4 s; the run would otherwise take 600 s.
+    // timeout sends the signal after 3 s; the run would otherwise take 600 s.
     const std::string cmd =
-        "timeout --preserve-status -k 30 -s " + signal + " 4 " + std::string(DUET_BINARY) +
-        " solve " + inst + " --time-limit 600 --generations 3 --quiet --bound-time 1 --cache-dir " +
-        cache + " --out " + dir + "/p.json > /dev/null 2>&1";
+        "timeout --preserve-status -k 30 -s " + signal + " 3 " + std::string(DUET_BINARY) +
+        " solve " + inst +
+        " --time-limit 600 --generations 3 --ls-moves 500 --relaxation-iterations 50"
+        " --quiet --bound-time 1" +
+        relation + " --out " + dir + "/p.json > /dev/null 2>&1";
     const auto t0 = std::chrono::steady_clock::now();
     const int status = std::system(cmd.c_str());
-    CHECK(std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count() < 4.5);
+    CHECK(std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count() < 3.5);
     CHECK(WIFEXITED(status));
     CHECK(WEXITSTATUS(status) == 5);  // README "Exit codes": interrupted
     REQUIRE(std::filesystem::exists(dir + "/p.json"));
     CHECK(nlohmann::json::parse(read_text(dir + "/p.json"))["status"] == "interrupted");
-    CHECK(run_duet("verify " + inst + " " + dir + "/p.json --cache-dir " + cache).exit_code == 0);
+    CHECK(run_duet("verify " + inst + " " + dir + "/p.json" + relation).exit_code == 0);
     for (const auto& entry : std::filesystem::directory_iterator(dir))
       CHECK(entry.path().extension() != ".tmp");  // nothing half-written
   }
