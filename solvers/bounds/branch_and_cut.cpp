@@ -19,8 +19,8 @@
 #include <cmath>
 #include <limits>
 
-#include "solvers/bounds/clp_stop.hpp"
 #include "solvers/bounds/formulation.hpp"
+#include "solvers/core/coin_stop.hpp"
 
 namespace duet {
 
@@ -30,7 +30,7 @@ constexpr double kInf = std::numeric_limits<double>::infinity();
 constexpr double kCutoffIncrement = 1e-6;
 
 // A separation cut short by `stop` may miss the cut of a subtour; CBC then stops at its next
-// event (StopOnTermination), an incumbent with a subtour is refused by decode(), and the
+// event (limit_cbc), an incumbent with a subtour is refused by decode(), and the
 // reported bound is min(best possible, incumbent), so a missed cut never makes it unsafe.
 class GsecGenerator : public CglCutGenerator {
  public:
@@ -54,16 +54,6 @@ class NoStrongSolutions : public CbcFeasibilityBase {
  public:
   int feasible(CbcModel* /*model*/, int mode) override { return mode; }
   CbcFeasibilityBase* clone() const override { return new NoStrongSolutions(*this); }
-};
-
-class StopOnTermination : public CbcEventHandler {
- public:
-  explicit StopOnTermination(const Termination& termination) : stop_(termination) {}
-  CbcAction event(CbcEvent) override { return stop_.should_stop() ? stop : noAction; }
-  CbcEventHandler* clone() const override { return new StopOnTermination(*this); }
-
- private:
-  Termination stop_;
 };
 
 }  // namespace
@@ -161,8 +151,6 @@ BranchCutResult branch_and_cut(const RoutingProblem& p,
   NoStrongSolutions no_strong;
   model.setProblemFeasibility(no_strong);
   model.setSpecialOptions(model.specialOptions() | 4);
-  StopOnTermination handler(halt);
-  model.passInEventHandler(&handler);
 
   // Branch on who serves what before on edges.
   model.findIntegers(false);
@@ -177,10 +165,7 @@ BranchCutResult branch_and_cut(const RoutingProblem& p,
   model.setAllowableGap(1e-9);
   model.setAllowableFractionGap(0.0);
   model.setAllowablePercentageGap(0.0);
-  model.setUseElapsedTime(true);  // wall clock, like Termination
-  // What is left of the limit (and of the caller's deadline, if sooner).
-  model.setMaximumSeconds(
-      std::max(0.01, std::min(options.time_limit - seconds(), halt.remaining_seconds())));
+  limit_cbc(model, halt);  // what is left of the limit (and of the caller's deadline, if sooner)
   if (r.solution) {
     const auto x = f.encode(*r.solution);
     model.setBestSolution(x.data(), f.num_cols(), x[0], false);

@@ -8,7 +8,7 @@
 #include <optional>
 #include <vector>
 
-#include "solvers/bounds/clp_stop.hpp"
+#include "solvers/core/coin_stop.hpp"
 #include "solvers/bounds/formulation.hpp"
 
 namespace duet {

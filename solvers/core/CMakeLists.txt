@@ -1,5 +1,5 @@
-# What every solver family shares: termination conditions, the plan
+# What every solver family shares: termination conditions (and CLP/CBC under them), the plan
 # crossover.
-add_library(duet_solver_core STATIC crossover.cpp)
+add_library(duet_solver_core STATIC crossover.cpp coin_stop.cpp)
 target_include_directories(duet_solver_core PUBLIC ${DUET_ROOT})
-target_link_libraries(duet_solver_core PUBLIC duet_model)
+target_link_libraries(duet_solver_core PUBLIC duet_model PkgConfig::COIN)

@@ -13,6 +13,7 @@
 #include <vector>
 
 #include "model/errors.hpp"
+#include "solvers/core/coin_stop.hpp"
 
 namespace duet {
 
@@ -31,6 +32,8 @@ TimedEventSchedule solve_timed_event_milp(const TimedEventProblem& p,
                                           const TimingMilpOptions& options) {
   if (const auto problem = milp_precision_problem(p))
     throw UsageError("--method", "milp cannot time this problem: " + *problem + " (use exact)");
+  // The limit counts from here, the model's construction included.
+  const Termination stop = Termination::after_seconds(options.time_limit) || options.stop;
   const int n = p.n(), m = p.m();
   const double H = p.horizon();
   std::vector<double> X(static_cast<std::size_t>(n + 1), 0.0),
@@ -155,18 +158,25 @@ TimedEventSchedule solve_timed_event_milp(const TimedEventProblem& p,
   si.getModelPtr()->messageHandler()->setLogLevel(0);
   si.loadProblem(rows, lb.data(), ub.data(), obj.data(), row_lb.data(), row_ub.data());
   for (int z : binaries) si.setInteger(z);
+  // CLP polls the limit at every simplex iteration (the root LP of a large problem runs for
+  // minutes), CBC at every event; without both, CBC overran a 0.3 s limit by minutes.
+  limit_clp(si, stop);
   CbcModel model(si);
   model.setLogLevel(options.log_level);
   model.messageHandler()->setLogLevel(options.log_level);
   model.solver()->messageHandler()->setLogLevel(0);
-  if (options.time_limit < 1e15) model.setMaximumSeconds(std::max(0.01, options.time_limit));
+  limit_cbc(model, stop);
   model.setAllowableGap(1e-9);
   model.setAllowableFractionGap(1e-12);
   model.setIntegerTolerance(1e-9);
   model.branchAndBound();
 
   const double* sol = model.bestSolution();
-  if (model.isProvenOptimal() && sol)
+  // A stopped LP can look infeasible to CBC: once the condition has stopped, CBC's flags prove
+  // nothing, and the status comes from the condition.
+  if (stop.should_stop())
+    out.status = stop.status_if_stopped(SolveStatus::TimeLimit);
+  else if (model.isProvenOptimal() && sol)
     out.status = SolveStatus::Optimal;
   else if (model.isProvenInfeasible() || model.isProvenOptimal())
     out.status = SolveStatus::Infeasible;

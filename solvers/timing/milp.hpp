@@ -8,11 +8,13 @@
 #include <string>
 
 #include "model/timed_event.hpp"
+#include "solvers/core/termination.hpp"
 
 namespace duet {
 
 struct TimingMilpOptions {
-  double time_limit = std::numeric_limits<double>::infinity();  // seconds
+  double time_limit = std::numeric_limits<double>::infinity();  // seconds, from the call
+  Termination stop;                                             // the caller's condition too
   int log_level = 0;                                            // CBC's log (0 = silent)
 };
 
@@ -26,8 +28,8 @@ inline constexpr double kMilpMaxHorizon = 1e6;
 // Why the MILP cannot time `problem` precisely, or nothing.
 std::optional<std::string> milp_precision_problem(const TimedEventProblem& problem);
 
-// Status Optimal, Infeasible, or TimeLimit (with the incumbent if CBC found one). Throws
-// UsageError("--method", ...) when milp_precision_problem() names a reason.
+// Status Optimal, Infeasible, or TimeLimit/Interrupted (with the incumbent if CBC found one).
+// Throws UsageError("--method", ...) when milp_precision_problem() names a reason.
 TimedEventSchedule solve_timed_event_milp(const TimedEventProblem& problem,
                                           const TimingMilpOptions& options = {});
 

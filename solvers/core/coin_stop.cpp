@@ -1,8 +1,12 @@
-#include "solvers/bounds/clp_stop.hpp"
+#include "solvers/core/coin_stop.hpp"
 
+#include <CbcModel.hpp>
+// CbcModel.hpp first: the other Cbc headers rely on its declarations.
+#include <CbcEventHandler.hpp>
 #include <ClpEventHandler.hpp>
 #include <OsiClpSolverInterface.hpp>
 
+#include <algorithm>
 #include <cmath>
 
 namespace duet {
@@ -17,6 +21,16 @@ class StopClp : public ClpEventHandler {
     return ClpEventHandler::event(e);
   }
   ClpEventHandler* clone() const override { return new StopClp(*this); }
+
+ private:
+  Termination stop_;
+};
+
+class StopCbc : public CbcEventHandler {
+ public:
+  explicit StopCbc(const Termination& condition) : stop_(condition) {}
+  CbcAction event(CbcEvent) override { return stop_.should_stop() ? stop : noAction; }
+  CbcEventHandler* clone() const override { return new StopCbc(*this); }
 
  private:
   Termination stop_;
@@ -41,6 +55,14 @@ void unlimit_clp(OsiClpSolverInterface& si) {
   const ClpEventHandler none;
   clp->passInEventHandler(&none);
   clp->setMaximumWallSeconds(-1.0);
+}
+
+void limit_cbc(CbcModel& model, const Termination& stop) {
+  StopCbc handler(stop);
+  model.passInEventHandler(&handler);  // CBC keeps a clone
+  model.setUseElapsedTime(true);       // wall clock, like Termination
+  const double left = stop.remaining_seconds();
+  if (std::isfinite(left)) model.setMaximumSeconds(std::max(0.01, left));
 }
 
 }  // namespace duet

@@ -1,11 +1,13 @@
 #pragma once
-// CLP under a Termination: an event handler polls the condition at every simplex iteration
+// CLP and CBC under a Termination (for the bounds' LPs and branch and cut, and the timing MILP).
+// CLP: an event handler polls the condition at every simplex iteration
 // (so SIGINT/SIGTERM and deadlines stop a long LP solve within one iteration), and CLP's own
 // wall-clock limit is set to the time the condition has left, as a second guard. A solve
 // stopped this way is not proven optimal; its duals still give a safe bound
 // (safe_dual_bound in formulation.hpp).
 #include "solvers/core/termination.hpp"
 
+class CbcModel;
 class OsiClpSolverInterface;
 
 namespace duet {
@@ -17,5 +19,11 @@ void limit_clp(OsiClpSolverInterface& si, const Termination& stop);
 
 // Removes the handler and the limit (before handing the solver to CBC, which has its own).
 void unlimit_clp(OsiClpSolverInterface& si);
+
+// CBC under a Termination: an event handler stops the branch and bound at its next event
+// (node, solution, ...) once the condition stops, and CBC's own wall-clock limit is set to the
+// time the condition has left. A search stopped this way proves nothing: report its status
+// from the condition, not from CBC's flags.
+void limit_cbc(CbcModel& model, const Termination& stop);
 
 }  // namespace duet
