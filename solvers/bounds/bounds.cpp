@@ -48,15 +48,20 @@ BoundReport compute_bounds(const RoutingProblem& p, const BoundOptions& options,
       rep.lower_method = method;
     }
   };
+  const auto round_trip_start = Clock::now();
   offer("round_trip", round_trip_bound(p));
+  // One O(K n^2) pass: the LP's formulation makes a few of them, its first allocations not
+  // interruptible, so without about five passes' time left it could only overrun the limit.
+  const double pass = std::chrono::duration<double>(Clock::now() - round_trip_start).count();
   if (!deadline.should_stop()) offer("dedicated_tasks", dedicated_tasks_bound(p, deadline));
-  if (!deadline.should_stop()) {
+  if (!deadline.should_stop() && deadline.remaining_seconds() >= 5.0 * pass) {
     const LpBoundResult lp = lp_bound(p, rep.upper_bound * (1 + 1e-9) + 1e-9, {}, deadline);
     offer("lp_gsec", lp.bound);
   }
 
   bool bc_proven = false;
-  if (options.branch_and_cut && !deadline.should_stop()) {
+  if (options.branch_and_cut && !deadline.should_stop() &&
+      deadline.remaining_seconds() >= 5.0 * pass) {
     BranchCutOptions bo;
     bo.time_limit =
         std::max(0.01, std::min(options.time_limit - elapsed(), deadline.remaining_seconds()));

@@ -93,9 +93,19 @@ class Ga {
 
   // The optimal step layout, or Abandoned when the construction's stop fires first.
   SyncPlan align(const Plan& plan) {
-    std::optional<SyncPlan> aligned = eval_.align(plan, *halt_);
+    std::optional<SyncPlan> aligned = timed_align(plan);
     if (!aligned) throw Abandoned{};
     return std::move(*aligned);
+  }
+  // An alignment under the construction's stop, its duration kept (the longest one).
+  std::optional<SyncPlan> timed_align(const Plan& plan) {
+    const auto t0 = std::chrono::steady_clock::now();
+    std::optional<SyncPlan> aligned = eval_.align(plan, *halt_);
+    if (aligned)
+      longest_alignment_ =
+          std::max(longest_alignment_,
+                   std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count());
+    return aligned;
   }
 
   std::vector<int> nearest_neighbour(int a, std::vector<int> tasks) {
@@ -146,7 +156,7 @@ class Ga {
     }
     // Re-lay the idle steps of the improved sequences optimally (skipped when stopped).
     Individual out = make(cur);
-    std::optional<SyncPlan> relaid = eval_.align(plan_of(inst_, out.plan), *halt_);
+    std::optional<SyncPlan> relaid = timed_align(plan_of(inst_, out.plan));
     if (!relaid) return out;
     Individual aligned = make(std::move(*relaid));
     return aligned.cost < out.cost ? aligned : out;
@@ -319,6 +329,7 @@ class Ga {
     res.generations = gen;
     res.evaluations = evaluations_;
     res.seconds = elapsed();
+    res.longest_alignment = longest_alignment_;
     for (const auto& [key, plan] : archive_) {
       res.best.push_back(plan);
       res.makespans.push_back(key.first);
@@ -347,6 +358,7 @@ class Ga {
   std::map<std::pair<double, std::uint64_t>, SyncPlan> archive_;
   std::set<std::uint64_t> seen_;
   const Termination* halt_ = nullptr;  // the stop of the constructions under way
+  double longest_alignment_ = 0.0;
 };
 
 }  // namespace

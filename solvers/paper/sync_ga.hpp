@@ -49,6 +49,9 @@ struct SyncGaResult {
   long generations = 0;
   std::uint64_t evaluations = 0;  // O(M) fitness evaluations
   double seconds = 0.0;
+  // The longest complete alignment, in seconds: it looks up about the conflicts that one
+  // exact timing of a plan does, so callers budget timings by it.
+  double longest_alignment = 0.0;
 };
 
 // `progress` (may be null) receives a line every few generations. `stop` ends the run (every

@@ -152,8 +152,9 @@ class Solver {
     // The GA ends at 90 % of a limit, so that its best plans can still be timed (one exact
     // timing of a large cell's plan takes a second or more).
     ga_start(opt_.plans, std::isfinite(limit_) ? 0.9 : 1.0);
-    // Then the plans in rank order until the limit.
-    const Termination limit = within(limit_ - elapsed());
+    // Then the plans in rank order while one more timing fits in the limit (a timing looks up
+    // about the conflicts an alignment does: budgeted at the GA's longest alignment).
+    const Termination limit = within(limit_ - elapsed() - res_.ga->longest_alignment);
     const std::vector<TimedEventSchedule> timed = exact_timings(inst_, rel_, res_.ga->best, limit);
     if (timed.empty()) {
       phase("timing");
@@ -191,9 +192,12 @@ class Solver {
     const std::vector<Plan> plans = relaxation_plans(inst_, so, tours);
     const bool cut = tours.should_stop();  // the heuristic runs were stopped
     std::size_t timed = 0;
+    double longest = 0.0;  // seconds of one timing: the next starts only if one more fits
     for (const Plan& p : plans) {
-      if (limit.should_stop()) break;
+      if (limit.should_stop() || limit.remaining_seconds() < longest) break;
+      const auto t0 = Clock::now();
       TimedEventSchedule t = timer.schedule(p);
+      longest = std::max(longest, std::chrono::duration<double>(Clock::now() - t0).count());
       ++timed;
       if (t.makespan < best_timing.makespan) best_timing = std::move(t), best = p;
     }

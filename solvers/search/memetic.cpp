@@ -137,6 +137,8 @@ class Memetic {
                            given_stop.status_if_stopped(SolveStatus::TimeLimit));
         break;
       }
+      // Under a deadline, the next timing only if one more (and the final one) fits.
+      if (!pop.empty() && given_stop.remaining_seconds() < 3.0 * longest_timing) break;
       const auto t = std::chrono::steady_clock::now();
       Member m{p, timer_.makespan(p)};
       longest_timing =
