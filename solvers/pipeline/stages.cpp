@@ -90,7 +90,9 @@ MemeticStage run_memetic_stage(const Instance& instance, const ConflictRelation&
   };
   BoundOptions bopt = options.bound;
   bopt.seed = derive_seed(options.seed, kBoundSeed);
-  out.bound = relaxation_bound(instance, bopt, bound_stop);
+  // Not even started once its time is up: its first heuristic run and round-trip pass cannot be
+  // cut short, and on a 3 000-task cell they overran a spent limit by 1.6 s.
+  if (!bound_stop.should_stop()) out.bound = relaxation_bound(instance, bopt, bound_stop);
   const double lb = out.bound ? out.bound->lower_bound : 0.0;
   phase("bound");
   RelaxationSeedOptions so = options.relaxation;

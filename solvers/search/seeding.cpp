@@ -14,6 +14,7 @@ std::vector<Plan> relaxation_plans(const Instance& instance, const RelaxationSee
                                    const Termination& stop) {
   std::vector<Plan> plans;
   if (!instance.return_home()) return plans;  // the relaxation models closed tours only
+  if (stop.should_stop()) return plans;       // its matrices alone take 0.5 s on 3 000 tasks
   const RoutingProblem relaxation = relaxation_of(instance);
   for (int run = 0; run < options.runs && !stop.should_stop(); ++run) {
     HeuristicOptions ho;

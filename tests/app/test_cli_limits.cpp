@@ -181,3 +181,24 @@ TEST_CASE("bound: SIGTERM and SIGINT write the report (status interrupted) and e
       CHECK(entry.path().extension() != ".tmp");
   }
 }
+
+TEST_CASE("solve honours --time-limit on a 3 000-task cell", "[app][limits]") {
+  // Found by a hostile run: with --time-limit 1 the solve was still building the GA's first
+  // plans after 120 s (every on-demand sweep was made up front, then the bound and the
+  // relaxation's matrices ran past a spent limit).
+  const std::string dir = duet::test::temp_dir("limit-3000");
+  const std::string cell = dir + "/r3000.json";
+  REQUIRE(run_duet("generate random --tasks 3000 --seed 1 --out " + cell).exit_code == 0);
+  const double limit = 3.0;
+  const Timed t = run_limited(
+      "solve " + cell + " --time-limit 3 --quiet --no-cache --json --out " + dir + "/plan.json",
+      60);
+  INFO(t.run.err);
+  CHECK(t.seconds <= 1.05 * limit + 0.5 + 0.3);  // + 0.3 s to start the process
+  if (t.run.exit_code == 0) {
+    CHECK(nlohmann::json::parse(t.run.out)["status"] == "time_limit");
+    CHECK(run_duet("verify --no-cache " + cell + " " + dir + "/plan.json").exit_code == 0);
+  } else {
+    CHECK(t.run.exit_code == 3);  // no plan in the time: said so, on time
+  }
+}
