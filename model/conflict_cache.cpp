@@ -31,20 +31,7 @@ std::string read_cache(const std::string& path, const ConflictRelation::Layout& 
                        std::uint64_t key, std::vector<std::uint64_t>& out) {
   std::ifstream in(path, std::ios::binary);
   if (!in) return "missing";
-  Header h{};
-  if (!in.read(reinterpret_cast<char*>(&h), sizeof h)) return "truncated header";
-  if (std::memcmp(h.magic, kMagic, sizeof kMagic) != 0) return "not a duet relation cache";
-  if (h.key != key) return "stale (key mismatch)";
-  const std::uint64_t words = layout.words();
-  if (h.states_a != layout.states[0] || h.states_b != layout.states[1] || h.words != words)
-    return "size mismatch";
-  out.resize(words);
-  if (!in.read(reinterpret_cast<char*>(out.data()),
-               static_cast<std::streamsize>(words * sizeof(std::uint64_t))))
-    return "truncated payload";
-  if (in.peek() != std::char_traits<char>::eof()) return "trailing bytes";
-  if (checksum(out) != h.checksum) return "checksum mismatch";
-  return {};
+  return read_relation_cache(in, layout, key, out);
 }
 
 void write_cache(const std::string& path, const ConflictRelation& rel, std::uint64_t key) {
@@ -76,6 +63,24 @@ void write_cache(const std::string& path, const ConflictRelation& rel, std::uint
 }
 
 }  // namespace
+
+std::string read_relation_cache(std::istream& in, const ConflictRelation::Layout& layout,
+                                std::uint64_t key, std::vector<std::uint64_t>& out) {
+  Header h{};
+  if (!in.read(reinterpret_cast<char*>(&h), sizeof h)) return "truncated header";
+  if (std::memcmp(h.magic, kMagic, sizeof kMagic) != 0) return "not a duet relation cache";
+  if (h.key != key) return "stale (key mismatch)";
+  const std::uint64_t words = layout.words();
+  if (h.states_a != layout.states[0] || h.states_b != layout.states[1] || h.words != words)
+    return "size mismatch";
+  out.resize(words);
+  if (!in.read(reinterpret_cast<char*>(out.data()),
+               static_cast<std::streamsize>(words * sizeof(std::uint64_t))))
+    return "truncated payload";
+  if (in.peek() != std::char_traits<char>::eof()) return "trailing bytes";
+  if (checksum(out) != h.checksum) return "checksum mismatch";
+  return {};
+}
 
 std::string default_cache_directory() {
   if (const char* d = std::getenv("DUET_CACHE_DIR"); d && *d) return d;

@@ -3,6 +3,7 @@
 // magic, format version, key (a hash of everything the relation depends on), sizes and
 // payload checksum all match; anything else (stale, truncated, corrupted) is rebuilt.
 #include <cstdint>
+#include <istream>
 #include <memory>
 #include <optional>
 #include <string>
@@ -24,6 +25,13 @@ std::string default_cache_directory();
 // DIRECTORY/relation-KEY.bin, KEY in hex. Written through a temporary file in the same folder
 // and a rename, so that readers see the old file or the whole new one.
 std::string relation_cache_file(const std::string& directory, std::uint64_t key);
+
+// The check behind a cache read, on the file's bytes: magic, key, sizes, length and checksum
+// against what the relation needs. Fills `out` and returns "" when the file is intact and
+// current, else the reason it is rejected (never throws on bad bytes). Public for the fuzz
+// target (tests/fuzz/fuzz_cache.cpp).
+std::string read_relation_cache(std::istream& in, const ConflictRelation::Layout& layout,
+                                std::uint64_t key, std::vector<std::uint64_t>& out);
 
 enum class CacheOutcome { Disabled, Hit, Miss, Rebuilt };
 const char* to_string(CacheOutcome c);
