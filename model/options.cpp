@@ -248,7 +248,7 @@ void OptionTable::from_json(const nlohmann::json& j) {
   if (!j.is_object()) throw UsageError(component_, "expected a JSON object of options");
   for (const auto& [key, value] : j.items()) {
     auto it = std::find_if(entries_.begin(), entries_.end(),
-                           [&](const Entry& e) { return e.name == key; });
+                           [&wanted = key](const Entry& e) { return e.name == wanted; });
     if (it == entries_.end())
       throw UsageError(component_ + "." + key.substr(0, 60), "unknown option");
     it->from_json(value);
