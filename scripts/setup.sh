@@ -8,6 +8,7 @@ packages=(
   libcli11-dev                # the duet command line
   catch2                      # the test suite (Catch2 v2)
   coinor-libcbc-dev coinor-libcgl-dev coinor-libclp-dev coinor-libosi-dev  # MILP, LP, cuts
+  clang libclang-rt-14-dev    # the fuzz targets (scripts/fuzz.sh): clang++ and libFuzzer, ASan, UBSan
 )
 missing=()
 for p in "${packages[@]}"; do
