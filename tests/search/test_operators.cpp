@@ -37,6 +37,15 @@ std::unique_ptr<Operator> move_named(const Instance& instance, const std::string
   return nullptr;
 }
 
+// Whether each arm serves every task the plan gives it (cell(5, 5, ...) above: arm A serves
+// tasks 0 and 4 only, B all five); the moves index travel times by the arm's nodes.
+bool serves_plan(const Instance& instance, const Plan& p) {
+  for (int a = 0; a < kArms; ++a)
+    for (const int t : p.tasks[a])
+      if (!instance.serves(a, t)) return false;
+  return true;
+}
+
 ArmTimes full_pass(const Instance& instance, const Plan& p) {
   return {arm_busy_time(instance, 0, p.tasks[0]), arm_busy_time(instance, 1, p.tasks[1])};
 }
@@ -132,7 +141,8 @@ TEST_CASE("registry: the local-search moves in draw order", "[search]") {
   CHECK(make_ruin_and_recreate(inst, {})->name() == "ruin-and-recreate");
 }
 
-TEST_CASE("busy time: edges and insertion and removal costs add up to the full pass", "[search]") {
+TEST_CASE("busy time: edges and insertion and removal costs add up to the full pass",
+          "[search][fast]") {
   for (const Instance& inst : cells()) {
     Rng rng(11);
     for (int k = 0; k < 30; ++k) {
@@ -156,7 +166,7 @@ TEST_CASE("busy time: edges and insertion and removal costs add up to the full p
   }
 }
 
-TEST_CASE("relocate: moves one task within the arm", "[search]") {
+TEST_CASE("relocate: moves one task within the arm", "[search][fast]") {
   for (const Instance& inst : cells())
     CHECK(exercise(inst, "relocate", 40, [](const Plan& before, const Plan& after, int arm) {
             CHECK(is_relocation(before.tasks[arm], after.tasks[arm]));
@@ -168,12 +178,13 @@ TEST_CASE("relocate: moves one task within the arm", "[search]") {
   Plan p;
   p.tasks[0] = {0};
   p.tasks[1] = {1, 2, 3, 4};
+  REQUIRE(serves_plan(inst, p));
   ArmTimes busy = full_pass(inst, p);
   Rng rng(1);
   CHECK_FALSE(move->apply(p, 0, busy, rng));
 }
 
-TEST_CASE("swap: exchanges two tasks of the arm", "[search]") {
+TEST_CASE("swap: exchanges two tasks of the arm", "[search][fast]") {
   for (const Instance& inst : cells())
     CHECK(exercise(inst, "swap", 40, [](const Plan& before, const Plan& after, int arm) {
             CHECK(is_swap(before.tasks[arm], after.tasks[arm]));
@@ -186,17 +197,18 @@ TEST_CASE("swap: exchanges two tasks of the arm", "[search]") {
   int applied = 0;
   for (int k = 0; k < 20; ++k) {
     Plan p;
-    p.tasks[0] = {3, 1};
-    p.tasks[1] = {0, 2, 4};
+    p.tasks[0] = {4, 0};
+    p.tasks[1] = {1, 2, 3};
+    REQUIRE(serves_plan(inst, p));
     ArmTimes busy = full_pass(inst, p);
     if (!move->apply(p, 0, busy, rng)) continue;
     ++applied;
-    CHECK(p.tasks[0] == Seq{1, 3});
+    CHECK(p.tasks[0] == Seq{0, 4});
   }
   CHECK(applied > 0);
 }
 
-TEST_CASE("reverse: reverses a segment of the arm (2-opt)", "[search]") {
+TEST_CASE("reverse: reverses a segment of the arm (2-opt)", "[search][fast]") {
   for (const Instance& inst : cells())
     CHECK(exercise(inst, "reverse", 40, [](const Plan& before, const Plan& after, int arm) {
             CHECK(is_reversal(before.tasks[arm], after.tasks[arm]));
@@ -208,15 +220,16 @@ TEST_CASE("reverse: reverses a segment of the arm (2-opt)", "[search]") {
   Rng rng(3);
   for (int k = 0; k < 20; ++k) {
     Plan p;
-    p.tasks[1] = {0, 1, 2};
-    p.tasks[0] = {3, 4};
+    p.tasks[1] = {1, 2, 3};
+    p.tasks[0] = {0, 4};
+    REQUIRE(serves_plan(inst, p));
     ArmTimes busy = full_pass(inst, p);
     if (!move->apply(p, 1, busy, rng)) continue;
-    CHECK(is_reversal(Seq{0, 1, 2}, p.tasks[1]));
+    CHECK(is_reversal(Seq{1, 2, 3}, p.tasks[1]));
   }
 }
 
-TEST_CASE("hand over: gives one shared task to the other arm", "[search]") {
+TEST_CASE("hand over: gives one shared task to the other arm", "[search][fast]") {
   for (const Instance& inst : cells())
     CHECK(exercise(inst, "hand-over", 40, [&](const Plan& before, const Plan& after, int arm) {
             const Seq& s = before.tasks[arm];
@@ -233,7 +246,7 @@ TEST_CASE("hand over: gives one shared task to the other arm", "[search]") {
   CHECK(exercise(only, "hand-over", 20, [](const Plan&, const Plan&, int) {}) == 0);
 }
 
-TEST_CASE("exchange: swaps a task of each arm, both shared", "[search]") {
+TEST_CASE("exchange: swaps a task of each arm, both shared", "[search][fast]") {
   for (const Instance& inst : cells())
     CHECK(exercise(inst, "exchange", 40, [&](const Plan& before, const Plan& after, int arm) {
             for (int a = 0; a < kArms; ++a)
@@ -254,7 +267,8 @@ TEST_CASE("exchange: swaps a task of each arm, both shared", "[search]") {
   CHECK(exercise(only, "exchange", 20, [](const Plan&, const Plan&, int) {}) == 0);
 }
 
-TEST_CASE("ruin and recreate: puts the removed tasks back where they cost least", "[search]") {
+TEST_CASE("ruin and recreate: puts the removed tasks back where they cost least",
+          "[search][fast]") {
   for (const Instance& inst : cells()) {
     Rng rng(9);
     const auto ruin = make_ruin_and_recreate(inst, {});
