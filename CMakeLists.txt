@@ -15,6 +15,35 @@ if(DUET_WERROR)
   add_compile_options(-Werror)
 endif()
 
+# The test command's second build (build-asan): AddressSanitizer and UBSan (with the double to
+# integer overflow check, which g++'s "undefined" leaves out), every report fatal. UBSan's
+# null, alignment, object-size and vptr checks are left out: they double g++'s compile time,
+# and ASan reports null and out-of-bounds accesses itself. -O1, after the build type's -O3,
+# keeps the instrumented tests fast; -g1 gives the reports line numbers.
+option(DUET_SANITIZE "Build with -fsanitize=address,undefined (the sanitizer test build)" OFF)
+if(DUET_SANITIZE)
+  set(DUET_SANITIZERS -fsanitize=address,undefined,float-cast-overflow
+                      -fno-sanitize=null,alignment,object-size,vptr)
+  add_compile_options(${DUET_SANITIZERS} -fno-sanitize-recover=all -fno-omit-frame-pointer -O1 -g1)
+  add_link_options(${DUET_SANITIZERS})
+  # g++ warns falsely of uninitialized values in instrumented library code (std::regex in
+  # Catch2's main); the normal build keeps the warning.
+  if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
+    add_compile_options(-Wno-maybe-uninitialized)
+  endif()
+endif()
+# libFuzzer targets in tests/fuzz (clang++ only; scripts/fuzz.sh): every library gets coverage
+# instrumentation and the sanitizers, the targets link libFuzzer's main.
+option(DUET_FUZZ "Build the libFuzzer targets of tests/fuzz (needs clang++)" OFF)
+if(DUET_FUZZ)
+  if(NOT CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
+    message(FATAL_ERROR "DUET_FUZZ needs clang++ (-DCMAKE_CXX_COMPILER=clang++)")
+  endif()
+  add_compile_options(-fsanitize=fuzzer-no-link,address,undefined -fno-sanitize-recover=all
+                      -fno-omit-frame-pointer -O1 -gline-tables-only)
+  add_link_options(-fsanitize=address,undefined)
+endif()
+
 find_package(Threads REQUIRED)
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)
 find_package(nlohmann_json 3.10 REQUIRED)

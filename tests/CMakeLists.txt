@@ -1,6 +1,7 @@
 # One Catch2 binary; each area's tests carry its tag, and CTest runs one entry per tag
 # so that `ctest -j2` uses both cores.
 file(GLOB_RECURSE DUET_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*/*.cpp)
+list(FILTER DUET_TEST_SOURCES EXCLUDE REGEX "/tests/fuzz/")  # libFuzzer targets: fuzz/
 add_executable(duet_tests main.cpp ${DUET_TEST_SOURCES})
 target_include_directories(duet_tests PRIVATE ${DUET_ROOT})
 target_link_libraries(duet_tests PRIVATE duet_model duet_plot duet_timing duet_paper duet_bounds duet_search duet_pipeline duet_bench_support Catch2::Catch2)
@@ -8,6 +9,22 @@ target_compile_definitions(duet_tests PRIVATE
   DUET_SOURCE_DIR="${DUET_ROOT}" DUET_BINARY="$<TARGET_FILE:duet>")
 add_dependencies(duet_tests duet)
 
-foreach(tag model timing paper bounds search pipeline app)
-  add_test(NAME ${tag} COMMAND duet_tests "[${tag}]")
-endforeach()
+if(DUET_SANITIZE)
+  # The sanitizer build (build-asan) runs only the tests tagged [fast]: the parsers, timing on
+  # small problems and its cross-checks, the verifier, the CLI's error paths; not the long
+  # search and pipeline runs. A sanitizer report aborts (so a CLI test sees a signal, not an
+  # exit code it may expect).
+  foreach(tag model timing paper bounds search app)
+    add_test(NAME fast-${tag} COMMAND duet_tests "[fast][${tag}]")
+    set_tests_properties(fast-${tag} PROPERTIES ENVIRONMENT
+      "ASAN_OPTIONS=abort_on_error=1:detect_leaks=1;UBSAN_OPTIONS=abort_on_error=1:print_stacktrace=1")
+  endforeach()
+else()
+  foreach(tag model timing paper bounds search pipeline app)
+    add_test(NAME ${tag} COMMAND duet_tests "[${tag}]")
+  endforeach()
+endif()
+
+if(DUET_FUZZ)
+  add_subdirectory(fuzz)
+endif()

@@ -8,7 +8,7 @@
 using duet::test::run_duet;
 using duet::test::source_path;
 
-TEST_CASE("every bad instance file exits non-zero with one line naming the field", "[app]") {
+TEST_CASE("every bad instance file exits non-zero with one line naming the field", "[app][fast]") {
   std::ifstream manifest(source_path("tests/data/bad_instances/expected.txt"));
   std::string line;
   while (std::getline(manifest, line)) {
@@ -24,7 +24,7 @@ TEST_CASE("every bad instance file exits non-zero with one line naming the field
   }
 }
 
-TEST_CASE("a missing file and bad arguments fail cleanly", "[app]") {
+TEST_CASE("a missing file and bad arguments fail cleanly", "[app][fast]") {
   const auto missing = run_duet("info /nonexistent/instance.json");
   CHECK(missing.exit_code == 1);
   CHECK(missing.err.find("cannot read") != std::string::npos);
@@ -91,7 +91,7 @@ TEST_CASE("export lists nodes, joint angles and a square travel matrix", "[app]"
   CHECK(j["tasks"].size() == 6);
 }
 
-TEST_CASE("conflict answers one look-up", "[app]") {
+TEST_CASE("conflict answers one look-up", "[app][fast]") {
   const auto p = source_path("instances/paper102.json");
   const auto homes = run_duet("conflict " + p + " --a home,home --b home,home --json");
   REQUIRE(homes.exit_code == 0);
@@ -101,7 +101,7 @@ TEST_CASE("conflict answers one look-up", "[app]") {
   CHECK(nlohmann::json::parse(same.out)["conflict"] == true);
 }
 
-TEST_CASE("every command has --help", "[app]") {
+TEST_CASE("every command has --help", "[app][fast]") {
   for (const char* cmd : {"generate", "info", "export", "conflict"}) {
     INFO(cmd);
     const auto r = run_duet(std::string(cmd) + " --help");

@@ -26,7 +26,7 @@ void expect(const std::string& args, int code) {
 
 }  // namespace
 
-TEST_CASE("every subcommand: 0 ok, 1 input error, 2 usage error, 3 no solution", "[app]") {
+TEST_CASE("every subcommand: 0 ok, 1 input error, 2 usage error, 3 no solution", "[app][fast]") {
   const std::string dir = duet::test::temp_dir("exit");
   const std::string tiny = source_path("tests/data/tiny.json");
   const std::string missing = dir + "/missing.json";

@@ -65,7 +65,7 @@ struct TinyCase {
 
 }  // namespace
 
-TEST_CASE("svg writer escapes text and formats numbers compactly", "[app]") {
+TEST_CASE("svg writer escapes text and formats numbers compactly", "[app][fast]") {
   CHECK(plot::escape("a<b & \"c\" 'd'>") == "a&lt;b &amp; &quot;c&quot; &apos;d&apos;&gt;");
   CHECK(plot::num(1.5) == "1.5");
   CHECK(plot::num(2.0) == "2");
@@ -178,7 +178,7 @@ TEST_CASE("coordination figure: one obstacle element per listed conflict", "[app
   CHECK(count(hs, "class=\"obstacle ") == 6);
 }
 
-TEST_CASE("plot command writes the SVG and fails cleanly on a bad plan file", "[app]") {
+TEST_CASE("plot command writes the SVG and fails cleanly on a bad plan file", "[app][fast]") {
   const TinyCase c;
   const ConflictRelation rel(c.instance, ConflictOptions{});
   const TimedEventProblem p = timed_event_problem(c.instance, rel, c.plan);

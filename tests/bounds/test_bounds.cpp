@@ -166,7 +166,7 @@ TEST_CASE("identical vehicles: symmetry breaking keeps the optimum", "[bounds]")
   }
 }
 
-TEST_CASE("a vehicle may stay home and a dedicated task bounds its vehicle", "[bounds]") {
+TEST_CASE("a vehicle may stay home and a dedicated task bounds its vehicle", "[bounds][fast]") {
   // Two vehicles; vehicle 1 is very slow, so the optimum leaves it unused. Task 2 is only
   // for vehicle 0.
   const int n = 4;
@@ -231,7 +231,7 @@ TEST_CASE("heuristic is deterministic per seed", "[bounds]") {
   CHECK(a.iterations == 300);
 }
 
-TEST_CASE("evaluate and the problem reject invalid input", "[bounds]") {
+TEST_CASE("evaluate and the problem reject invalid input", "[bounds][fast]") {
   VehicleData v;
   v.travel = {{0, 1, 2}, {1, 0, 3}, {2, 3, 0}};
   const RoutingProblem p({v, v}, {1.0, 0.0}, true);
@@ -257,7 +257,7 @@ TEST_CASE("evaluate and the problem reject invalid input", "[bounds]") {
   CHECK_THROWS_WITH(evaluate(q, {{{}, {1, 0}}}), Catch::Contains("ineligible"));
 }
 
-TEST_CASE("TSPLIB reader: shipped files", "[bounds]") {
+TEST_CASE("TSPLIB reader: shipped files", "[bounds][fast]") {
   const TsplibInstance eil = read_tsplib(kTsplib + "eil51.tsp");
   CHECK(eil.name == "eil51");
   REQUIRE(eil.x.size() == 51);
@@ -274,7 +274,7 @@ TEST_CASE("TSPLIB reader: shipped files", "[bounds]") {
   CHECK(p.travel(0, 0, 1) == Approx(std::hypot(565.0 - 25.0, 575.0 - 185.0)));  // not rounded
 }
 
-TEST_CASE("TSPLIB reader: malformed input", "[bounds]") {
+TEST_CASE("TSPLIB reader: malformed input", "[bounds][fast]") {
   const std::string head = "NAME: t\nTYPE: TSP\nDIMENSION: 3\nEDGE_WEIGHT_TYPE: EUC_2D\n";
   CHECK_NOTHROW(parse_tsplib(head + "NODE_COORD_SECTION\n1 0 0\n2 1 0\n3 0 1\nEOF\n", "t"));
   CHECK_THROWS_WITH(parse_tsplib(head + "EOF\n", "t"),

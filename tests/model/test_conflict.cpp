@@ -78,7 +78,7 @@ TEST_CASE("segment distance agrees with dense point sampling", "[model][conflict
   }
 }
 
-TEST_CASE("hand-made poses that touch, nearly touch and overlap", "[model][conflict]") {
+TEST_CASE("hand-made poses that touch, nearly touch and overlap", "[model][conflict][fast]") {
   // A points along +x (tool at x = 50); B points along -x from base X (tool at X - 200).
   // Link-2 clearance is X - 270 mm.
   const ArmModel a = test_arm({-300, 0}, 200, 150);
@@ -95,7 +95,7 @@ TEST_CASE("hand-made poses that touch, nearly touch and overlap", "[model][confl
   CHECK_FALSE(pose_pair(300.0));
 }
 
-TEST_CASE("hand-made moves that cross, nearly touch and clear", "[model][conflict]") {
+TEST_CASE("hand-made moves that cross, nearly touch and clear", "[model][conflict][fast]") {
   // A's tool sweeps an arc through x = 50 (at q1 = 0) while both end poses are far from B.
   const ArmModel a = test_arm({-300, 0}, 200, 150);
   const double tol = 1.0;
@@ -157,7 +157,7 @@ TEST_CASE("the relation never misses a conflict a much finer grid finds", "[mode
   CHECK(near_checked > 20);
 }
 
-TEST_CASE("dense and on-demand relations agree on every pair", "[model][conflict]") {
+TEST_CASE("dense and on-demand relations agree on every pair", "[model][conflict][fast]") {
   const Instance inst = Instance::load(test::source_path("tests/data/tiny.json"));
   ConflictOptions dense_opts;
   ConflictOptions lazy_opts;
@@ -184,7 +184,7 @@ TEST_CASE("dense and on-demand relations agree on every pair", "[model][conflict
   CHECK(conflicts > 0);
 }
 
-TEST_CASE("a safety margin only adds conflicts", "[model][conflict]") {
+TEST_CASE("a safety margin only adds conflicts", "[model][conflict][fast]") {
   nlohmann::json j = random_cell(15, 9, 0.0).to_json();
   const Instance plain = Instance::from_json(j);
   j["safety_margin"] = 10.0;
@@ -201,7 +201,7 @@ TEST_CASE("a safety margin only adds conflicts", "[model][conflict]") {
 }
 
 TEST_CASE("the relation cache is trusted only when intact and current",
-          "[model][conflict][cache]") {
+          "[model][conflict][cache][fast]") {
   const Instance inst = Instance::load(test::source_path("tests/data/tiny.json"));
   const std::string dir = test::temp_dir("cache");
   const CacheOptions cache{dir};
@@ -266,7 +266,7 @@ TEST_CASE("the relation cache is trusted only when intact and current",
 }
 
 TEST_CASE("a relation made from stored bits is checked against the instance's sizes",
-          "[model][conflict][cache]") {
+          "[model][conflict][cache][fast]") {
   const Instance inst = Instance::load(test::source_path("tests/data/tiny.json"));
   const ConflictOptions opts;
   const ConflictRelation built(inst, opts);

@@ -8,7 +8,7 @@
 
 using namespace duet;
 
-TEST_CASE("paper102 matches model.md section 6", "[model][instance]") {
+TEST_CASE("paper102 matches model.md section 6", "[model][instance][fast]") {
   const Instance inst = paper102();
   REQUIRE(inst.num_tasks() == 102);
   CHECK(inst.tasks()[0].point == Vec2(-640, 250));
@@ -32,20 +32,20 @@ TEST_CASE("paper102 matches model.md section 6", "[model][instance]") {
   CHECK((forward(inst.arm(1), inst.arm(1).home).tool - Vec2(650, 100)).norm() < 1e-9);
 }
 
-TEST_CASE("the committed paper102.json is what the generator writes", "[model][instance]") {
+TEST_CASE("the committed paper102.json is what the generator writes", "[model][instance][fast]") {
   const Instance file = Instance::load(test::source_path("instances/paper102.json"));
   CHECK(file.fingerprint() == paper102().fingerprint());
   CHECK(file.to_json() == paper102().to_json());
 }
 
-TEST_CASE("instances round-trip through JSON", "[model][instance]") {
+TEST_CASE("instances round-trip through JSON", "[model][instance][fast]") {
   const Instance inst = random_cell(40, 5, 0.3);
   const Instance back = Instance::from_json(inst.to_json());
   CHECK(back.fingerprint() == inst.fingerprint());
   for (int a = 0; a < kArms; ++a) CHECK(back.nodes(a).travel == inst.nodes(a).travel);
 }
 
-TEST_CASE("instance files keep the angles as written", "[model][instance]") {
+TEST_CASE("instance files keep the angles as written", "[model][instance][fast]") {
   const nlohmann::json j = paper102().to_json();
   const auto& limits = j["arms"]["A"]["joint_limits_deg"];
   CHECK(limits[0][1].dump() == "240.0");
@@ -83,7 +83,7 @@ TEST_CASE("random cells are reproducible and restricted as asked", "[model][inst
 }
 
 TEST_CASE("every bad instance file gives its one-line error naming the field",
-          "[model][instance]") {
+          "[model][instance][fast]") {
   std::ifstream manifest(test::source_path("tests/data/bad_instances/expected.txt"));
   std::string line;
   int cases = 0;
@@ -107,7 +107,7 @@ TEST_CASE("every bad instance file gives its one-line error naming the field",
   CHECK(cases >= 25);
 }
 
-TEST_CASE("the tiny test instance is valid", "[model][instance]") {
+TEST_CASE("the tiny test instance is valid", "[model][instance][fast]") {
   const Instance inst = Instance::load(test::source_path("tests/data/tiny.json"));
   CHECK(inst.num_tasks() == 6);
 }

@@ -7,7 +7,7 @@
 
 using namespace duet;
 
-TEST_CASE("trapezoidal joint time follows model.md section 2", "[model][kinematics]") {
+TEST_CASE("trapezoidal joint time follows model.md section 2", "[model][kinematics][fast]") {
   const JointDynamics j{kPi, 2.0 * kPi};  // 180 deg/s, 360 deg/s^2: full speed after 90 deg
   // D >= v^2/a: cruise. 180 deg: D/v + v/a = 1 + 0.5.
   CHECK(joint_time(j, Radians(kPi)).value() == Approx(1.5).epsilon(1e-12));
@@ -22,7 +22,7 @@ TEST_CASE("trapezoidal joint time follows model.md section 2", "[model][kinemati
   CHECK(joint_time(no_accel, Radians(3.0)).value() == Approx(1.5).epsilon(1e-12));
 }
 
-TEST_CASE("travel time is the slowest joint's and symmetric", "[model][kinematics]") {
+TEST_CASE("travel time is the slowest joint's and symmetric", "[model][kinematics][fast]") {
   ArmModel arm = paper102_arms()[0];
   arm.joints[1].max_speed = kPi / 2;  // joint 2 twice as slow
   const Config a{0.5, -1.0};
@@ -34,7 +34,7 @@ TEST_CASE("travel time is the slowest joint's and symmetric", "[model][kinematic
 }
 
 TEST_CASE("IK inverts FK inside the joint limits with the fixed elbow sign",
-          "[model][kinematics]") {
+          "[model][kinematics][fast]") {
   const auto arms = paper102_arms();
   Rng rng(7);
   int reached = 0;
@@ -78,7 +78,7 @@ TEST_CASE("IK finds every configuration inside the limits (no reachable point is
   }
 }
 
-TEST_CASE("shapes carry the radii plus the margin", "[model][kinematics]") {
+TEST_CASE("shapes carry the radii plus the margin", "[model][kinematics][fast]") {
   const ArmModel arm = paper102_arms()[1];
   const auto s = shapes(arm, arm.home, 2.5);
   CHECK(s[0].radius == 62.5);

@@ -40,7 +40,7 @@ OptionTable::Entry& entry(OptionTable& t, const std::string& name) {
 
 }  // namespace
 
-TEST_CASE("options table: parse, range and the option named in every error", "[model]") {
+TEST_CASE("options table: parse, range and the option named in every error", "[model][fast]") {
   Toy toy;
   OptionTable t = toy.table();
   entry(t, "count").parse("7");
@@ -83,7 +83,7 @@ TEST_CASE("options table: parse, range and the option named in every error", "[m
   CHECK(entry(t, "rate").range() == "in (0, 1]");
 }
 
-TEST_CASE("options table: JSON both ways and the non-default log", "[model]") {
+TEST_CASE("options table: JSON both ways and the non-default log", "[model][fast]") {
   Toy a, defaults;
   a.count = 4;
   a.verbose = true;
@@ -104,7 +104,7 @@ TEST_CASE("options table: JSON both ways and the non-default log", "[model]") {
   CHECK(options_non_defaults(defaults).empty());
 }
 
-TEST_CASE("options table: every solver's defaults pass their own validation", "[model]") {
+TEST_CASE("options table: every solver's defaults pass their own validation", "[model][fast]") {
   CHECK_NOTHROW(SolveOptions{}.validate());
   CHECK_NOTHROW(validate_options(BoundOptions{}));
   CHECK_NOTHROW(validate_options(RelationOptions{}));

@@ -55,7 +55,7 @@ TEST_CASE("problem builder equals the full build (dense relation)", "[model]") {
   check_chain_of_plans(inst, rel, 300);
 }
 
-TEST_CASE("problem builder equals the full build (on-demand relation)", "[model]") {
+TEST_CASE("problem builder equals the full build (on-demand relation)", "[model][fast]") {
   const Instance inst = random_cell(30, 5, 0.3);
   ConflictOptions o;
   o.dense_limit = 1000;  // force the on-demand path

@@ -9,7 +9,7 @@ namespace {
 auto always = [](int, int) { return true; };
 }
 
-TEST_CASE("Fig. 2(a): the early start saves 1.2 s over two steps", "[paper]") {
+TEST_CASE("Fig. 2(a): the early start saves 1.2 s over two steps", "[paper][fast]") {
   // t_A(k) = 2.0, t_B(k) = 3.5, t_A(k+1) = 4.0, t_B(k+1) = 2.8.
   const PaperTiming r = partially_asynchronous({{{2.0, 4.0}, {3.5, 2.8}}}, always);
   // After the shift: st_A(k+1) + t_A(k+1) = 6.0, st_B(k+1) + t_B(k+1) = 6.3.
@@ -24,7 +24,7 @@ TEST_CASE("Fig. 2(a): the early start saves 1.2 s over two steps", "[paper]") {
   CHECK(r.exceptional == 0);
 }
 
-TEST_CASE("Tables 1 and 2: the value of Eq. (3) in the four cases", "[paper]") {
+TEST_CASE("Tables 1 and 2: the value of Eq. (3) in the four cases", "[paper][fast]") {
   // (d_A(k), d_B(k), d_A(k+1), d_B(k+1)) -> Eq. (3)
   CHECK(saving_condition(1.5, 0, 0, 1.2) == Approx(1.8));  // I
   CHECK(saving_condition(1.5, 0, 0, 0) == 0.0);            // II
@@ -32,7 +32,7 @@ TEST_CASE("Tables 1 and 2: the value of Eq. (3) in the four cases", "[paper]") {
   CHECK(saving_condition(0, 1.2, 1.5, 0) == Approx(1.8));  // IV
 }
 
-TEST_CASE("Case I and its mirror IV shift the waiting arm; II does not shift", "[paper]") {
+TEST_CASE("Case I and its mirror IV shift the waiting arm; II does not shift", "[paper][fast]") {
   // IV: B waits at k (1.2 s), A at k+1 (1.5 s): B starts its k+1 move early.
   const PaperTiming iv = partially_asynchronous({{{3.5, 2.5}, {2.3, 4.0}}}, always);
   CHECK(iv.st[1][1] == Approx(2.3));
@@ -44,7 +44,7 @@ TEST_CASE("Case I and its mirror IV shift the waiting arm; II does not shift", "
   CHECK(ii.end == Approx(6.5));
 }
 
-TEST_CASE("the collision check refuses the early start", "[paper]") {
+TEST_CASE("the collision check refuses the early start", "[paper][fast]") {
   int asked_k = -1, asked_pi = -1;
   const PaperTiming r = partially_asynchronous({{{2.0, 4.0}, {3.5, 2.8}}}, [&](int k, int pi) {
     asked_k = k;
@@ -58,7 +58,7 @@ TEST_CASE("the collision check refuses the early start", "[paper]") {
   CHECK(r.desynchronized() == 0);
 }
 
-TEST_CASE("the exceptional case, Eq. (8)-(11), built by hand", "[paper]") {
+TEST_CASE("the exceptional case, Eq. (8)-(11), built by hand", "[paper][fast]") {
   // A waits 3.0 s at k, longer than its move k+1 (1.5 s): Eq. (8) holds.
   const PaperTiming r = partially_asynchronous({{{1.0, 1.5, 1.0}, {4.0, 0.5, 1.0}}}, always);
   CHECK(r.exceptional == 1);

@@ -62,7 +62,7 @@ void enumerate(const SyncEvaluator& eval, const std::array<std::vector<int>, kAr
 
 }  // namespace
 
-TEST_CASE("the DP alignment is the best synchronized layout of fixed sequences", "[paper]") {
+TEST_CASE("the DP alignment is the best synchronized layout of fixed sequences", "[paper][fast]") {
   const Cell cell(random_cell(10, 77, 0.0));
   Rng rng(5);
   int with_conflicts = 0;
@@ -119,7 +119,7 @@ TEST_CASE("a stopped GA still returns its best plan", "[paper]") {
 }
 
 TEST_CASE("sync, paper and exact schedules of GA plans all pass the verifier, in order",
-          "[paper]") {
+          "[paper][fast]") {
   const Cell& cell = paper_cell();
   const SyncGaResult ga = run_sync_ga(cell.eval, quick_ga(9, 12), Termination::never(), nullptr);
   REQUIRE_FALSE(ga.best.empty());
@@ -147,7 +147,7 @@ TEST_CASE("sync, paper and exact schedules of GA plans all pass the verifier, in
   CHECK(improved > 0);
 }
 
-TEST_CASE("the verifier rejects tampered schedules", "[paper][verify]") {
+TEST_CASE("the verifier rejects tampered schedules", "[paper][verify][fast]") {
   const Cell& cell = paper_cell();
   const SyncGaResult ga = run_sync_ga(cell.eval, quick_ga(2, 1), Termination::never(), nullptr);
   REQUIRE_FALSE(ga.best.empty());

@@ -18,7 +18,7 @@ bool same(const Cost& x, const Cost& y) {
 }  // namespace
 
 TEST_CASE("late acceptance: accepts no worse than the threshold, remembers length steps",
-          "[search]") {
+          "[search][fast]") {
   constexpr double eps = 1e-12;
   SECTION("cost order: makespan first, busy time between ties") {
     CHECK(better({9, 100}, {10, 0}, eps));

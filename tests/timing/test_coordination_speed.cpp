@@ -82,7 +82,7 @@ TEST_CASE("bound-pruned solver equals the reference on cell-like problems", "[ti
   CHECK(infeasible < 2900);
 }
 
-TEST_CASE("bound-pruned solver equals the reference on general random problems", "[timing]") {
+TEST_CASE("bound-pruned solver equals the reference on general random problems", "[timing][fast]") {
   CoordinationSolver solver;
   Rng rng(8080);
   Timing t;
@@ -126,7 +126,7 @@ TEST_CASE("bound-pruned solver equals the reference on paper102 plans", "[timing
   WARN("paper102 swap neighbours, " << report(perturbed));
 }
 
-TEST_CASE("a cutoff returns the optimum when it is below, +infinity when above", "[timing]") {
+TEST_CASE("a cutoff returns the optimum when it is below, +infinity when above", "[timing][fast]") {
   CoordinationSolver solver;
   Rng rng(4242);
   int below = 0, above = 0;

@@ -41,13 +41,13 @@ double solve_all(const TimedEventProblem& p) {
 
 }  // namespace
 
-TEST_CASE("timed-event: no conflicts gives the longer chain", "[timing]") {
+TEST_CASE("timed-event: no conflicts gives the longer chain", "[timing][fast]") {
   CHECK(solve_all(make({2, 3}, {4}, {})) == Approx(5));
   CHECK(solve_all(make({}, {4, 1}, {})) == Approx(5));
   CHECK(solve_all(make({0, 0}, {0}, {})) == Approx(0));
 }
 
-TEST_CASE("timed-event: touching intervals are allowed", "[timing]") {
+TEST_CASE("timed-event: touching intervals are allowed", "[timing][fast]") {
   TimedEventConflicts c;
   c.op_op = {{1, 1}};
   const auto p = make({2}, {3}, c);
@@ -66,7 +66,7 @@ TEST_CASE("timed-event: touching intervals are allowed", "[timing]") {
   CHECK(solve_all(make({1, 1}, {1, 1}, pp)) == Approx(2));
 }
 
-TEST_CASE("timed-event: a point conflict can forbid waiting at a point", "[timing]") {
+TEST_CASE("timed-event: a point conflict can forbid waiting at a point", "[timing][fast]") {
   TimedEventConflicts c;
   c.op_op = {{2, 1}};
   // Without point conflicts A waits at point 1 (or 0) while B moves: makespan 3.
@@ -80,7 +80,7 @@ TEST_CASE("timed-event: a point conflict can forbid waiting at a point", "[timin
   CHECK(s.start_b[0] >= 2.0 - 1e-12);
 }
 
-TEST_CASE("timed-event: conflicts at the start and end points", "[timing]") {
+TEST_CASE("timed-event: conflicts at the start and end points", "[timing][fast]") {
   TimedEventConflicts c;
   c.point_point = {{0, 0}};  // one arm must leave at time 0: both do
   CHECK(solve_all(make({1}, {1}, c)) == Approx(1));
@@ -93,7 +93,7 @@ TEST_CASE("timed-event: conflicts at the start and end points", "[timing]") {
   CHECK(std::isinf(solve_all(make({1, 2}, {3}, {{}, {}, {}, {{2, 1}}}))));
 }
 
-TEST_CASE("timed-event: deadlocks are infeasible", "[timing]") {
+TEST_CASE("timed-event: deadlocks are infeasible", "[timing][fast]") {
   // Each arm may leave home only when the other has (s_1 <= u_1 and u_1 <= s_1), and the two
   // operations must not overlap: nobody can go first.
   TimedEventConflicts c;
@@ -110,7 +110,7 @@ TEST_CASE("timed-event: deadlocks are infeasible", "[timing]") {
   CHECK(solve_all(make({0}, {0}, d)) == Approx(0));
 }
 
-TEST_CASE("timed-event: zero-duration operations against waiting intervals", "[timing]") {
+TEST_CASE("timed-event: zero-duration operations against waiting intervals", "[timing][fast]") {
   TimedEventConflicts c;
   c.op_point = {{2, 1}};  // A's zero op 2 must not happen while B waits at point 1
   c.op_op = {{1, 2}};
@@ -121,7 +121,7 @@ TEST_CASE("timed-event: zero-duration operations against waiting intervals", "[t
   CHECK(solve_all(make({0, 1}, {2}, d)) == Approx(2));
 }
 
-TEST_CASE("timed-event: validation and JSON", "[timing]") {
+TEST_CASE("timed-event: validation and JSON", "[timing][fast]") {
   auto err = [](const std::string& text) -> std::string {
     try {
       parse_timed_event_problem(text);
@@ -168,7 +168,7 @@ TEST_CASE("timed-event: validation and JSON", "[timing]") {
   CHECK(parse_timed_event_problem(R"({"A":[],"B":[]})").n() == 0);
 }
 
-TEST_CASE("timed-event: check_schedule reports the first violation", "[timing]") {
+TEST_CASE("timed-event: check_schedule reports the first violation", "[timing][fast]") {
   TimedEventConflicts c;
   c.point_op = {{1, 1}};
   const auto p = make({1, 1}, {2}, c);
@@ -211,7 +211,7 @@ std::string data(const char* name) {
 
 }  // namespace
 
-TEST_CASE("duet coordinate end to end", "[timing]") {
+TEST_CASE("duet coordinate end to end", "[timing][fast]") {
   for (const char* method : {"exact", "milp"}) {
     const auto r =
         run_cli("coordinate " + data("blocked_wait.json") + " --json --method " + method);

@@ -26,7 +26,7 @@ const double kDensities[] = {0.0, 0.02, 0.05, 0.1, 0.2, 0.35, 0.5, 0.75, 1.0};
 
 }  // namespace
 
-TEST_CASE("exact solver agrees with the brute-force search on random problems", "[timing]") {
+TEST_CASE("exact solver agrees with the brute-force search on random problems", "[timing][fast]") {
   CoordinationSolver solver;
   Rng rng(20240601);
   int compared = 0, skipped = 0, infeasible = 0;
@@ -69,7 +69,7 @@ TEST_CASE("exact solver agrees with the brute-force search on random problems", 
   CHECK(compared > 9000);
 }
 
-TEST_CASE("brute-force search agrees with full enumeration of orientations", "[timing]") {
+TEST_CASE("brute-force search agrees with full enumeration of orientations", "[timing][fast]") {
   Rng rng(77);
   int compared = 0;
   for (int trial = 0; trial < 600; ++trial) {
@@ -91,7 +91,7 @@ TEST_CASE("brute-force search agrees with full enumeration of orientations", "[t
   CHECK(compared > 300);
 }
 
-TEST_CASE("exact solver agrees with the CBC MILP on small random problems", "[timing]") {
+TEST_CASE("exact solver agrees with the CBC MILP on small random problems", "[timing][fast]") {
   CoordinationSolver solver;
   Rng rng(4242);
   int optimal = 0;
@@ -120,7 +120,7 @@ TEST_CASE("exact solver agrees with the CBC MILP on small random problems", "[ti
   CHECK(optimal > 150);
 }
 
-TEST_CASE("exact solver is consistent on larger cell-like problems", "[timing]") {
+TEST_CASE("exact solver is consistent on larger cell-like problems", "[timing][fast]") {
   CoordinationSolver solver;
   Rng rng(99);
   for (int trial = 0; trial < 200; ++trial) {
