@@ -27,7 +27,8 @@ void check_keys(const json& j, const std::string& path, const std::set<std::stri
   if (!j.is_object()) fail(path.empty() ? "instance" : path, "expected an object");
   for (const auto& [key, _] : j.items())
     if (!allowed.count(key)) {
-      const std::string shown = printable(key, 60);  // a 1 MB key is not echoed whole
+      // A 1 MB key is not echoed whole; an empty key is shown as "" (a field must be named).
+      const std::string shown = key.empty() ? "\"\"" : printable(key, 60);
       fail(path.empty() ? shown : path + "." + shown, "unknown field");
     }
 }

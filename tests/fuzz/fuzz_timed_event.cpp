@@ -33,7 +33,8 @@ std::string num(double x) {
 }
 
 // The MILP (`coordinate --method milp`) on the tiniest problems: it may refuse a problem (an
-// InputError or NoSolution saying why) but never claim "infeasible" or an optimum wrongly.
+// InputError or NoSolution saying why, or the UsageError of a problem beyond its precision) but
+// never claim "infeasible" or an optimum wrongly.
 void check_milp(const TimedEventProblem& p, const TimedEventSchedule& exact) {
   if (p.n() + p.m() > kMaxMilpOps || p.conflicts().size() > kMaxMilpConflicts) return;
   TimingMilpOptions o;
@@ -45,6 +46,11 @@ void check_milp(const TimedEventProblem& p, const TimedEventSchedule& exact) {
     return;
   } catch (const NoSolution&) {
     return;
+  } catch (const UsageError& e) {
+    // Its documented refusal of problems beyond its precision (exit 2, "use exact"); any
+    // other usage error is a finding.
+    if (milp_precision_problem(p)) return;
+    fuzz::finding(std::string("MILP usage error on a problem it should accept: ") + e.what());
   }
   const std::string on = " on " + p.to_json().dump();
   if (milp.status == SolveStatus::Infeasible && exact.has_schedule())

@@ -221,6 +221,10 @@ TEST_CASE("instance JSON: depth, duplicates, odd keys, size: one short line", "[
   e = instance_error(edited([](auto& j) { j[std::string(1 << 20, 'k')] = 1; }));
   CHECK(e.size() < 200);
   CHECK(e.find(": unknown field") != std::string::npos);
+  // Found by fuzz_instance: an empty key gave ": unknown field", naming nothing.
+  CHECK(instance_error(edited([](auto& j) { j[""] = 1; })) == "\"\": unknown field");
+  CHECK(instance_error(edited([](auto& j) { j["arms"]["A"][""] = 1; })) ==
+        "arms.A.\"\": unknown field");
   // More tasks than the limit: refused before any per-task work.
   e = instance_error(edited([](auto& j) {
     for (int t = 6; t <= 5000; ++t) j["tasks"].push_back({{"id", t}, {"x", 71.3}, {"y", 281.0}});
