@@ -50,6 +50,8 @@ find_package(nlohmann_json 3.10 REQUIRED)
 find_package(CLI11 2.1 REQUIRED)
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(COIN REQUIRED IMPORTED_TARGET cbc osi-clp cgl)
+pkg_check_modules(NLOPT REQUIRED IMPORTED_TARGET nlopt)  # layout: global and SLSQP stages
+pkg_check_modules(IPOPT REQUIRED IMPORTED_TARGET ipopt)  # layout: the fixed-sequence NLP
 
 # Every library and the tests include from the repository root: "model/instance.hpp".
 set(DUET_ROOT ${CMAKE_CURRENT_SOURCE_DIR})

@@ -53,6 +53,8 @@ class Instance {
 
   [[nodiscard]] const std::string& name() const { return name_; }
   [[nodiscard]] const ArmModel& arm(int a) const { return arms_[a]; }
+  // The home as the file gave it: a tool point, or none when given in joint angles.
+  [[nodiscard]] const std::optional<Vec2>& home_point(int a) const { return home_points_[a]; }
   [[nodiscard]] const ArmNodes& nodes(int a) const { return nodes_[a]; }
   [[nodiscard]] const std::vector<Task>& tasks() const { return tasks_; }
   [[nodiscard]] int num_tasks() const { return static_cast<int>(tasks_.size()); }

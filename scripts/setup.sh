@@ -8,6 +8,8 @@ packages=(
   libcli11-dev                # the duet command line
   catch2                      # the test suite (Catch2 v2)
   coinor-libcbc-dev coinor-libcgl-dev coinor-libclp-dev coinor-libosi-dev  # MILP, LP, cuts
+  libnlopt-cxx-dev            # duet layout: the global stage (DIRECT-L, CRS2, ISRES) and SLSQP
+  coinor-libipopt-dev         # duet layout: the fixed-sequence NLP (interior point)
   clang libclang-rt-14-dev    # the fuzz targets (scripts/fuzz.sh): clang++ and libFuzzer, ASan, UBSan
 )
 missing=()

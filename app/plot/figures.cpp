@@ -4,6 +4,7 @@
 #include <array>
 #include <cmath>
 #include <cstdio>
+#include <limits>
 #include <stdexcept>
 
 namespace duet::plot {
@@ -557,6 +558,71 @@ std::string stack_figures(const std::vector<Svg>& figures) {
     y += f.height();
   }
   return out.str();
+}
+
+Svg convergence_svg(const std::string& title, const std::vector<Series>& series) {
+  const double left = 70, top = 40, pw = 760, ph = 260, bottom = 50, right = 190;
+  Svg svg(left + pw + right, top + ph + bottom);
+  svg.rect(0, 0, svg.width(), svg.height(), {{"fill", "white"}});
+  svg.text(left, 22, title, {{"font-size", "14"}, {"font-weight", "bold"}, {"fill", kInk}});
+  double tmax = 0.0, vmin = std::numeric_limits<double>::infinity(), vmax = -vmin;
+  for (const Series& s : series)
+    for (const auto& [t, v] : s.points) {
+      if (!std::isfinite(t) || !std::isfinite(v)) continue;
+      tmax = std::max(tmax, t);
+      vmin = std::min(vmin, v);
+      vmax = std::max(vmax, v);
+    }
+  if (!(vmin <= vmax)) return svg;  // nothing to draw
+  tmax = std::max(tmax, 1e-3);
+  const double pad = std::max((vmax - vmin) * 0.05, 1e-3);
+  vmin -= pad;
+  vmax += pad;
+  auto X = [&](double t) { return left + t / tmax * pw; };
+  auto Y = [&](double v) { return top + (vmax - v) / (vmax - vmin) * ph; };
+  svg.open_group({{"class", "axes"}, {"font-size", "11"}, {"fill", kInk}});
+  for (const double t : ticks(0.0, tmax, nice_step(tmax, 10))) {
+    svg.line(X(t), top, X(t), top + ph, {{"stroke", kGrid}});
+    svg.text(X(t), top + ph + 16, num(t), {{"text-anchor", "middle"}});
+  }
+  for (const double v : ticks(vmin, vmax, nice_step(vmax - vmin, 6))) {
+    svg.line(left, Y(v), left + pw, Y(v), {{"stroke", kGrid}});
+    svg.text(left - 6, Y(v) + 4, num(v, 3), {{"text-anchor", "end"}});
+  }
+  svg.text(left + pw / 2, top + ph + 36, "seconds since the start", {{"text-anchor", "middle"}});
+  svg.close_group();
+  const char* colours[] = {"#1f5fbf", "#d9480f", "#2b8a3e", "#862e9c", "#495057"};
+  double ly = top + 10;
+  for (std::size_t k = 0; k < series.size(); ++k) {
+    const char* c = colours[k % 5];
+    std::vector<std::pair<double, double>> pts;
+    double last = std::numeric_limits<double>::quiet_NaN();
+    for (const auto& [t, v] : series[k].points) {
+      if (!std::isfinite(t) || !std::isfinite(v)) continue;
+      if (!pts.empty()) pts.emplace_back(X(t), Y(last));  // a step: best-so-far curves
+      pts.emplace_back(X(t), Y(v));
+      last = v;
+    }
+    if (pts.empty()) continue;
+    svg.polyline(pts,
+                 {{"class", "series"}, {"fill", "none"}, {"stroke", c}, {"stroke-width", "2"}});
+    svg.line(left + pw + 14, ly, left + pw + 34, ly, {{"stroke", c}, {"stroke-width", "2"}});
+    svg.text(left + pw + 40, ly + 4, series[k].name, {{"font-size", "11"}, {"fill", kInk}});
+    ly += 18;
+  }
+  return svg;
+}
+
+std::string layout_figure(const Instance& before, const Plan* before_plan, const Instance& after,
+                          const Plan* after_plan, const std::vector<Series>& convergence) {
+  const Svg a = cell_svg(before, before_plan);
+  const Svg b = cell_svg(after, after_plan);
+  Svg row(a.width() + b.width(), std::max(a.height(), b.height()));
+  row.embed(a, 0.0, 0.0);
+  row.embed(b, a.width(), 0.0);
+  return stack_figures(
+      {row, convergence_svg("convergence: proxy (relaxation heuristic) and verified makespan, s",
+                            convergence)});
 }
 
 }  // namespace duet::plot

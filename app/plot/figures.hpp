@@ -34,6 +34,18 @@ std::string coordination_figure(const TimedEventProblem& problem,
 // Figures stacked top to bottom in one document (e.g. the cell above the Gantt chart).
 std::string stack_figures(const std::vector<Svg>& figures);
 
+// A line chart of best-so-far values over time, one step curve per series (duet layout's
+// convergence of the proxy and of the verified makespan).
+struct Series {
+  std::string name;
+  std::vector<std::pair<double, double>> points;  // (seconds, value)
+};
+Svg convergence_svg(const std::string& title, const std::vector<Series>& series);
+// duet layout --figure: today's cell and the chosen cell side by side (bases, reach regions,
+// tool paths of their plans), the convergence chart below.
+std::string layout_figure(const Instance& before, const Plan* before_plan, const Instance& after,
+                          const Plan* after_plan, const std::vector<Series>& convergence);
+
 // The schedule's path in the coordination diagram: (A's elapsed busy time, B's) at time 0
 // and at every start and end of an operation, in time order, consecutive duplicates removed.
 // A's elapsed busy time at wall time t is sum_i clamp(t - s_i, 0, a_i).

@@ -1,0 +1,330 @@
+#include "solvers/layout/design.hpp"
+
+#include <chrono>
+#include <cmath>
+#include <ostream>
+#include <sstream>
+
+#include "model/hash.hpp"
+#include "model/relaxation.hpp"
+#include "solvers/bounds/heuristic.hpp"
+
+namespace duet {
+namespace {
+
+using Clock = std::chrono::steady_clock;
+
+const std::vector<std::string> kMethods = {"nlopt", "grid"};
+const std::vector<std::string> kGlobals = {"direct-l", "crs2", "isres"};
+const std::vector<std::string> kLocals = {"ipopt", "slsqp", "none"};
+
+template <class E>
+OptionTable::Choice choice_of(const std::vector<std::string>& names, E& field) {
+  return {names, [&names, &field] { return names[static_cast<std::size_t>(field)]; },
+          [&names, &field](const std::string& v) {
+            for (std::size_t k = 0; k < names.size(); ++k)
+              if (names[k] == v) field = static_cast<E>(k);
+          }};
+}
+
+double seconds_since(Clock::time_point t) {
+  return std::chrono::duration<double>(Clock::now() - t).count();
+}
+
+// A necessary condition, checked before any solve: every task can come within the outer reach
+// (L1 + L2) of one of its allowed arms somewhere in the region. Throws InputError naming the
+// first task that cannot.
+void check_region_reach(const Instance& today, const LayoutSpace& space) {
+  const auto& r = space.ranges();
+  const Placement at_today = space.placement(space.today());
+  auto box_distance = [](const Vec2& p, double x0, double x1, double y0, double y1) {
+    const double dx = std::max({x0 - p.x(), 0.0, p.x() - x1});
+    const double dy = std::max({y0 - p.y(), 0.0, p.y() - y1});
+    return std::hypot(dx, dy);
+  };
+  for (const Task& t : today.tasks()) {
+    bool possible = false;
+    for (int a = 0; a < kArms && !possible; ++a) {
+      if (!t.allowed[a]) continue;
+      const ArmModel& arm = today.arm(a);
+      const double reach = arm.link1.value() + arm.link2.value();
+      double nearest = 0.0;
+      if (space.vary() == LayoutVary::Bases) {
+        const auto k = static_cast<std::size_t>(3 * a);
+        nearest = box_distance(t.point, r[k].lo, r[k].hi, r[k + 1].lo, r[k + 1].hi);
+      } else {  // the task moves on a circle about the shifted pivot
+        const Vec2 c = at_today.pivot;
+        nearest = box_distance(arm.base, c.x() + r[0].lo, c.x() + r[0].hi, c.y() + r[1].lo,
+                               c.y() + r[1].hi) -
+                  (t.point - c).norm();
+      }
+      possible = nearest <= reach;
+    }
+    if (!possible) {
+      std::ostringstream os;
+      os << "task id " << t.id << " at (" << t.point.x() << ", " << t.point.y()
+         << ") is beyond the reach of every allowed arm from anywhere in the region";
+      throw InputError("region", os.str());
+    }
+  }
+}
+
+}  // namespace
+
+OptionTable LayoutOptions::table() {
+  return OptionTable("layout")
+      .choice("method", choice_of(kMethods, method),
+              "nlopt: NLopt's global stage then the fixed-sequence NLP; grid: the baseline, a "
+              "plain grid with the same evaluations and no local stage")
+      .choice("global", choice_of(kGlobals, global),
+              "NLopt's global method: DIRECT-L, CRS2 (local mutation) or ISRES")
+      .choice("local", choice_of(kLocals, local),
+              "local stage: Ipopt or NLopt's SLSQP on the fixed-sequence NLP, or none")
+      .integer("evaluations", evaluations, "proxy evaluations of the global stage", 1, 1e9)
+      .integer("proxy_iterations", proxy_iterations,
+               "routing-heuristic iterations of one proxy evaluation", 0, 1e9)
+      .integer("sequence_iterations", sequence_iterations,
+               "routing-heuristic iterations when the local stage re-sequences", 0, 1e12)
+      .integer("rounds", rounds, "alternations of layout and sequences in the local stage", 0, 1000)
+      .number("solve_time", solve_time,
+              "seconds of each verified memetic solve (today's cell and the new one)", 0.0, 1e9,
+              true, false, "s")
+      .number("time_limit", time_limit, "seconds for everything (the best layout so far is kept)",
+              0.0, 1e9, true, true, "s")
+      .integer("seed", seed, "seed of the proxy, the search and the solves");
+}
+
+void LayoutOptions::validate() const {
+  validate_options(*this);
+}
+std::vector<std::string> LayoutOptions::non_defaults() const {
+  return options_non_defaults(*this);
+}
+nlohmann::json LayoutOptions::to_json() const {
+  return options_json(*this);
+}
+
+LayoutResult design_layout(const Instance& today, const LayoutSpace& space,
+                           const LayoutOptions& options, const ConflictOptions& conflict,
+                           const SolveControl& control) {
+  options.validate();
+  if (!today.return_home())
+    throw InputError("return_home",
+                     "duet layout needs closed tours (true): its proxy and its NLP are the "
+                     "relaxation's tours");
+  const Clock::time_point t0 = control.start;
+  const Termination overall =
+      control.stop || Termination::at(t0 + std::chrono::duration_cast<Clock::duration>(
+                                               std::chrono::duration<double>(options.time_limit)));
+  std::ostream* log = control.progress;
+  LayoutResult r;
+  auto note = [&](const std::string& series, double value) {
+    r.history.push_back({seconds_since(t0), series, value});
+  };
+
+  // A verified solve of `cell` (a fresh relation; the stop applies).
+  auto verified = [&](const Instance& cell, CellReport& report, bool after_stop) {
+    const ConflictRelation relation(cell, conflict);
+    SolveOptions so;
+    so.seed = options.seed;
+    SolveControl c;
+    c.start = Clock::now();
+    if (after_stop) {  // a short, exact timing of one relaxation run: seconds, not minutes
+      so.method = Method::Relaxation;
+      so.relaxation.runs = 1;
+      so.relaxation.iterations = options.sequence_iterations;
+      so.time_limit = 30.0;
+      c.stop = Termination::never();
+      report.solve_kind = "relaxation (after a stop)";
+    } else {
+      so.method = Method::Memetic;
+      so.time_limit = std::max(1e-3, std::min(options.solve_time, overall.remaining_seconds()));
+      c.stop = overall;
+      report.solve_kind = "memetic";
+    }
+    const double started = seconds_since(t0);
+    try {
+      report.solve = solve(cell, relation, so, c);
+      for (const auto& [s, v] : report.solve->history)
+        r.history.push_back({started + s, &report == &r.today ? "today" : "candidate", v});
+    } catch (const NoSolution&) {
+      report.solve.reset();
+    }
+  };
+
+  check_region_reach(today, space);
+
+  // 1. Today's cell: the incumbent.
+  LayoutProxy proxy(today, space, {options.seed, options.proxy_iterations});
+  r.today.layout = space.today();
+  r.today.proxy = proxy.today_value();
+  if (log) *log << "layout: today's proxy " << r.today.proxy << " s; solving today's cell\n";
+  verified(today, r.today, false);
+  if (log && r.today.solve)
+    *log << "layout: today's cell: makespan " << r.today.solve->makespan() << " s\n";
+
+  // 2. Global stage, leaving time for the local stage and the final solve.
+  const double search_time = std::max(0.0, overall.remaining_seconds() - options.solve_time);
+  const Termination global_stop =
+      overall || Termination::after_seconds(options.method == LayoutMethod::Grid ||
+                                                    options.local == LocalMethod::None
+                                                ? search_time
+                                                : search_time * 2.0 / 3.0);
+  GlobalOptions go;
+  go.method = options.method == LayoutMethod::Grid ? GlobalMethod::Grid : options.global;
+  go.evaluations = options.evaluations;
+  go.seed = options.seed;
+  const double global_start = seconds_since(t0);
+  r.global = global_layout_search(proxy, space, go, global_stop);
+  for (const auto& [s, v] : r.global.history) r.history.push_back({global_start + s, "global", v});
+  if (log)
+    *log << "layout: " << to_string(go.method) << ": " << r.global.evaluations << " evaluations in "
+         << r.global.seconds << " s, best proxy " << proxy.penalized(r.global.best_value) << " s\n";
+  std::vector<double> best = r.global.best;
+  double best_proxy = proxy.penalized(r.global.best_value);
+
+  // 3. Local stage: layout with fixed sequences, then sequences with fixed layout.
+  if (options.method == LayoutMethod::Nlopt && options.local != LocalMethod::None &&
+      r.global.best_value.feasible && !overall.should_stop()) {
+    const Termination local_stop =
+        overall ||
+        Termination::after_seconds(std::max(0.0, overall.remaining_seconds() - options.solve_time));
+    Instance cell = apply_layout(today, space, best);
+    std::vector<std::vector<int>> tours = r.global.best_value.tours;
+    double current = tours_busy_time(cell, tours);
+    const HeuristicResult first = solve_heuristic(
+        relaxation_of(cell),
+        {derive_seed(options.seed, "layout tours"), options.sequence_iterations}, local_stop);
+    if (first.evaluation.makespan < current) {
+      tours = first.solution.tours;
+      current = first.evaluation.makespan;
+    }
+    note("local", current);
+    for (int round = 0; round < options.rounds && !local_stop.should_stop(); ++round) {
+      LayoutRound lr;
+      lr.before = current;
+      const FixedSequenceNlp nlp(today, space, tours, best);
+      lr.nlp = options.local == LocalMethod::Ipopt ? solve_with_ipopt(nlp, {}, local_stop)
+                                                   : solve_with_slsqp(nlp, {}, local_stop);
+      const std::vector<double> target = nlp.layout_of(lr.nlp.x);
+      // Keep the step only if the exact busy time of the same tours drops; else halve it.
+      for (double step = 1.0; step >= 1.0 / 16.0 && !lr.nlp_accepted; step /= 2.0) {
+        std::vector<double> x(best.size());
+        for (std::size_t k = 0; k < x.size(); ++k) x[k] = best[k] + step * (target[k] - best[k]);
+        x = space.clamp(x);
+        if (layout_violation(today, space, x) > 0.0) continue;
+        try {
+          Instance moved = apply_layout(today, space, x);
+          if (unservable_tasks(moved) > 0) continue;
+          const double busy = tours_busy_time(moved, tours);
+          if (busy < current * (1.0 - 1e-12)) {
+            best = x;
+            current = busy;
+            cell = std::move(moved);
+            lr.nlp_accepted = true;
+          }
+        } catch (const InputError&) {
+        }
+      }
+      lr.after_nlp = current;
+      const HeuristicResult h =
+          solve_heuristic(relaxation_of(cell),
+                          {derive_seed(options.seed, "layout round " + std::to_string(round)),
+                           options.sequence_iterations},
+                          local_stop);
+      if (h.evaluation.makespan < current * (1.0 - 1e-12)) {
+        tours = h.solution.tours;
+        current = h.evaluation.makespan;
+        lr.tours_replaced = true;
+      }
+      lr.after_sequence = current;
+      note("local", current);
+      if (log)
+        *log << "layout: round " << round + 1 << ": " << lr.before << " -> " << lr.after_nlp << " ("
+             << (lr.nlp_accepted ? "NLP step kept" : "NLP step rejected") << ", " << lr.nlp.message
+             << ") -> " << current << " s\n";
+      const bool stalled = lr.before - current <= 1e-6 * lr.before;
+      r.rounds.push_back(std::move(lr));
+      if (stalled) break;
+    }
+    best_proxy = current;
+  }
+
+  // 4. The chosen cell, verified with the same budget as today's (or briefly after a stop).
+  r.candidate.layout = best;
+  r.candidate.proxy = best_proxy;
+  if (!r.global.best_value.feasible)
+    throw InputError("region", "none of the " + std::to_string(r.global.evaluations) +
+                                   " layouts tried in the region reaches every task with an "
+                                   "allowed arm, keeps the bases apart and the homes clear: "
+                                   "widen or move the region");
+  if (best == space.today()) {
+    r.candidate = r.today;
+  } else {
+    const Instance cell = apply_layout(today, space, best, today.name() + "-layout");
+    const bool stopped = overall.should_stop();
+    if (log)
+      *log << "layout: solving the new cell" << (stopped ? " (briefly: stopped)" : "") << "\n";
+    verified(cell, r.candidate, stopped);
+    r.improved = r.candidate.solve &&
+                 (!r.today.solve || r.candidate.solve->makespan() < r.today.solve->makespan());
+    // Today's layout is kept unless beaten, if the region holds it; else the region's best
+    // is the answer.
+    r.wrote_candidate = r.candidate.solve && (r.improved || !space.contains(space.today()));
+    if (r.wrote_candidate) r.chosen.emplace(cell);
+  }
+  if (!r.chosen) r.chosen.emplace(today);
+  r.status = overall.status_if_stopped(SolveStatus::Feasible);
+  r.seconds = seconds_since(t0);
+  return r;
+}
+
+namespace {
+nlohmann::json cell_json(const LayoutSpace& space, const CellReport& c) {
+  nlohmann::json j = {{"layout", space.values_json(c.layout)}, {"proxy", c.proxy}};
+  if (c.solve) {
+    j["makespan"] = c.solve->makespan();
+    j["lower_bound"] = c.solve->lower_bound ? nlohmann::json(*c.solve->lower_bound) : nullptr;
+    j["gap"] = c.solve->gap() ? nlohmann::json(*c.solve->gap()) : nullptr;
+    j["status"] = std::string(to_string(c.solve->status));
+    j["solve"] = c.solve_kind;
+  } else {
+    j["makespan"] = nullptr;
+  }
+  return j;
+}
+}  // namespace
+
+nlohmann::json layout_json(const LayoutSpace& space, const LayoutResult& r) {
+  nlohmann::json rounds = nlohmann::json::array();
+  for (const LayoutRound& lr : r.rounds)
+    rounds.push_back({{"before", lr.before},
+                      {"after_nlp", lr.after_nlp},
+                      {"after_sequence", lr.after_sequence},
+                      {"nlp_accepted", lr.nlp_accepted},
+                      {"tours_replaced", lr.tours_replaced},
+                      {"nlp_status", std::string(to_string(lr.nlp.status))},
+                      {"nlp_message", lr.nlp.message},
+                      {"nlp_iterations", lr.nlp.iterations},
+                      {"nlp_seconds", lr.nlp.seconds}});
+  nlohmann::json history = nlohmann::json::array();
+  for (const auto& p : r.history) history.push_back({p.seconds, p.series, p.value});
+  nlohmann::json j = space.region_json();
+  j["status"] = std::string(to_string(r.status));
+  j["today"] = cell_json(space, r.today);
+  j["new"] = cell_json(space, r.candidate);
+  j["improved"] = r.improved;
+  j["written"] = r.wrote_candidate ? "new" : "today";
+  if (r.today.solve && r.candidate.solve)
+    j["reduction"] = 1.0 - r.candidate.solve->makespan() / r.today.solve->makespan();
+  j["global"] = {{"method", to_string(r.global.method)},
+                 {"evaluations", r.global.evaluations},
+                 {"seconds", r.global.seconds},
+                 {"grid_points", r.global.grid_points}};
+  j["rounds"] = rounds;
+  j["history"] = history;
+  j["seconds"] = r.seconds;
+  return j;
+}
+
+}  // namespace duet

@@ -1,0 +1,45 @@
+#pragma once
+// The global stage of the layout search: the proxy (proxy.hpp) minimized over the whole
+// mounting region by an NLopt derivative-free global method (DIRECT-L, CRS2 with local
+// mutation, or ISRES; constraints through the proxy's penalty), or, as the baseline it must
+// beat, by a plain grid with (at most) the same number of evaluations. Both start with today's
+// layout (or the region's nearest point to it), so neither returns worse than that by the proxy.
+// Deterministic: DIRECT-L and the grid have no randomness; CRS2 and ISRES use NLopt's
+// generator, seeded from `seed` before each run.
+#include <cstdint>
+#include <string>
+#include <utility>
+#include <vector>
+
+#include "model/layout.hpp"
+#include "model/status.hpp"
+#include "solvers/core/termination.hpp"
+#include "solvers/layout/proxy.hpp"
+
+namespace duet {
+
+enum class GlobalMethod { DirectL, Crs2, Isres, Grid };
+const char* to_string(GlobalMethod m);
+
+struct GlobalOptions {
+  GlobalMethod method = GlobalMethod::DirectL;
+  long evaluations = 600;  // proxy evaluations in all, today's included
+  std::uint64_t seed = 1;
+};
+
+struct GlobalResult {
+  GlobalMethod method = GlobalMethod::DirectL;
+  std::vector<double> best;  // layout (user units)
+  ProxyValue best_value;
+  long evaluations = 0;
+  double seconds = 0.0;
+  // (seconds since the stage began, best penalized proxy) at each improvement.
+  std::vector<std::pair<double, double>> history;
+  SolveStatus status = SolveStatus::Feasible;  // TimeLimit / Interrupted when `stop` cut it
+  std::vector<int> grid_points;                // grid only: points per free axis
+};
+
+GlobalResult global_layout_search(const LayoutProxy& proxy, const LayoutSpace& space,
+                                  const GlobalOptions& options, const Termination& stop);
+
+}  // namespace duet

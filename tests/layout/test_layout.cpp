@@ -1,0 +1,255 @@
+// Cell layout design (papers/layout.md): the layout space, the fixed-sequence NLP and its
+// derivatives, Ipopt against SLSQP, the global stage, and the driver's guarantees.
+#include <catch2/catch.hpp>
+#include <cmath>
+
+#include "model/generators.hpp"
+#include "model/relaxation.hpp"
+#include "model/verify.hpp"
+#include "solvers/bounds/heuristic.hpp"
+#include "solvers/layout/design.hpp"
+#include "solvers/layout/global.hpp"
+#include "solvers/layout/local.hpp"
+#include "solvers/layout/nlp.hpp"
+#include "solvers/layout/proxy.hpp"
+
+using namespace duet;
+
+namespace {
+
+std::vector<std::vector<int>> relaxation_tours(const Instance& cell, long iterations = 300) {
+  return solve_heuristic(relaxation_of(cell), {7, iterations}).solution.tours;
+}
+
+double max_travel_difference(const Instance& a, const Instance& b) {
+  double worst = 0.0;
+  for (int arm = 0; arm < kArms; ++arm) {
+    if (a.nodes(arm).travel.size() != b.nodes(arm).travel.size()) return 1e300;
+    for (std::size_t k = 0; k < a.nodes(arm).travel.size(); ++k)
+      worst = std::max(worst, std::abs(a.nodes(arm).travel[k] - b.nodes(arm).travel[k]));
+  }
+  return worst;
+}
+
+// Central differences of every constraint against the analytic Jacobian, column by column.
+double worst_jacobian_error(const FixedSequenceNlp& nlp, const std::vector<double>& x) {
+  std::vector<double> values;
+  nlp.jacobian(x, values);
+  std::vector<double> dense(static_cast<std::size_t>(nlp.num_constraints() * nlp.num_variables()));
+  for (std::size_t e = 0; e < values.size(); ++e)
+    dense[static_cast<std::size_t>(nlp.jacobian_rows()[e] * nlp.num_variables() +
+                                   nlp.jacobian_cols()[e])] += values[e];
+  double worst = 0.0;
+  const double h = 1e-6;
+  for (int c = 0; c < nlp.num_variables(); ++c) {
+    std::vector<double> up = x, down = x;
+    up[c] += h;
+    down[c] -= h;
+    std::vector<double> gu, gd;
+    nlp.constraints(up, gu);
+    nlp.constraints(down, gd);
+    for (int r = 0; r < nlp.num_constraints(); ++r) {
+      const double fd = (gu[r] - gd[r]) / (2 * h);
+      const double an = dense[static_cast<std::size_t>(r * nlp.num_variables() + c)];
+      worst = std::max(worst, std::abs(fd - an) / std::max(1.0, std::abs(fd)));
+    }
+  }
+  return worst;
+}
+
+}  // namespace
+
+TEST_CASE("layout space: today's layout is the given cell; bases and board moves agree",
+          "[layout][fast]") {
+  const Instance today = paper102();
+  const LayoutSpace bases(today, LayoutVary::Bases);
+  REQUIRE(bases.size() == 6);
+  CHECK(bases.contains(bases.today()));
+  CHECK(apply_layout(today, bases, bases.today()).fingerprint() == today.fingerprint());
+  // Default region: +-400 mm around each base, y not above 0 (the table is at y > 0).
+  CHECK(bases.ranges()[0].lo == -700.0);
+  CHECK(bases.ranges()[0].hi == 100.0);
+  CHECK(bases.ranges()[1].lo == -400.0);
+  CHECK(bases.ranges()[1].hi == 0.0);
+
+  // Shifting both bases by -d is the same cell, seen from the arms, as shifting the board by
+  // +d (paper102's homes are tool points, which move with their bases).
+  const LayoutSpace board(today, LayoutVary::Board);
+  std::vector<double> xb = bases.today();
+  xb[0] += 8.0;
+  xb[3] += 8.0;
+  xb[1] -= 4.0;
+  xb[4] -= 4.0;
+  const Instance moved_bases = apply_layout(today, bases, xb);
+  const Instance moved_board = apply_layout(today, board, {-8.0, 4.0, 0.0});
+  CHECK(max_travel_difference(moved_bases, moved_board) < 1e-9);
+  CHECK(max_travel_difference(moved_bases, today) > 1e-3);  // and not today's cell
+
+  // A mount turns the arm's q1 limits and its tool-point home with it.
+  std::vector<double> turned = bases.today();
+  turned[2] = 30.0;
+  const Instance t = apply_layout(today, bases, turned);
+  CHECK(to_degrees(t.arm(0).limits[0].lo) == Approx(to_degrees(today.arm(0).limits[0].lo) + 30));
+  CHECK(t.arm(0).home.q1 == Approx(today.arm(0).home.q1 + degrees(30).value()));
+  CHECK(t.arm(0).home.q2 == Approx(today.arm(0).home.q2));
+  CHECK((*t.home_point(0) - t.arm(0).base).norm() ==
+        Approx((*today.home_point(0) - today.arm(0).base).norm()));
+}
+
+TEST_CASE("layout spec: ranges, fixed variables and one-line errors naming the field",
+          "[layout][fast]") {
+  const Instance today = paper102();
+  using nlohmann::json;
+  const LayoutSpace s = LayoutSpace::from_spec(
+      today, json::parse(R"({"vary": "bases", "region": {"A": {"x": [-350, -250],
+        "mount_deg": [0, 0]}}})"),
+      nullptr);
+  CHECK(s.ranges()[0].lo == -350.0);
+  CHECK(s.ranges()[2].fixed());
+  CHECK(s.ranges()[3].lo == -100.0);  // B keeps the default
+  auto error = [&](const char* text) {
+    try {
+      (void)LayoutSpace::from_spec(today, json::parse(text), nullptr);
+    } catch (const InputError& e) {
+      return std::string(e.what());
+    }
+    return std::string("no error");
+  };
+  CHECK(error(R"({"region": {"A": {"x": [1, 0]}}})") == "region.A.x: lo must not exceed hi");
+  CHECK(error(R"({"region": {"A": {"z": [1, 2]}}})") == "region.A.z: unknown field");
+  CHECK(error(R"({"region": {"A": {"x": [1]}}})") == "region.A.x: expected [lo, hi]");
+  CHECK(error(R"({"vary": "arms"})") == "vary: expected \"bases\" or \"board\"");
+  CHECK(error(R"({"region": {"board": {"x": [0, 1]}}})") ==
+        "region.board: given, but --vary is bases (it has no effect)");
+  CHECK(error(R"({"region": {"A": {"mount_deg": [-400, 0]}}})") ==
+        "region.A.mount_deg: must lie within [-360, 360]");
+}
+
+TEST_CASE("fixed-sequence NLP: analytic Jacobian matches finite differences", "[layout][fast]") {
+  const Instance today = paper102();
+  const auto tours = relaxation_tours(today);
+  for (const LayoutVary vary : {LayoutVary::Bases, LayoutVary::Board}) {
+    INFO(to_string(vary));
+    const LayoutSpace space(today, vary);
+    const FixedSequenceNlp nlp(today, space, tours, space.today());
+    std::vector<double> x = nlp.start();
+    CHECK(worst_jacobian_error(nlp, x) < 1e-5);
+    // Away from the start too (the layout part moved, t and z as they are).
+    for (int k = 0; k < space.size(); ++k) x[k] += 0.01 * (k % 2 ? 1 : -1);
+    CHECK(worst_jacobian_error(nlp, x) < 1e-5);
+  }
+}
+
+TEST_CASE("fixed-sequence NLP: its start is feasible and its value the tours' busy time",
+          "[layout][fast]") {
+  const Instance today = paper102();
+  const auto tours = relaxation_tours(today);
+  const LayoutSpace space(today, LayoutVary::Bases);
+  const FixedSequenceNlp nlp(today, space, tours, space.today());
+  const std::vector<double> x = nlp.start();
+  CHECK(nlp_violation(nlp, x) <= 1e-12);
+  const double exact = tours_busy_time(today, tours);
+  // The smoothing adds at most T(eps) per move and never subtracts.
+  const double per_move =
+      smoothed_joint_time(today.arm(0).joints[0], 0.0, FixedSequenceNlp::kDefaultEps, nullptr);
+  CHECK(nlp.objective(x) >= exact - 1e-9);
+  CHECK(nlp.objective(x) <= exact + 110 * per_move);
+  // The smoothed trapezoid is never below the true one and approaches it.
+  for (double dq : {-2.0, -0.3, -1e-3, 0.0, 1e-5, 0.2, 1.7}) {
+    const JointDynamics j = today.arm(0).joints[1];
+    const double t = joint_time(j, Radians(dq)).value();
+    const double s = smoothed_joint_time(j, dq, 1e-4, nullptr);
+    CHECK(s >= t - 1e-15);
+    CHECK(s <= t + joint_time(j, Radians(1e-4)).value() + 1e-12);
+  }
+}
+
+TEST_CASE("fixed-sequence NLP: Ipopt and NLopt's SLSQP reach the same optimum", "[layout]") {
+  // A small cell, so that SLSQP's dense algebra is quick; both start from today's layout.
+  const Instance today = random_cell(8, 3, 0.0);
+  const auto tours = relaxation_tours(today);
+  for (const LayoutVary vary : {LayoutVary::Bases, LayoutVary::Board}) {
+    INFO(to_string(vary));
+    const LayoutSpace space(today, vary);
+    const FixedSequenceNlp nlp(today, space, tours, space.today());
+    const LocalNlpResult ip = solve_with_ipopt(nlp, {}, Termination::never());
+    const LocalNlpResult sq = solve_with_slsqp(nlp, {}, Termination::never());
+    INFO("ipopt " << ip.objective << " (" << ip.message << "), slsqp " << sq.objective << " ("
+                  << sq.message << ")");
+    CHECK(ip.status == SolveStatus::Optimal);
+    CHECK(sq.status == SolveStatus::Optimal);
+    CHECK(nlp_violation(nlp, ip.x) < 1e-6);
+    CHECK(nlp_violation(nlp, sq.x) < 1e-6);
+    CHECK(ip.objective < nlp.objective(nlp.start()));  // it moved
+    // The same optimal value (the layout itself need not be unique: the faster arm's
+    // variables are free within its constraints).
+    CHECK(ip.objective == Approx(sq.objective).epsilon(1e-4));
+  }
+}
+
+TEST_CASE("global stage: starts from today, never worse by the proxy, deterministic", "[layout]") {
+  const Instance today = paper102();
+  const LayoutSpace space(today, LayoutVary::Bases);
+  const LayoutProxy proxy(today, space, {1, 100});
+  for (const GlobalMethod m : {GlobalMethod::DirectL, GlobalMethod::Crs2, GlobalMethod::Grid}) {
+    INFO(to_string(m));
+    GlobalOptions o;
+    o.method = m;
+    o.evaluations = 70;
+    const GlobalResult a = global_layout_search(proxy, space, o, Termination::never());
+    const GlobalResult b = global_layout_search(proxy, space, o, Termination::never());
+    CHECK(a.evaluations <= 70);
+    CHECK(a.best == b.best);
+    REQUIRE(a.best_value.feasible);
+    CHECK(a.best_value.value <= proxy.today_value());
+    CHECK(space.contains(a.best));
+    if (m == GlobalMethod::Grid) CHECK(a.grid_points == std::vector<int>(6, 2));  // 3 * 2^5 > 69
+  }
+}
+
+TEST_CASE("design_layout: an infeasible region is a one-line error naming the region",
+          "[layout][fast]") {
+  const Instance today = paper102();
+  const nlohmann::json far = nlohmann::json::parse(
+      R"({"region": {"A": {"x": [4000, 4100], "y": [0, 0]}, "B": {"x": [5000, 5100]}}})");
+  const LayoutSpace space = LayoutSpace::from_spec(today, far, nullptr);
+  LayoutOptions o;
+  o.solve_time = 1;
+  try {
+    (void)design_layout(today, space, o, {});
+    FAIL("no error");
+  } catch (const InputError& e) {
+    CHECK(e.field() == "region");
+    CHECK(std::string(e.what()).find("beyond the reach of every allowed arm") != std::string::npos);
+  }
+}
+
+TEST_CASE("design_layout: never worse than today's verified makespan; the cell validates",
+          "[layout]") {
+  for (const std::uint64_t seed : {1, 2}) {
+    const Instance today = random_cell(14, seed, 0.3);
+    const LayoutSpace space(today, LayoutVary::Bases);
+    LayoutOptions o;
+    o.evaluations = 60;
+    o.solve_time = 1.0;
+    o.rounds = 3;
+    o.seed = seed;
+    const LayoutResult r = design_layout(today, space, o, {});
+    REQUIRE(r.today.solve);
+    REQUIRE(r.chosen);
+    const CellReport& chosen = r.chosen_report();
+    REQUIRE(chosen.solve);
+    CHECK(chosen.solve->makespan() <= r.today.solve->makespan());
+    CHECK(r.wrote_candidate == r.improved);  // the default region holds today's layout
+    // The written cell reads back as itself and its plan verifies there.
+    const Instance back = Instance::from_text(r.chosen->to_json().dump());
+    CHECK(back.fingerprint() == r.chosen->fingerprint());
+    const ConflictRelation relation(back, {});
+    CHECK(
+        verify_schedule(back, relation, chosen.solve->file.plan, chosen.solve->file.schedule).ok());
+    for (const LayoutRound& lr : r.rounds) {
+      CHECK(lr.after_nlp <= lr.before);  // the NLP step never makes the proxy worse
+      CHECK(lr.after_sequence <= lr.after_nlp);
+    }
+  }
+}
