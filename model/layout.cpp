@@ -201,36 +201,34 @@ Instance apply_layout(const Instance& today, const LayoutSpace& space, const std
     throw std::invalid_argument("apply_layout: wrong number of layout variables");
   for (double v : x)
     if (!std::isfinite(v)) throw InstanceError("layout", "a layout variable is not finite");
+  // Edited in the file's own units and read back, so that the cell is exactly what its file
+  // says (angles are degrees in the file; adding in radians would not round-trip).
+  json j = today.to_json();
   const Placement p = space.placement(x);
-  std::array<ArmModel, kArms> arms;
-  std::array<std::optional<Vec2>, kArms> homes;
-  for (int a = 0; a < kArms; ++a) {
-    const ArmModel& given = today.arm(a);
-    ArmModel& arm = arms[a];
-    arm = given;
-    const double turn = p.mount[a].value();
-    arm.base = p.base[a];
-    arm.limits[0] = {given.limits[0].lo + Radians(turn), given.limits[0].hi + Radians(turn)};
-    const std::string field = std::string("arms.") + arm_name(a) + ".joint_limits_deg[0]";
-    for (Radians q : {arm.limits[0].lo, arm.limits[0].hi})
-      if (!(std::abs(to_degrees(q)) <= limits::kMaxJointDeg))
-        throw InstanceError(field, "the mount turns the q1 limits beyond +-720 deg");
-    arm.home.q1 = given.home.q1 + turn;
-    if (const auto& hp = today.home_point(a)) homes[a] = arm.base + rotate(*hp - given.base, turn);
+  if (space.vary() == LayoutVary::Bases) {
+    for (int a = 0; a < kArms; ++a) {
+      json& arm = j["arms"][std::string(1, arm_name(a))];
+      const double turn_deg = x[3 * static_cast<std::size_t>(a) + 2];
+      arm["base"] = {p.base[a].x(), p.base[a].y()};
+      for (json& limit : arm["joint_limits_deg"][0]) limit = limit.get<double>() + turn_deg;
+      json& home = arm["home"];
+      if (home.contains("point")) {
+        const Vec2 given(home["point"][0].get<double>(), home["point"][1].get<double>());
+        const Vec2 moved = p.base[a] + rotate(given - today.arm(a).base, p.mount[a].value());
+        home["point"] = {moved.x(), moved.y()};
+      } else {
+        home["joints_deg"][0] = home["joints_deg"][0].get<double>() + turn_deg;
+      }
+    }
+  } else {
+    for (json& t : j["tasks"]) {
+      const Vec2 moved = p.task_point(Vec2(t["x"].get<double>(), t["y"].get<double>()));
+      t["x"] = moved.x();
+      t["y"] = moved.y();
+    }
   }
-  std::vector<Task> tasks = today.tasks();
-  for (Task& t : tasks) {
-    t.point = p.task_point(t.point);
-    for (double c : {t.point.x(), t.point.y()})
-      if (!(std::abs(c) <= limits::kMaxCoordinate))
-        throw InstanceError("tasks", "the board moves a task beyond +-1e6 mm");
-  }
-  return {name.empty() ? today.name() : name,
-          arms,
-          homes,
-          std::move(tasks),
-          today.safety_margin(),
-          today.return_home()};
+  if (!name.empty()) j["name"] = name;
+  return Instance::from_json(j);
 }
 
 }  // namespace duet

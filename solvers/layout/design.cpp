@@ -1,7 +1,9 @@
 #include "solvers/layout/design.hpp"
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <limits>
 #include <ostream>
 #include <sstream>
 
@@ -183,71 +185,88 @@ LayoutResult design_layout(const Instance& today, const LayoutSpace& space,
   std::vector<double> best = r.global.best;
   double best_proxy = proxy.penalized(r.global.best_value);
 
-  // 3. Local stage: layout with fixed sequences, then sequences with fixed layout.
+  // 3. Local stage, from each start: layout with fixed sequences, then sequences with fixed
+  // layout. The NLP is local, and the proxy's best basin need not be the NLP's: the starts are
+  // the global stage's best layouts and today's.
   if (options.method == LayoutMethod::Nlopt && options.local != LocalMethod::None &&
       r.global.best_value.feasible && !overall.should_stop()) {
     const Termination local_stop =
         overall ||
         Termination::after_seconds(std::max(0.0, overall.remaining_seconds() - options.solve_time));
-    Instance cell = apply_layout(today, space, best);
-    std::vector<std::vector<int>> tours = r.global.best_value.tours;
-    double current = tours_busy_time(cell, tours);
-    const HeuristicResult first = solve_heuristic(
-        relaxation_of(cell),
-        {derive_seed(options.seed, "layout tours"), options.sequence_iterations}, local_stop);
-    if (first.evaluation.makespan < current) {
-      tours = first.solution.tours;
-      current = first.evaluation.makespan;
-    }
-    note("local", current);
-    for (int round = 0; round < options.rounds && !local_stop.should_stop(); ++round) {
-      LayoutRound lr;
-      lr.before = current;
-      const FixedSequenceNlp nlp(today, space, tours, best);
-      lr.nlp = options.local == LocalMethod::Ipopt ? solve_with_ipopt(nlp, {}, local_stop)
-                                                   : solve_with_slsqp(nlp, {}, local_stop);
-      const std::vector<double> target = nlp.layout_of(lr.nlp.x);
-      // Keep the step only if the exact busy time of the same tours drops; else halve it.
-      for (double step = 1.0; step >= 1.0 / 16.0 && !lr.nlp_accepted; step /= 2.0) {
-        std::vector<double> x(best.size());
-        for (std::size_t k = 0; k < x.size(); ++k) x[k] = best[k] + step * (target[k] - best[k]);
-        x = space.clamp(x);
-        if (layout_violation(today, space, x) > 0.0) continue;
-        try {
-          Instance moved = apply_layout(today, space, x);
-          if (unservable_tasks(moved) > 0) continue;
-          const double busy = tours_busy_time(moved, tours);
-          if (busy < current * (1.0 - 1e-12)) {
-            best = x;
-            current = busy;
-            cell = std::move(moved);
-            lr.nlp_accepted = true;
+    std::vector<const GlobalResult::Candidate*> starts;
+    const GlobalResult::Candidate* at_today = r.global.first ? &*r.global.first : nullptr;
+    const int others = options.local_starts - (at_today ? 1 : 0);
+    for (const GlobalResult::Candidate& c : r.global.top)
+      if (c.layout != space.clamp(space.today()) && static_cast<int>(starts.size()) < others)
+        starts.push_back(&c);
+    if (at_today) starts.push_back(at_today);
+    double best_local = std::numeric_limits<double>::infinity();
+    for (std::size_t k = 0; k < starts.size() && !local_stop.should_stop(); ++k) {
+      std::vector<double> x = starts[k]->layout;
+      Instance cell = apply_layout(today, space, x);
+      std::vector<std::vector<int>> tours = starts[k]->value.tours;
+      double current = tours_busy_time(cell, tours);
+      const HeuristicResult first = solve_heuristic(
+          relaxation_of(cell),
+          {derive_seed(options.seed, "layout tours"), options.sequence_iterations}, local_stop);
+      if (first.evaluation.makespan < current) {
+        tours = first.solution.tours;
+        current = first.evaluation.makespan;
+      }
+      for (int round = 0; round < options.rounds && !local_stop.should_stop(); ++round) {
+        LayoutRound lr;
+        lr.start = static_cast<int>(k);
+        lr.before = current;
+        const FixedSequenceNlp nlp(today, space, tours, x);
+        lr.nlp = options.local == LocalMethod::Ipopt ? solve_with_ipopt(nlp, {}, local_stop)
+                                                     : solve_with_slsqp(nlp, {}, local_stop);
+        const std::vector<double> target = nlp.layout_of(lr.nlp.x);
+        // Keep the step only if the exact busy time of the same tours drops; else halve it.
+        for (double step = 1.0; step >= 1.0 / 16.0 && !lr.nlp_accepted; step /= 2.0) {
+          std::vector<double> y(x.size());
+          for (std::size_t v = 0; v < y.size(); ++v) y[v] = x[v] + step * (target[v] - x[v]);
+          y = space.clamp(y);
+          if (layout_violation(today, space, y) > 0.0) continue;
+          try {
+            Instance moved = apply_layout(today, space, y);
+            if (unservable_tasks(moved) > 0) continue;
+            const double busy = tours_busy_time(moved, tours);
+            if (busy < current * (1.0 - 1e-12)) {
+              x = y;
+              current = busy;
+              cell = std::move(moved);
+              lr.nlp_accepted = true;
+            }
+          } catch (const InputError&) {
           }
-        } catch (const InputError&) {
         }
+        lr.after_nlp = current;
+        const HeuristicResult h =
+            solve_heuristic(relaxation_of(cell),
+                            {derive_seed(options.seed, "layout round " + std::to_string(round)),
+                             options.sequence_iterations},
+                            local_stop);
+        if (h.evaluation.makespan < current * (1.0 - 1e-12)) {
+          tours = h.solution.tours;
+          current = h.evaluation.makespan;
+          lr.tours_replaced = true;
+        }
+        lr.after_sequence = current;
+        if (log)
+          *log << "layout: start " << k + 1 << " round " << round + 1 << ": " << lr.before << " -> "
+               << lr.after_nlp << " (" << (lr.nlp_accepted ? "NLP step kept" : "NLP step rejected")
+               << ", " << lr.nlp.message << ") -> " << current << " s\n";
+        const bool stalled = lr.before - current <= 1e-6 * lr.before;
+        r.rounds.push_back(std::move(lr));
+        if (stalled) break;
       }
-      lr.after_nlp = current;
-      const HeuristicResult h =
-          solve_heuristic(relaxation_of(cell),
-                          {derive_seed(options.seed, "layout round " + std::to_string(round)),
-                           options.sequence_iterations},
-                          local_stop);
-      if (h.evaluation.makespan < current * (1.0 - 1e-12)) {
-        tours = h.solution.tours;
-        current = h.evaluation.makespan;
-        lr.tours_replaced = true;
+      if (current < best_local) {
+        best_local = current;
+        best = x;
+        note("local", current);
       }
-      lr.after_sequence = current;
-      note("local", current);
-      if (log)
-        *log << "layout: round " << round + 1 << ": " << lr.before << " -> " << lr.after_nlp << " ("
-             << (lr.nlp_accepted ? "NLP step kept" : "NLP step rejected") << ", " << lr.nlp.message
-             << ") -> " << current << " s\n";
-      const bool stalled = lr.before - current <= 1e-6 * lr.before;
-      r.rounds.push_back(std::move(lr));
-      if (stalled) break;
     }
-    best_proxy = current;
+    best_proxy = best_local;
   }
 
   // 4. The chosen cell, verified with the same budget as today's (or briefly after a stop).
@@ -298,7 +317,8 @@ nlohmann::json cell_json(const LayoutSpace& space, const CellReport& c) {
 nlohmann::json layout_json(const LayoutSpace& space, const LayoutResult& r) {
   nlohmann::json rounds = nlohmann::json::array();
   for (const LayoutRound& lr : r.rounds)
-    rounds.push_back({{"before", lr.before},
+    rounds.push_back({{"start", lr.start},
+                      {"before", lr.before},
                       {"after_nlp", lr.after_nlp},
                       {"after_sequence", lr.after_sequence},
                       {"nlp_accepted", lr.nlp_accepted},

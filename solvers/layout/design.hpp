@@ -4,11 +4,12 @@
 //
 //   1. today's cell: the memetic solve (verified makespan, proven bound): the incumbent;
 //   2. global stage (global.hpp): the proxy over the region, NLopt or the grid baseline;
-//   3. local stage (nlp.hpp, local.hpp), nlopt method only: from the global stage's best,
-//      alternate "layout with fixed sequences" (Ipopt or SLSQP on the NLP; a step is kept only
-//      if the tours' exact busy time drops, halving it back towards the start up to 4 times)
-//      and "sequences with fixed layout" (the relaxation's heuristic tours on the new cell,
-//      kept only if shorter) until a round gains less than 1e-6 relative, or `rounds`;
+//   3. local stage (nlp.hpp, local.hpp), nlopt method only: from each of `local_starts`
+//      layouts (the global stage's best ones and today's), alternate "layout with fixed sequences"
+//      (Ipopt or SLSQP on the NLP; a step is kept only if the tours' exact busy time drops, halving
+//      it back towards the start up to 4 times) and "sequences with fixed layout" (the relaxation's
+//      heuristic tours on the new cell, kept only if shorter) until a round gains less than 1e-6
+//      relative, or `rounds`; the start that ends with the shortest tours wins;
 //   4. the chosen cell: the memetic solve with the same budget as today's. When the region
 //      holds today's layout, the written cell is the one with the shorter verified makespan:
 //      a new layout never replaces today's unless its plan is verified faster. Otherwise the
@@ -45,7 +46,8 @@ struct LayoutOptions {
   long evaluations = 600;           // proxy evaluations of the global stage
   long proxy_iterations = 200;      // heuristic iterations of one proxy evaluation
   long sequence_iterations = 2000;  // heuristic iterations when re-sequencing (local stage)
-  int rounds = 8;                   // alternations of the local stage
+  int rounds = 8;                   // alternations of the local stage, per start
+  int local_starts = 3;             // local stage starts (the global stage\'s best, today's)
   double solve_time = 60.0;         // s, each verified memetic solve (today's, the new cell's)
   double time_limit = 290.0;        // s, everything
   std::uint64_t seed = 1;
@@ -57,6 +59,7 @@ struct LayoutOptions {
 };
 
 struct LayoutRound {
+  int start = 0;           // which local start (0: the global stage's best)
   double before = 0.0;     // the tours' busy time at the round's start
   double after_nlp = 0.0;  // after the fixed-sequence NLP step (the start when rejected)
   double after_sequence = 0.0;
@@ -75,7 +78,7 @@ struct CellReport {
 struct LayoutResult {
   SolveStatus status = SolveStatus::Feasible;  // TimeLimit / Interrupted when cut short
   CellReport today;
-  CellReport candidate;            // the search's best layout, verified
+  CellReport candidate;          // the search's best layout, verified
   bool improved = false;         // the candidate's verified makespan beats today's
   bool wrote_candidate = false;  // chosen is the candidate (improved, or today's layout lies
                                  // outside the region), else today's cell

@@ -1,5 +1,6 @@
 #include "solvers/layout/global.hpp"
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <nlopt.hpp>
@@ -54,6 +55,17 @@ struct Search {
     const ProxyValue v = proxy->evaluate(x);
     ++result->evaluations;
     const double f = proxy->penalized(v);
+    if (v.feasible) {
+      auto& top = result->top;
+      const bool known =
+          std::any_of(top.begin(), top.end(), [&](const auto& c) { return c.layout == x; });
+      if (!known && (top.size() < GlobalResult::kTop || v.value < top.back().value.value)) {
+        const auto at = std::find_if(top.begin(), top.end(),
+                                     [&](const auto& c) { return v.value < c.value.value; });
+        top.insert(at, {x, v});
+        if (top.size() > GlobalResult::kTop) top.pop_back();
+      }
+    }
     if (f < best) {
       best = f;
       result->best = x;
@@ -83,6 +95,8 @@ GlobalResult global_layout_search(const LayoutProxy& proxy, const LayoutSpace& s
   for (int k = 0; k < space.size(); ++k)
     if (!space.ranges()[k].fixed()) s.free.push_back(k);
   s.evaluate(space.clamp(space.today()));  // the incumbent first
+  if (result.best_value.feasible)
+    result.first = GlobalResult::Candidate{result.best, result.best_value};
   const auto dims = static_cast<unsigned>(s.free.size());
   if (dims > 0 && !s.exhausted()) {
     if (options.method == GlobalMethod::Grid) {

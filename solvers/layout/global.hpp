@@ -7,6 +7,7 @@
 // Deterministic: DIRECT-L and the grid have no randomness; CRS2 and ISRES use NLopt's
 // generator, seeded from `seed` before each run.
 #include <cstdint>
+#include <optional>
 #include <string>
 #include <utility>
 #include <vector>
@@ -31,6 +32,14 @@ struct GlobalResult {
   GlobalMethod method = GlobalMethod::DirectL;
   std::vector<double> best;  // layout (user units)
   ProxyValue best_value;
+  // The best feasible layouts, distinct, best first (at most kTop).
+  struct Candidate {
+    std::vector<double> layout;
+    ProxyValue value;
+  };
+  static constexpr std::size_t kTop = 8;
+  std::vector<Candidate> top;
+  std::optional<Candidate> first;  // today's layout (nearest point of the region), if feasible
   long evaluations = 0;
   double seconds = 0.0;
   // (seconds since the stage began, best penalized proxy) at each improvement.

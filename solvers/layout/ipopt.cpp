@@ -62,6 +62,7 @@ class LayoutTnlp : public Ipopt::TNLP {
     std::vector<double> out;
     nlp_.constraints(load(n, x), out);
     for (Index i = 0; i < m; ++i) g[i] = out[i];
+    keep_if_best(out);
     return all_finite(out);
   }
   bool eval_jac_g(Index n, const Number* x, bool, Index, Index nele, Index* rows, Index* cols,
@@ -89,6 +90,14 @@ class LayoutTnlp : public Ipopt::TNLP {
                          const Ipopt::IpoptData*, Ipopt::IpoptCalculatedQuantities*) override {
     result_.x.assign(x, x + n);
     result_.objective = obj;
+    // A stopped or failed run ends wherever its last iterate was: the best feasible point it
+    // evaluated is the better answer then.
+    if (!best_.empty() &&
+        (status != Ipopt::SUCCESS || nlp_violation(nlp_, result_.x) > kFeasible) &&
+        best_value_ < result_.objective) {
+      result_.x = best_;
+      result_.objective = best_value_;
+    }
     switch (status) {
       case Ipopt::SUCCESS:
       case Ipopt::STOP_AT_ACCEPTABLE_POINT:
@@ -121,6 +130,18 @@ class LayoutTnlp : public Ipopt::TNLP {
       if (!std::isfinite(d)) return false;
     return true;
   }
+  static constexpr double kFeasible = 1e-7;
+  // Records x_ (just evaluated into g) if it is feasible and the best so far.
+  void keep_if_best(const std::vector<double>& g) {
+    const double f = nlp_.objective(x_);
+    if (!(f < best_value_)) return;
+    for (std::size_t i = 0; i < x_.size(); ++i)
+      if (x_[i] < nlp_.x_lo()[i] - kFeasible || x_[i] > nlp_.x_hi()[i] + kFeasible) return;
+    for (std::size_t i = 0; i < g.size(); ++i)
+      if (!(g[i] >= nlp_.g_lo()[i] - kFeasible && g[i] <= nlp_.g_hi()[i] + kFeasible)) return;
+    best_ = x_;
+    best_value_ = f;
+  }
   const std::vector<double>& load(Index n, const Number* x) {
     for (Index i = 0; i < n; ++i) x_[i] = x[i];
     return x_;
@@ -130,6 +151,8 @@ class LayoutTnlp : public Ipopt::TNLP {
   const Termination& stop_;
   LocalNlpResult& result_;
   std::vector<double> x_;
+  std::vector<double> best_;
+  double best_value_ = std::numeric_limits<double>::infinity();
 };
 
 }  // namespace
@@ -145,6 +168,9 @@ LocalNlpResult solve_with_ipopt(const FixedSequenceNlp& nlp, const LocalNlpOptio
   o.SetIntegerValue("print_level", 0);
   o.SetStringValue("sb", "yes");  // no banner on stdout
   o.SetStringValue("hessian_approximation", "limited-memory");
+  // A longer quasi-Newton memory than the default 6: on paper102 (111 variables) it converges
+  // in about 1 s where 6 pairs took 3000 iterations (19 s).
+  o.SetIntegerValue("limited_memory_max_history", 50);
   o.SetNumericValue("tol", options.tolerance);
   o.SetIntegerValue("max_iter", options.max_iterations);
   const double left = stop.remaining_seconds();

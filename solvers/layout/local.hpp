@@ -14,8 +14,8 @@
 namespace duet {
 
 struct LocalNlpOptions {
-  double tolerance = 1e-8;   // Ipopt's tol; SLSQP's relative x and f tolerances are 1e-2 times it
-  int max_iterations = 300;  // Ipopt iterations; SLSQP evaluations are 20 times this
+  double tolerance = 1e-8;    // Ipopt's tol; SLSQP's relative x and f tolerances are 1e-2 times it
+  int max_iterations = 1000;  // Ipopt iterations; SLSQP evaluations are 20 times this
 };
 
 struct LocalNlpResult {

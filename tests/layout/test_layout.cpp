@@ -5,6 +5,7 @@
 
 #include "model/generators.hpp"
 #include "model/relaxation.hpp"
+#include "model/rng.hpp"
 #include "model/verify.hpp"
 #include "solvers/bounds/heuristic.hpp"
 #include "solvers/layout/design.hpp"
@@ -94,6 +95,31 @@ TEST_CASE("layout space: today's layout is the given cell; bases and board moves
   CHECK(t.arm(0).home.q2 == Approx(today.arm(0).home.q2));
   CHECK((*t.home_point(0) - t.arm(0).base).norm() ==
         Approx((*today.home_point(0) - today.arm(0).base).norm()));
+}
+
+TEST_CASE("layout cells read back from their files exactly", "[layout][fast]") {
+  // Found by duet layout on paper102: a mount added in radians wrote limits that read back as
+  // other radians, so the written cell was not the cell solved.
+  const Instance today = paper102();
+  for (const LayoutVary vary : {LayoutVary::Bases, LayoutVary::Board}) {
+    const LayoutSpace space(today, vary);
+    Rng rng(5);
+    int checked = 0;
+    for (int k = 0; k < 60; ++k) {
+      std::vector<double> x(space.size());
+      for (int v = 0; v < space.size(); ++v)  // near today's layout, where most cells validate
+        x[v] = space.today()[v] +
+               rng.uniform(-0.05, 0.05) * (space.ranges()[v].hi - space.ranges()[v].lo);
+      x = space.clamp(x);
+      try {
+        const Instance cell = apply_layout(today, space, x);
+        CHECK(Instance::from_text(cell.to_json().dump()).fingerprint() == cell.fingerprint());
+        ++checked;
+      } catch (const InputError&) {  // a layout that reaches too little: not a cell
+      }
+    }
+    CHECK(checked >= 20);
+  }
 }
 
 TEST_CASE("layout spec: ranges, fixed variables and one-line errors naming the field",
