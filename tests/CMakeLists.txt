@@ -2,6 +2,17 @@
 # so that `ctest -j2` uses both cores.
 file(GLOB_RECURSE DUET_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*/*.cpp)
 list(FILTER DUET_TEST_SOURCES EXCLUDE REGEX "/tests/fuzz/")  # libFuzzer targets: fuzz/
+if(DUET_SANITIZE)
+  # The sanitizer build compiles only the files it runs: those with a [fast] test, and the
+  # helpers (files without a test case).
+  foreach(source ${DUET_TEST_SOURCES})
+    set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${source})  # tags may change
+    file(READ ${source} text)
+    if(text MATCHES "TEST_CASE\\(" AND NOT text MATCHES "\\[fast\\]")
+      list(REMOVE_ITEM DUET_TEST_SOURCES ${source})
+    endif()
+  endforeach()
+endif()
 add_executable(duet_tests main.cpp ${DUET_TEST_SOURCES})
 target_include_directories(duet_tests PRIVATE ${DUET_ROOT})
 target_link_libraries(duet_tests PRIVATE duet_model duet_plot duet_timing duet_paper duet_bounds duet_search duet_pipeline duet_layout duet_bench_support Catch2::Catch2)

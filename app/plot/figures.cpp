@@ -604,8 +604,12 @@ Svg convergence_svg(const std::string& title, const std::vector<Series>& series)
       last = v;
     }
     if (pts.empty()) continue;
+    const std::size_t improvements = pts.size();
+    pts.emplace_back(X(tmax), Y(last));  // best so far until the end of the run
     svg.polyline(pts,
                  {{"class", "series"}, {"fill", "none"}, {"stroke", c}, {"stroke-width", "2"}});
+    for (std::size_t p = 0; p < improvements; p += 2)  // the improvements (corners between)
+      svg.circle(pts[p].first, pts[p].second, 3, {{"fill", c}});
     svg.line(left + pw + 14, ly, left + pw + 34, ly, {{"stroke", c}, {"stroke-width", "2"}});
     svg.text(left + pw + 40, ly + 4, series[k].name, {{"font-size", "11"}, {"fill", kInk}});
     ly += 18;
