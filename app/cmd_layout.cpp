@@ -89,7 +89,12 @@ void run(const LayoutFlags& f) {
     throw std::logic_error("duet layout: the written cell does not read back as itself");
   write_file_atomic(f.out, text);
   const CellReport& chosen = r.chosen_report();
-  if (!f.plan.empty() && chosen.solve) write_plan_file(*r.chosen, chosen.solve->file, f.plan);
+  if (!f.plan.empty()) {
+    if (chosen.solve)
+      write_plan_file(*r.chosen, chosen.solve->file, f.plan);
+    else
+      std::cerr << "duet layout: no verified plan of the written cell: --plan not written\n";
+  }
   if (!f.figure.empty()) {
     std::vector<plot::Series> series;
     for (const auto& p : r.history) {
@@ -123,9 +128,10 @@ void run(const LayoutFlags& f) {
   };
   line("today's cell", r.today);
   line("new cell", r.candidate);
-  std::cout << "layout:";
+  const CellReport& shown = r.wrote_candidate ? r.candidate : r.today;
+  std::cout << (r.wrote_candidate ? "new layout:" : "layout (today's):");
   for (int k = 0; k < space.size(); ++k)
-    std::cout << " " << space.names()[k] << "=" << r.candidate.layout[k];
+    std::cout << " " << space.names()[k] << "=" << shown.layout[k];
   std::cout << "\n"
             << (r.wrote_candidate ? (r.improved ? "the new cell" : "the region's best cell")
                                   : "today's cell (no verified improvement)")

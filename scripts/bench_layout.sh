@@ -19,7 +19,7 @@ for spec in "50 0" "50 0.3" "200 0" "200 0.3"; do
   "$duet" generate random --tasks "$1" --seed 1 --restricted "$2" --out "$f" 2>/dev/null
   instances+=("$f")
 done
-echo "| cell | seed | method | today: makespan (LB) | new: makespan (LB, gap) | reduction | proxy today -> new | evaluations | wall |"
+echo "| cell | seed | method | today: makespan (LB) | new: makespan (LB, gap) | reduction | proxy today -> new | evaluations (feasible) | wall |"
 echo "| --- | --- | --- | --- | --- | --- | --- | --- | --- |"
 for inst in "${instances[@]}"; do
   for seed in "${seeds[@]}"; do
@@ -38,7 +38,7 @@ gap = f"{100 * w['gap']:.2f} %" if w.get("gap") is not None else "-"
 red = 100 * (1 - w["makespan"] / t["makespan"])
 print(f"| {name} | {sys.argv[3]} | {sys.argv[4]} | {t['makespan']:.3f} ({lb(t)}) | "
       f"{w['makespan']:.3f} ({lb(w)}, {gap}) | {red:.2f} % | {t['proxy']:.3f} -> {n['proxy']:.3f} | "
-      f"{j['global']['evaluations']} | {float(sys.argv[6]) - float(sys.argv[5]):.0f} s |")
+      f"{j['global']['evaluations']} ({j['global']['feasible']}) | {float(sys.argv[6]) - float(sys.argv[5]):.0f} s |")
 PY
     done
   done

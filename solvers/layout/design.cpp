@@ -71,6 +71,16 @@ void check_region_reach(const Instance& today, const LayoutSpace& space) {
   }
 }
 
+// "NAME-layout", the name cut (at a UTF-8 boundary) so that it stays within the 200 bytes an
+// instance name may have.
+std::string layout_name(const std::string& name) {
+  const std::string suffix = "-layout";
+  std::size_t keep = std::min(name.size(), 200 - suffix.size());
+  while (keep > 0 && keep < name.size() && (static_cast<unsigned char>(name[keep]) & 0xC0) == 0x80)
+    --keep;
+  return name.substr(0, keep) + suffix;
+}
+
 }  // namespace
 
 OptionTable LayoutOptions::table() {
@@ -115,9 +125,9 @@ LayoutResult design_layout(const Instance& today, const LayoutSpace& space,
                      "duet layout needs closed tours (true): its proxy and its NLP are the "
                      "relaxation's tours");
   const Clock::time_point t0 = control.start;
+  // after_seconds takes +inf (no limit) as "never"; the clock started at control.start.
   const Termination overall =
-      control.stop || Termination::at(t0 + std::chrono::duration_cast<Clock::duration>(
-                                               std::chrono::duration<double>(options.time_limit)));
+      control.stop || Termination::after_seconds(options.time_limit - seconds_since(t0));
   std::ostream* log = control.progress;
   LayoutResult r;
   auto note = [&](const std::string& series, double value) {
@@ -135,7 +145,8 @@ LayoutResult design_layout(const Instance& today, const LayoutSpace& space,
       so.method = Method::Relaxation;
       so.relaxation.runs = 1;
       so.relaxation.iterations = options.sequence_iterations;
-      so.time_limit = 30.0;
+      // Bounded, as the stop asked for an answer soon; a second signal cannot cut it short.
+      so.time_limit = std::clamp(0.05 * options.time_limit, 2.0, 10.0);
       c.stop = Termination::never();
       report.solve_kind = "relaxation (after a stop)";
     } else {
@@ -167,6 +178,9 @@ LayoutResult design_layout(const Instance& today, const LayoutSpace& space,
 
   // 2. Global stage, leaving time for the local stage and the final solve.
   const double search_time = std::max(0.0, overall.remaining_seconds() - options.solve_time);
+  if (log && search_time <= 0.0 && std::isfinite(options.time_limit))
+    *log << "layout: warning: --time-limit leaves no time for the search after today's solve "
+            "and the final one's reserve (2 x --solve-time)\n";
   const Termination global_stop =
       overall || Termination::after_seconds(options.method == LayoutMethod::Grid ||
                                                     options.local == LocalMethod::None
@@ -180,10 +194,11 @@ LayoutResult design_layout(const Instance& today, const LayoutSpace& space,
   r.global = global_layout_search(proxy, space, go, global_stop);
   for (const auto& [s, v] : r.global.history) r.history.push_back({global_start + s, "global", v});
   if (log)
-    *log << "layout: " << to_string(go.method) << ": " << r.global.evaluations << " evaluations in "
-         << r.global.seconds << " s, best proxy " << proxy.penalized(r.global.best_value) << " s\n";
+    *log << "layout: " << to_string(go.method) << ": " << r.global.evaluations << " evaluations ("
+         << r.global.feasible << " feasible) in " << r.global.seconds << " s, best proxy "
+         << proxy.penalized(r.global.best_value) << " s\n";
   std::vector<double> best = r.global.best;
-  double best_proxy = proxy.penalized(r.global.best_value);
+  double best_proxy = std::numeric_limits<double>::infinity();  // the local stage's busy time
 
   // 3. Local stage, from each start: layout with fixed sequences, then sequences with fixed
   // layout. The NLP is local, and the proxy's best basin need not be the NLP's: the starts are
@@ -271,8 +286,15 @@ LayoutResult design_layout(const Instance& today, const LayoutSpace& space,
 
   // 4. The chosen cell, verified with the same budget as today's (or briefly after a stop).
   r.candidate.layout = best;
-  r.candidate.proxy = best_proxy;
-  if (!r.global.best_value.feasible)
+  r.candidate.busy = best_proxy;
+  // The proxy on the same terms as today's (the short, fixed-seed run), not the local stage's
+  // re-sequenced tours, so that "proxy today -> new" measures the layout alone.
+  r.candidate.proxy = proxy.evaluate(best).value;
+  if (!r.global.best_value.feasible && !r.global.top.empty()) {  // feasible layouts exist
+    best = r.global.top.front().layout;
+    r.candidate.layout = best;
+  }
+  if (r.global.feasible == 0)
     throw InputError("region", "none of the " + std::to_string(r.global.evaluations) +
                                    " layouts tried in the region reaches every task with an "
                                    "allowed arm, keeps the bases apart and the homes clear: "
@@ -280,7 +302,7 @@ LayoutResult design_layout(const Instance& today, const LayoutSpace& space,
   if (best == space.today()) {
     r.candidate = r.today;
   } else {
-    const Instance cell = apply_layout(today, space, best, today.name() + "-layout");
+    const Instance cell = apply_layout(today, space, best, layout_name(today.name()));
     const bool stopped = overall.should_stop();
     if (log)
       *log << "layout: solving the new cell" << (stopped ? " (briefly: stopped)" : "") << "\n";
@@ -301,6 +323,7 @@ LayoutResult design_layout(const Instance& today, const LayoutSpace& space,
 namespace {
 nlohmann::json cell_json(const LayoutSpace& space, const CellReport& c) {
   nlohmann::json j = {{"layout", space.values_json(c.layout)}, {"proxy", c.proxy}};
+  if (std::isfinite(c.busy)) j["local_busy"] = c.busy;
   if (c.solve) {
     j["makespan"] = c.solve->makespan();
     j["lower_bound"] = c.solve->lower_bound ? nlohmann::json(*c.solve->lower_bound) : nullptr;
@@ -335,10 +358,18 @@ nlohmann::json layout_json(const LayoutSpace& space, const LayoutResult& r) {
   j["new"] = cell_json(space, r.candidate);
   j["improved"] = r.improved;
   j["written"] = r.wrote_candidate ? "new" : "today";
-  if (r.today.solve && r.candidate.solve)
-    j["reduction"] = 1.0 - r.candidate.solve->makespan() / r.today.solve->makespan();
+  // Of the written cell against today's (0 when today's is written), and of the candidate.
+  const CellReport& written = r.chosen_report();
+  j["reduction"] = r.today.solve && written.solve
+                       ? nlohmann::json(1.0 - written.solve->makespan() / r.today.solve->makespan())
+                       : nlohmann::json(nullptr);
+  j["candidate_reduction"] =
+      r.today.solve && r.candidate.solve
+          ? nlohmann::json(1.0 - r.candidate.solve->makespan() / r.today.solve->makespan())
+          : nlohmann::json(nullptr);
   j["global"] = {{"method", to_string(r.global.method)},
                  {"evaluations", r.global.evaluations},
+                 {"feasible", r.global.feasible},
                  {"seconds", r.global.seconds},
                  {"grid_points", r.global.grid_points}};
   j["rounds"] = rounds;

@@ -21,6 +21,7 @@
 // a short relaxation solve (one heuristic run, timed exactly) instead. Algorithms never change
 // the instance; the chosen cell is a new Instance made by apply_layout.
 #include <cstdint>
+#include <limits>
 #include <optional>
 #include <string>
 #include <utility>
@@ -70,7 +71,10 @@ struct LayoutRound {
 
 struct CellReport {
   std::vector<double> layout;
-  double proxy = 0.0;                // the relaxation heuristic's makespan (proxy) there
+  double proxy = 0.0;  // the proxy there (the short, fixed-seed relaxation heuristic run)
+  // The local stage's value: the busy time of its final tours (longer heuristic runs and NLP
+  // steps); +inf where no local stage ran.
+  double busy = std::numeric_limits<double>::infinity();
   std::optional<SolveResult> solve;  // verified; empty when no plan was found
   std::string solve_kind;            // "memetic" or "relaxation (after a stop)"
 };

@@ -52,10 +52,14 @@ struct Search {
     return result->evaluations >= budget || stop->should_stop();
   }
   double evaluate(const std::vector<double>& x) {
-    const ProxyValue v = proxy->evaluate(x);
+    const ProxyValue v = proxy->evaluate(x, *stop);
+    // A value cut short by the stop is dropped: the result stays what an unstopped run
+    // would have found so far.
+    if (stop->should_stop()) return best;
     ++result->evaluations;
     const double f = proxy->penalized(v);
     if (v.feasible) {
+      ++result->feasible;
       auto& top = result->top;
       const bool known =
           std::any_of(top.begin(), top.end(), [&](const auto& c) { return c.layout == x; });

@@ -41,6 +41,7 @@ struct GlobalResult {
   std::vector<Candidate> top;
   std::optional<Candidate> first;  // today's layout (nearest point of the region), if feasible
   long evaluations = 0;
+  long feasible = 0;  // evaluations at feasible layouts
   double seconds = 0.0;
   // (seconds since the stage began, best penalized proxy) at each improvement.
   std::vector<std::pair<double, double>> history;

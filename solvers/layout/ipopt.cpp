@@ -90,11 +90,9 @@ class LayoutTnlp : public Ipopt::TNLP {
                          const Ipopt::IpoptData*, Ipopt::IpoptCalculatedQuantities*) override {
     result_.x.assign(x, x + n);
     result_.objective = obj;
-    // A stopped or failed run ends wherever its last iterate was: the best feasible point it
-    // evaluated is the better answer then.
-    if (!best_.empty() &&
-        (status != Ipopt::SUCCESS || nlp_violation(nlp_, result_.x) > kFeasible) &&
-        best_value_ < result_.objective) {
+    // A stopped or failed run ends wherever its last iterate was: an infeasible end gives way
+    // to the best feasible point evaluated, a feasible one to a better feasible point.
+    if (!best_.empty() && (nlp_violation(nlp_, result_.x) > kFeasible || best_value_ < obj)) {
       result_.x = best_;
       result_.objective = best_value_;
     }
@@ -179,7 +177,7 @@ LocalNlpResult solve_with_ipopt(const FixedSequenceNlp& nlp, const LocalNlpOptio
   o.SetNumericValue("bound_push", 1e-8);
   o.SetNumericValue("bound_frac", 1e-8);
   o.SetNumericValue("mu_init", 1e-4);
-  if (app->Initialize() != Ipopt::Solve_Succeeded) {
+  if (app->Initialize("") != Ipopt::Solve_Succeeded) {  // "": no ipopt.opt from the cwd
     result.message = "Ipopt did not initialize";
     return result;
   }

@@ -142,7 +142,9 @@ FixedSequenceNlp::FixedSequenceNlp(const Instance& today, const LayoutSpace& spa
   }
   if (space.vary() == LayoutVary::Bases) {
     row_separation_ = row;
-    g_lo_.push_back(1.0);  // |b_A - b_B|^2 / separation^2 >= 1
+    // |b_A - b_B|^2 / separation^2 >= 1 + 1e-6: the discs must not touch (the instance's
+    // check is strict).
+    g_lo_.push_back(1.0 + 1e-6);
     g_hi_.push_back(kInf);
     layout_entries(row++);
   }
@@ -199,7 +201,9 @@ void FixedSequenceNlp::angles(const std::vector<double>& x, int a, int v, double
   const double c2 = std::clamp(c2_true, -1.0 + 1e-12, 1.0 - 1e-12);
   const double s = arm.elbow_sign;
   const double q2raw = s * std::acos(c2);
-  const double dq2_dc2 = -s / std::sqrt(1.0 - c2 * c2);
+  // Out of reach, q2 is held at the clamped value: its derivative is 0 there (the c2 row,
+  // with its own exact derivative, pulls the point back into reach).
+  const double dq2_dc2 = c2 == c2_true ? -s / std::sqrt(1.0 - c2 * c2) : 0.0;
   const double beta = std::atan2(l2 * std::sin(q2raw), l1 + l2 * std::cos(q2raw));
   const double raw1 = std::atan2(d.y(), d.x()) - beta;
   const double dbeta_dq2 =

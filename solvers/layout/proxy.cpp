@@ -95,7 +95,19 @@ LayoutProxy::LayoutProxy(const Instance& today, const LayoutSpace& space,
     : today_(&today), space_(&space), options_(options) {
   const ProxyValue v = evaluate(space.today());
   today_value_ = v.value;
-  penalty_ = 2.0 * (v.feasible ? v.value : 1.0);
+  // Twice today's value; when today's layout is itself infeasible (a task it cannot serve),
+  // twice a bound on every feasible proxy instead, so that feasibility comes first: a tour
+  // makes n + 1 moves, none longer than its slower joint crossing its whole limit range.
+  double bound = 0.0;
+  for (const Task& t : today.tasks()) bound += t.work.value();
+  double longest = 0.0;
+  for (int a = 0; a < kArms; ++a)
+    for (int j = 0; j < 2; ++j)
+      longest = std::max(longest, joint_time(today.arm(a).joints[j],
+                                             today.arm(a).limits[j].hi - today.arm(a).limits[j].lo)
+                                      .value());
+  bound += static_cast<double>(today.num_tasks() + 1) * longest;
+  penalty_ = 2.0 * (v.feasible ? v.value : bound);
   evaluations_ = 0;
   seconds_ = 0.0;
 }

@@ -4,8 +4,9 @@
 // run with a fixed seed, so that the same layout always gets the same value. Layouts that
 // break a constraint (a task no allowed arm reaches within its limits, bases closer than
 // their discs and the margin, homes that collide, a task whose every serving pose hits the
-// other base) get a penalty instead: twice today's proxy plus the size of the violation, so
-// the search is pulled back towards feasible layouts (papers/layout.md section 2).
+// other base) get a penalty instead: twice today's proxy (or, when today's layout is itself
+// infeasible, twice a bound on every feasible proxy) plus the size of the violation, so the
+// search is pulled back towards feasible layouts (papers/layout.md section 3).
 #include <cstdint>
 #include <limits>
 #include <vector>

@@ -5,6 +5,9 @@
 #include <cmath>
 #include <limits>
 #include <nlopt.hpp>
+#include <string>
+
+#include "model/errors.hpp"
 
 #include "solvers/layout/local.hpp"
 
@@ -69,6 +72,11 @@ LocalNlpResult solve_with_slsqp(const FixedSequenceNlp& nlp, const LocalNlpOptio
                                 const Termination& stop) {
   const auto t0 = std::chrono::steady_clock::now();
   const auto n = static_cast<unsigned>(nlp.num_variables());
+  // NLopt's constraint Jacobian is dense: refuse sizes whose Jacobian would not fit easily.
+  if (static_cast<double>(n) * 2.0 * nlp.num_constraints() > 2e7)
+    throw UsageError("--local", "slsqp keeps a dense Jacobian (" + std::to_string(n) + " x " +
+                                    std::to_string(2 * nlp.num_constraints()) +
+                                    "), too large here: use ipopt");
   nlopt::opt opt(nlopt::LD_SLSQP, n);
   SlsqpData d{&nlp, &stop, &opt, {}, {}, {}, std::numeric_limits<double>::infinity()};
   for (int r = 0; r < nlp.num_constraints(); ++r) {
@@ -126,7 +134,9 @@ LocalNlpResult solve_with_slsqp(const FixedSequenceNlp& nlp, const LocalNlpOptio
     result.status = SolveStatus::Feasible;
     result.message = "NLopt code " + std::to_string(static_cast<int>(code));
   }
-  if (code > 0 && nlp_violation(nlp, x) <= 1e-7) {
+  // NLopt's x need not be the best point SLSQP visited (on a small cell it returned its start
+  // while a feasible point 20 % better had been evaluated): the better feasible one is kept.
+  if (nlp_violation(nlp, x) <= 1e-7 && nlp.objective(x) <= d.best_value) {
     result.x = x;
     result.objective = nlp.objective(x);
   } else if (!d.best.empty()) {

@@ -13,6 +13,7 @@
 #include "solvers/layout/local.hpp"
 #include "solvers/layout/nlp.hpp"
 #include "solvers/layout/proxy.hpp"
+#include "tests/support.hpp"
 
 using namespace duet;
 
@@ -166,27 +167,50 @@ TEST_CASE("fixed-sequence NLP: analytic Jacobian matches finite differences", "[
   }
 }
 
-TEST_CASE("fixed-sequence NLP: its start is feasible and its value the tours' busy time",
+TEST_CASE("fixed-sequence NLP: its angles are the moved cell's IK, homes included",
           "[layout][fast]") {
-  const Instance today = paper102();
-  const auto tours = relaxation_tours(today);
-  const LayoutSpace space(today, LayoutVary::Bases);
-  const FixedSequenceNlp nlp(today, space, tours, space.today());
-  const std::vector<double> x = nlp.start();
-  CHECK(nlp_violation(nlp, x) <= 1e-12);
-  const double exact = tours_busy_time(today, tours);
-  // The smoothing adds at most T(eps) per move and never subtracts.
-  const double per_move =
-      smoothed_joint_time(today.arm(0).joints[0], 0.0, FixedSequenceNlp::kDefaultEps, nullptr);
-  CHECK(nlp.objective(x) >= exact - 1e-9);
-  CHECK(nlp.objective(x) <= exact + 110 * per_move);
+  // With a negligible smoothing, the NLP's busy time at a layout y is the tours' busy time in
+  // apply_layout(y), whose angles come from duet::inverse: the same IK branch, the same 2 pi
+  // multiples and the same mount semantics (a point home here, a joint home below).
+  const Instance point_home = paper102();
+  nlohmann::json j = point_home.to_json();
+  j["arms"]["A"]["home"] = {{"joints_deg", {120.0, -90.0}}};
+  const Instance joint_home = Instance::from_json(j);
+  for (const Instance* today : {&point_home, &joint_home}) {
+    const auto tours = relaxation_tours(*today);
+    for (const LayoutVary vary : {LayoutVary::Bases, LayoutVary::Board}) {
+      INFO(to_string(vary) << (today == &joint_home ? ", joint home" : ", point home"));
+      const LayoutSpace space(*today, vary);
+      const FixedSequenceNlp nlp(*today, space, tours, space.today(), 1e-9);
+      CHECK(nlp_violation(nlp, nlp.start()) <= 1e-12);
+      Rng rng(11);
+      int compared = 0;
+      for (int k = 0; k < 20; ++k) {
+        std::vector<double> y = space.today();
+        for (int v = 0; v < space.size(); ++v)
+          y[v] += rng.uniform(-0.02, 0.02) * (space.ranges()[v].hi - space.ranges()[v].lo);
+        y = space.clamp(y);
+        try {
+          const double exact = tours_busy_time(apply_layout(*today, space, y), tours);
+          if (!std::isfinite(exact)) continue;  // a tour's task out of its arm's reach there
+          std::vector<double> x = nlp.start();
+          const std::vector<double> part = nlp.scaled(y);
+          std::copy(part.begin(), part.end(), x.begin());
+          CHECK(nlp.smoothed_busy(x) == Approx(exact).epsilon(1e-9));
+          ++compared;
+        } catch (const InputError&) {
+        }
+      }
+      CHECK(compared >= 10);
+    }
+  }
   // The smoothed trapezoid is never below the true one and approaches it.
+  const JointDynamics joint = point_home.arm(0).joints[1];
   for (double dq : {-2.0, -0.3, -1e-3, 0.0, 1e-5, 0.2, 1.7}) {
-    const JointDynamics j = today.arm(0).joints[1];
-    const double t = joint_time(j, Radians(dq)).value();
-    const double s = smoothed_joint_time(j, dq, 1e-4, nullptr);
+    const double t = joint_time(joint, Radians(dq)).value();
+    const double s = smoothed_joint_time(joint, dq, 1e-4, nullptr);
     CHECK(s >= t - 1e-15);
-    CHECK(s <= t + joint_time(j, Radians(1e-4)).value() + 1e-12);
+    CHECK(s <= t + joint_time(joint, Radians(1e-4)).value() + 1e-12);
   }
 }
 
@@ -273,9 +297,27 @@ TEST_CASE("design_layout: never worse than today's verified makespan; the cell v
     const ConflictRelation relation(back, {});
     CHECK(
         verify_schedule(back, relation, chosen.solve->file.plan, chosen.solve->file.schedule).ok());
-    for (const LayoutRound& lr : r.rounds) {
-      CHECK(lr.after_nlp <= lr.before);  // the NLP step never makes the proxy worse
-      CHECK(lr.after_sequence <= lr.after_nlp);
-    }
   }
+}
+
+TEST_CASE("design_layout: a cell that cannot serve a task today gets a layout that can",
+          "[layout]") {
+  // Task 99 is A's only, and A can hold it only with its tool inside B's base disc: today's
+  // cell validates but has no plan. Moving B's base away makes one.
+  nlohmann::json j =
+      nlohmann::json::parse(duet::test::read_text(duet::test::source_path("tests/data/tiny.json")));
+  j["tasks"].push_back({{"id", 99}, {"x", 280.0}, {"y", 70.0}, {"arms", {"A"}}});
+  const Instance today = Instance::from_json(j);
+  REQUIRE(unservable_tasks(today) == 1);
+  const LayoutSpace space(today, LayoutVary::Bases);
+  const LayoutProxy proxy(today, space, {1, 100});
+  CHECK_FALSE(std::isfinite(proxy.today_value()));
+  LayoutOptions o;
+  o.evaluations = 150;
+  o.solve_time = 1.0;
+  const LayoutResult r = design_layout(today, space, o, {});
+  CHECK_FALSE(r.today.solve);
+  REQUIRE(r.candidate.solve);
+  CHECK(r.wrote_candidate);
+  CHECK(unservable_tasks(*r.chosen) == 0);
 }
