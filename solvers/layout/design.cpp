@@ -285,21 +285,19 @@ LayoutResult design_layout(const Instance& today, const LayoutSpace& space,
   }
 
   // 4. The chosen cell, verified with the same budget as today's (or briefly after a stop).
+  if (!r.global.best_value.feasible && !r.global.top.empty())  // feasible layouts exist
+    best = r.global.top.front().layout;
   r.candidate.layout = best;
   r.candidate.busy = best_proxy;
   // The proxy on the same terms as today's (the short, fixed-seed run), not the local stage's
   // re-sequenced tours, so that "proxy today -> new" measures the layout alone.
-  r.candidate.proxy = proxy.evaluate(best).value;
-  if (!r.global.best_value.feasible && !r.global.top.empty()) {  // feasible layouts exist
-    best = r.global.top.front().layout;
-    r.candidate.layout = best;
-  }
-  if (r.global.feasible == 0)
+  if (r.global.feasible > 0) r.candidate.proxy = proxy.evaluate(best).value;
+  if (r.global.feasible == 0 && !overall.should_stop())
     throw InputError("region", "none of the " + std::to_string(r.global.evaluations) +
                                    " layouts tried in the region reaches every task with an "
                                    "allowed arm, keeps the bases apart and the homes clear: "
                                    "widen or move the region");
-  if (best == space.today()) {
+  if (best == space.today() || r.global.feasible == 0) {  // nothing better (or stopped first)
     r.candidate = r.today;
   } else {
     const Instance cell = apply_layout(today, space, best, layout_name(today.name()));

@@ -51,11 +51,13 @@ struct Search {
   [[nodiscard]] bool exhausted() const {
     return result->evaluations >= budget || stop->should_stop();
   }
-  double evaluate(const std::vector<double>& x) {
-    const ProxyValue v = proxy->evaluate(x, *stop);
+  // `first`: today's layout, evaluated to the end whatever the stop says (the stage always
+  // has a result).
+  double evaluate(const std::vector<double>& x, bool first = false) {
+    const ProxyValue v = proxy->evaluate(x, first ? Termination::never() : *stop);
     // A value cut short by the stop is dropped: the result stays what an unstopped run
     // would have found so far.
-    if (stop->should_stop()) return best;
+    if (!first && stop->should_stop()) return best;
     ++result->evaluations;
     const double f = proxy->penalized(v);
     if (v.feasible) {
@@ -98,7 +100,7 @@ GlobalResult global_layout_search(const LayoutProxy& proxy, const LayoutSpace& s
   Search s{&proxy, &space, &stop, options.evaluations, {}, &result};
   for (int k = 0; k < space.size(); ++k)
     if (!space.ranges()[k].fixed()) s.free.push_back(k);
-  s.evaluate(space.clamp(space.today()));  // the incumbent first
+  s.evaluate(space.clamp(space.today()), true);  // the incumbent first
   if (result.best_value.feasible)
     result.first = GlobalResult::Candidate{result.best, result.best_value};
   const auto dims = static_cast<unsigned>(s.free.size());

@@ -321,3 +321,20 @@ TEST_CASE("design_layout: a cell that cannot serve a task today gets a layout th
   CHECK(r.wrote_candidate);
   CHECK(unservable_tasks(*r.chosen) == 0);
 }
+
+TEST_CASE("design_layout: stopped before it starts, it answers with today's cell", "[layout]") {
+  // Found by the SIGINT test: a stop before the global stage dropped even today's evaluation,
+  // and the empty layout crashed the final step.
+  const Instance today = random_cell(12, 4, 0.0);
+  const LayoutSpace space(today, LayoutVary::Bases);
+  LayoutOptions o;
+  o.solve_time = 0.5;
+  SolveControl control;
+  control.stop = Termination([] { return StopReason::Interrupted; });
+  const LayoutResult r = design_layout(today, space, o, {}, control);
+  CHECK(r.status == SolveStatus::Interrupted);
+  CHECK_FALSE(r.wrote_candidate);
+  REQUIRE(r.chosen);
+  CHECK(r.chosen->fingerprint() == today.fingerprint());
+  CHECK(r.global.evaluations == 1);  // today's layout, always evaluated
+}
