@@ -286,12 +286,6 @@ void FixedSequenceNlp::evaluate(const std::vector<double>& x, std::vector<double
   const NodeAngles q = node_angles(x);
   std::size_t e = 0;  // next Jacobian entry
   int row = 0;
-  auto put_layout = [&](const std::vector<double>& grad, double sign) {
-    for (int k = 0; k < layout_size_; ++k) {
-      if (jac) (*jac)[e] = sign * grad[k];
-      ++e;
-    }
-  };
   for (const Move& m : moves_)
     for (int j = 0; j < 2; ++j) {
       double dt = 0.0;
@@ -351,7 +345,8 @@ void FixedSequenceNlp::evaluate(const std::vector<double>& x, std::vector<double
     std::vector<double> grad(layout_size_);
     for (int k = 0; k < layout_size_; ++k)
       grad[k] = 2.0 * (d.x() * (ax[k] - bx[k]) + d.y() * (ay[k] - by[k])) * half_[k] / (sep * sep);
-    put_layout(grad, 1.0);
+    for (int k = 0; k < layout_size_; ++k, ++e)
+      if (jac) (*jac)[e] = grad[k];
     ++row;
   }
 }

@@ -61,7 +61,7 @@ class FixedSequenceNlp {
  private:
   struct Node {  // a task on a tour, or home (task -1)
     int task = -1;
-    double k1 = 0.0;  // q1 = q1_ref + wrap(raw - raw_ref): the incumbent's 2 pi multiple
+    // q1 = q1_ref + wrap(raw - raw_ref): the incumbent's multiple of 2 pi, kept.
     double q1_ref = 0.0, raw1_ref = 0.0;
     double q2_shift = 0.0;  // q2 = elbow * acos(c2) + q2_shift
   };
