@@ -68,8 +68,9 @@ void run(const LayoutFlags& f) {
   const Instance today = Instance::load(f.instance);
   nlohmann::json spec = nlohmann::json::object();
   if (!f.spec.empty()) {
+    const std::string text = read_text_file(f.spec);  // its errors name the path
     try {
-      spec = parse_json(read_text_file(f.spec), "");
+      spec = parse_json(text, "");
     } catch (const InputError& e) {
       throw InputError(f.spec + ": " + e.what());
     }

@@ -74,6 +74,7 @@ TEST_CASE("layout: bad specs, infeasible regions and open paths are one-line err
        "bad.json: region.A.x: lo must not exceed hi"},
       {"--spec " + write("broken.json", R"({"region": )"), 1, "broken.json: "},
       {"--vary arms", 2, "--vary: expected bases or board"},
+      {"--spec " + dir, 1, "duet: error: " + dir + ": cannot read: a folder, not a file"},
       {"--evaluations 0", 2, "--evaluations"},
   };
   for (const Case& c : cases) {
