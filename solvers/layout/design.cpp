@@ -168,7 +168,7 @@ LayoutResult design_layout(const Instance& today, const LayoutSpace& space,
   check_region_reach(today, space);
 
   // 1. Today's cell: the incumbent.
-  LayoutProxy proxy(today, space, {options.seed, options.proxy_iterations});
+  LayoutProxy proxy(today, space, {options.seed, options.proxy_iterations}, overall);
   r.today.layout = space.today();
   r.today.proxy = proxy.today_value();
   if (log) *log << "layout: today's proxy " << r.today.proxy << " s; solving today's cell\n";
@@ -291,7 +291,11 @@ LayoutResult design_layout(const Instance& today, const LayoutSpace& space,
   r.candidate.busy = best_proxy;
   // The proxy on the same terms as today's (the short, fixed-seed run), not the local stage's
   // re-sequenced tours, so that "proxy today -> new" measures the layout alone.
-  if (r.global.feasible > 0) r.candidate.proxy = proxy.evaluate(best).value;
+  // (Today's is known; another layout's is one more evaluation, cut short by a stop.)
+  if (best == space.today())
+    r.candidate.proxy = r.today.proxy;
+  else if (r.global.feasible > 0)
+    r.candidate.proxy = proxy.evaluate(best, overall).value;
   if (r.global.feasible == 0 && !overall.should_stop())
     throw InputError("region", "none of the " + std::to_string(r.global.evaluations) +
                                    " layouts tried in the region reaches every task with an "

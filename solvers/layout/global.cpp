@@ -54,7 +54,10 @@ struct Search {
   // `first`: today's layout, evaluated to the end whatever the stop says (the stage always
   // has a result).
   double evaluate(const std::vector<double>& x, bool first = false) {
-    const ProxyValue v = proxy->evaluate(x, first ? Termination::never() : *stop);
+    // Today's own layout was evaluated by the proxy already.
+    const ProxyValue v = first && x == space->today()
+                             ? proxy->today()
+                             : proxy->evaluate(x, first ? Termination::never() : *stop);
     // A value cut short by the stop is dropped: the result stays what an unstopped run
     // would have found so far.
     if (!first && stop->should_stop()) return best;

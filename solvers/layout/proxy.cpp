@@ -91,10 +91,10 @@ double tours_busy_time(const Instance& cell, const std::vector<std::vector<int>>
 }
 
 LayoutProxy::LayoutProxy(const Instance& today, const LayoutSpace& space,
-                         const ProxyOptions& options)
-    : today_(&today), space_(&space), options_(options) {
-  const ProxyValue v = evaluate(space.today());
-  today_value_ = v.value;
+                         const ProxyOptions& options, const Termination& stop)
+    : instance_(&today), space_(&space), options_(options) {
+  today_ = evaluate(space.today(), stop);
+  const ProxyValue& v = today_;
   // Twice today's value; when today's layout is itself infeasible (a task it cannot serve),
   // twice a bound on every feasible proxy instead, so that feasibility comes first: a tour
   // makes n + 1 moves, none longer than its slower joint crossing its whole limit range.
@@ -116,10 +116,10 @@ ProxyValue LayoutProxy::evaluate(const std::vector<double>& x, const Termination
   const auto t0 = std::chrono::steady_clock::now();
   ++evaluations_;
   ProxyValue out;
-  out.violation = layout_violation(*today_, *space_, x);
+  out.violation = layout_violation(*instance_, *space_, x);
   if (out.violation <= 0.0) {
     try {
-      const Instance cell = apply_layout(*today_, *space_, x);
+      const Instance cell = apply_layout(*instance_, *space_, x);
       const int unservable = unservable_tasks(cell);
       if (unservable > 0) {
         out.violation = unservable;

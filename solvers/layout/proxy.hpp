@@ -46,7 +46,10 @@ double tours_busy_time(const Instance& cell, const std::vector<std::vector<int>>
 
 class LayoutProxy {
  public:
-  LayoutProxy(const Instance& today, const LayoutSpace& space, const ProxyOptions& options);
+  // Evaluates today's layout once, under `stop` (cut short, its value is the heuristic's tours
+  // so far: still a feasible proxy value, but not the deterministic one).
+  LayoutProxy(const Instance& today, const LayoutSpace& space, const ProxyOptions& options,
+              const Termination& stop = Termination::never());
 
   [[nodiscard]] ProxyValue evaluate(const std::vector<double>& x,
                                     const Termination& stop = Termination::never()) const;
@@ -54,15 +57,16 @@ class LayoutProxy {
   [[nodiscard]] double penalized(const ProxyValue& v) const {
     return v.feasible ? v.value : penalty_ + v.violation;
   }
-  [[nodiscard]] double today_value() const { return today_value_; }
+  [[nodiscard]] double today_value() const { return today_.value; }
+  [[nodiscard]] const ProxyValue& today() const { return today_; }
   [[nodiscard]] long evaluations() const { return evaluations_; }
   [[nodiscard]] double seconds() const { return seconds_; }
 
  private:
-  const Instance* today_;
+  const Instance* instance_;  // today's cell
   const LayoutSpace* space_;
   ProxyOptions options_;
-  double today_value_ = 0.0;
+  ProxyValue today_;
   double penalty_ = 0.0;
   mutable long evaluations_ = 0;
   mutable double seconds_ = 0.0;
