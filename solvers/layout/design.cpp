@@ -98,6 +98,8 @@ OptionTable LayoutOptions::table() {
       .integer("sequence_iterations", sequence_iterations,
                "routing-heuristic iterations when the local stage re-sequences", 0, 1e12)
       .integer("rounds", rounds, "alternations of layout and sequences in the local stage", 0, 1000)
+      .integer("local_starts", local_starts,
+               "local stage starts: the global stage's best layouts and today's", 1, 100)
       .number("solve_time", solve_time,
               "seconds of each verified memetic solve (today's cell and the new one)", 0.0, 1e9,
               true, false, "s")
