@@ -561,11 +561,16 @@ std::string stack_figures(const std::vector<Svg>& figures) {
 }
 
 Svg convergence_svg(const std::string& title, const std::vector<Series>& series) {
+  return step_chart(title, "seconds since the start", "", series);
+}
+
+Svg step_chart(const std::string& title, const std::string& x_label, const std::string& y_label,
+               const std::vector<Series>& series, double x_min) {
   const double left = 70, top = 40, pw = 760, ph = 260, bottom = 50, right = 190;
   Svg svg(left + pw + right, top + ph + bottom);
   svg.rect(0, 0, svg.width(), svg.height(), {{"fill", "white"}});
   svg.text(left, 22, title, {{"font-size", "14"}, {"font-weight", "bold"}, {"fill", kInk}});
-  double tmax = 0.0, vmin = std::numeric_limits<double>::infinity(), vmax = -vmin;
+  double tmax = x_min, vmin = std::numeric_limits<double>::infinity(), vmax = -vmin;
   for (const Series& s : series)
     for (const auto& [t, v] : s.points) {
       if (!std::isfinite(t) || !std::isfinite(v)) continue;
@@ -574,14 +579,14 @@ Svg convergence_svg(const std::string& title, const std::vector<Series>& series)
       vmax = std::max(vmax, v);
     }
   if (!(vmin <= vmax)) return svg;  // nothing to draw
-  tmax = std::max(tmax, 1e-3);
+  tmax = std::max(tmax, x_min + 1e-3);
   const double pad = std::max((vmax - vmin) * 0.05, 1e-3);
   vmin -= pad;
   vmax += pad;
-  auto X = [&](double t) { return left + t / tmax * pw; };
+  auto X = [&](double t) { return left + (t - x_min) / (tmax - x_min) * pw; };
   auto Y = [&](double v) { return top + (vmax - v) / (vmax - vmin) * ph; };
   svg.open_group({{"class", "axes"}, {"font-size", "11"}, {"fill", kInk}});
-  for (const double t : ticks(0.0, tmax, nice_step(tmax, 10))) {
+  for (const double t : ticks(x_min, tmax, nice_step(tmax - x_min, 10))) {
     svg.line(X(t), top, X(t), top + ph, {{"stroke", kGrid}});
     svg.text(X(t), top + ph + 16, num(t), {{"text-anchor", "middle"}});
   }
@@ -589,7 +594,11 @@ Svg convergence_svg(const std::string& title, const std::vector<Series>& series)
     svg.line(left, Y(v), left + pw, Y(v), {{"stroke", kGrid}});
     svg.text(left - 6, Y(v) + 4, num(v, 3), {{"text-anchor", "end"}});
   }
-  svg.text(left + pw / 2, top + ph + 36, "seconds since the start", {{"text-anchor", "middle"}});
+  svg.text(left + pw / 2, top + ph + 36, x_label, {{"text-anchor", "middle"}});
+  if (!y_label.empty())
+    svg.text(
+        14, top + ph / 2, y_label,
+        {{"text-anchor", "middle"}, {"transform", "rotate(-90 14 " + num(top + ph / 2) + ")"}});
   svg.close_group();
   const char* colours[] = {"#1f5fbf", "#d9480f", "#2b8a3e", "#862e9c", "#495057"};
   double ly = top + 10;

@@ -41,6 +41,10 @@ struct Series {
   std::vector<std::pair<double, double>> points;  // (seconds, value)
 };
 Svg convergence_svg(const std::string& title, const std::vector<Series>& series);
+// The same chart with its own axes: x from `x_min`, labelled `x_label`; y labelled `y_label`.
+// (duet sweep report: gap over time per method, and the performance profile.)
+Svg step_chart(const std::string& title, const std::string& x_label, const std::string& y_label,
+               const std::vector<Series>& series, double x_min = 0.0);
 // duet layout --figure: today's cell and the chosen cell side by side (bases, reach regions,
 // tool paths of their plans), the convergence chart below.
 std::string layout_figure(const Instance& before, const Plan* before_plan, const Instance& after,

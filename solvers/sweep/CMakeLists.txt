@@ -1,0 +1,25 @@
+# Benchmark sweeps: the spec and its jobs, one run's record, the report over all records.
+add_library(duet_sweep STATIC spec.cpp options.cpp record.cpp run.cpp report.cpp)
+target_link_libraries(duet_sweep PUBLIC duet_model duet_pipeline duet_bounds CLI11::CLI11)
+# The record names the build: version and the commit at configure time (re-read when HEAD moves).
+find_package(Git QUIET)
+set(DUET_GIT_COMMIT "unknown")
+if(GIT_FOUND AND EXISTS ${DUET_ROOT}/.git)
+  execute_process(COMMAND ${GIT_EXECUTABLE} rev-parse --short=12 HEAD WORKING_DIRECTORY ${DUET_ROOT}
+                  OUTPUT_VARIABLE DUET_GIT_COMMIT OUTPUT_STRIP_TRAILING_WHITESPACE ERROR_QUIET)
+  execute_process(COMMAND ${GIT_EXECUTABLE} status --porcelain --untracked-files=no
+                  WORKING_DIRECTORY ${DUET_ROOT} OUTPUT_VARIABLE dirty ERROR_QUIET)
+  if(dirty)
+    string(APPEND DUET_GIT_COMMIT "-dirty")
+  endif()
+  if(IS_DIRECTORY ${DUET_ROOT}/.git)  # a worktree's .git is a file: no re-read there
+    set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${DUET_ROOT}/.git/HEAD)
+    file(READ ${DUET_ROOT}/.git/HEAD head)
+    if(head MATCHES "^ref: ([^\n]+)" AND EXISTS ${DUET_ROOT}/.git/${CMAKE_MATCH_1})
+      set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS
+                   ${DUET_ROOT}/.git/${CMAKE_MATCH_1})
+    endif()
+  endif()
+endif()
+set_source_files_properties(record.cpp PROPERTIES COMPILE_DEFINITIONS
+  "DUET_GIT_COMMIT=\"${DUET_GIT_COMMIT}\";DUET_VERSION=\"${PROJECT_VERSION}\"")

@@ -1,0 +1,385 @@
+#include "solvers/sweep/report.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <map>
+#include <memory>
+#include <set>
+
+#include "model/conflict_cache.hpp"
+#include "model/errors.hpp"
+#include "model/instance.hpp"
+#include "model/plan_file.hpp"
+#include "model/verify.hpp"
+#include "solvers/sweep/options.hpp"
+#include "solvers/sweep/record.hpp"
+
+namespace duet::sweep {
+namespace {
+
+using nlohmann::json;
+
+std::optional<double> number(const json& r, const char* key) {
+  if (r.contains(key) && r[key].is_number()) return r[key].get<double>();
+  return std::nullopt;
+}
+
+RunRow row_of(const json& r, const Sweep& sweep, const Job& job) {
+  RunRow row;
+  row.job = &job;
+  row.instance = sweep.instances[static_cast<std::size_t>(job.instance)].name;
+  row.method = sweep.methods[static_cast<std::size_t>(job.method)].name;
+  row.kind = sweep.methods[static_cast<std::size_t>(job.method)].kind;
+  row.status = r["status"].get<std::string>();
+  if (r.contains("error") && r["error"].is_string()) row.error = r["error"].get<std::string>();
+  row.makespan = number(r, "makespan");
+  row.lower_bound = number(r, "lower_bound");
+  row.upper_bound = number(r, "upper_bound");
+  for (const json& p : r["history"])
+    row.history.emplace_back(p[0].get<double>(), p[1].get<double>());
+  row.wall = number(r, "wall_seconds").value_or(0.0);
+  row.cpu = number(r, "cpu_seconds").value_or(0.0);
+  row.memory_mb = number(r, "peak_memory_mb").value_or(0.0);
+  row.host = r.value("host", "");
+  row.commit = r.value("git_commit", "");
+  return row;
+}
+
+// The solve plans of one sweep verified again, one instance and relation at a time.
+class PlanChecker {
+ public:
+  PlanChecker(const std::string& dir, const Sweep& sweep) : dir_(dir), sweep_(sweep) {}
+
+  void check(const Job& job, const json& record) {
+    const SweepMethod& m = sweep_.methods[static_cast<std::size_t>(job.method)];
+    const SweepInstance& si = sweep_.instances[static_cast<std::size_t>(job.instance)];
+    const std::string where = record_path(dir_, job);
+    if (!record.contains("plan") || !record["plan"].is_string()) return;  // plans not recorded
+    const SolveSetup setup = solve_setup(m.options, job.seed, job.time_limit, dir_);
+    const std::string key = si.name + "@" + std::to_string(setup.relation.conflict.tolerance_mm);
+    auto it = loaded_.find(key);
+    if (it == loaded_.end()) {
+      Entry e;
+      e.instance = std::make_unique<Instance>(Instance::load(dir_ + "/" + si.file));
+      if (e.instance->fingerprint() != si.fingerprint)
+        throw InputError(dir_ + "/" + si.file, "changed since the sweep was planned");
+      e.relation = load_relation(*e.instance, setup.relation);
+      it = loaded_.emplace(key, std::move(e)).first;
+    }
+    const Instance& instance = *it->second.instance;
+    const PlanFile plan = read_plan_file(instance, dir_ + "/" + record["plan"].get<std::string>());
+    const VerifyReport v =
+        verify_schedule(instance, *it->second.relation.relation, plan.plan, plan.schedule);
+    if (!v.ok()) throw InputError(where, "its plan fails verification: " + v.errors.front());
+    const double ms = record["makespan"].get<double>();
+    if (std::abs(plan.schedule.makespan - ms) > 1e-9 * std::max(1.0, ms))
+      throw InputError(where, "its makespan differs from its plan's");
+  }
+
+ private:
+  struct Entry {
+    std::unique_ptr<Instance> instance;
+    LoadedRelation relation;
+  };
+  std::string dir_;
+  const Sweep& sweep_;
+  std::map<std::string, Entry> loaded_;
+};
+
+double mean(const std::vector<double>& v) {
+  double s = 0.0;
+  for (double x : v) s += x;
+  return s / static_cast<double>(v.size());
+}
+
+std::string fmt(const std::optional<double>& v, int digits = 3) {
+  if (!v) return "-";
+  char buf[64];
+  std::snprintf(buf, sizeof buf, "%.*f", digits, *v);
+  return buf;
+}
+std::string pct(const std::optional<double>& v) {
+  if (!v) return "-";
+  char buf[64];
+  std::snprintf(buf, sizeof buf, "%.2f %%", 100.0 * *v);
+  return buf;
+}
+std::string secs(const std::optional<double>& v) {
+  if (!v) return "-";
+  char buf[64];
+  std::snprintf(buf, sizeof buf, "%.1f s", *v);
+  return buf;
+}
+
+// One Markdown table row.
+std::string md_row(const std::vector<std::string>& cells) {
+  std::string out = "|";
+  for (const std::string& c : cells) out.append(" ").append(c).append(" |");
+  return out.append("\n");
+}
+
+// CSV: a field with a comma, a quote or a line break is quoted, quotes doubled (RFC 4180).
+std::string csv_field(const std::string& s) {
+  if (s.find_first_of(",\"\n\r") == std::string::npos) return s;
+  std::string out = "\"";
+  for (char c : s) out += c == '"' ? std::string("\"\"") : std::string(1, c);
+  return out + "\"";
+}
+std::string csv_number(const std::optional<double>& v) {
+  if (!v) return "";
+  char buf[64];
+  std::snprintf(buf, sizeof buf, "%.17g", *v);
+  return buf;
+}
+
+}  // namespace
+
+Report build_report(const std::string& dir, const Sweep& sweep, const ReportOptions& options) {
+  Report rep;
+  rep.name = sweep.name;
+  PlanChecker checker(dir, sweep);
+  std::set<std::string> commits;
+  for (const Job& job : sweep.jobs) {
+    std::string why;
+    const json r = read_record(dir, sweep, job, why);
+    if (r.is_null()) {
+      rep.missing.emplace_back(job.id, why);
+      continue;
+    }
+    if (options.verify_plans && r["status"] != "error" &&
+        sweep.methods[static_cast<std::size_t>(job.method)].kind == RunKind::Solve)
+      checker.check(job, r);
+    rep.runs.push_back(row_of(r, sweep, job));
+    if (!rep.runs.back().commit.empty()) commits.insert(rep.runs.back().commit);
+  }
+  rep.commits.assign(commits.begin(), commits.end());
+
+  // Per instance: the best bound, and every bound against every upper value found on it.
+  for (std::size_t i = 0; i < sweep.instances.size(); ++i) {
+    InstanceSummary s;
+    s.name = sweep.instances[i].name;
+    const RunRow* lowest_upper = nullptr;
+    double lowest = 0.0;
+    for (const RunRow& row : rep.runs) {
+      if (row.instance != s.name || row.status == "error") continue;
+      if (row.lower_bound && (!s.best_lower || *row.lower_bound > *s.best_lower)) {
+        s.best_lower = row.lower_bound;
+        s.best_lower_job = row.job->id;
+      }
+      if (row.makespan && (!s.best_makespan || *row.makespan < *s.best_makespan))
+        s.best_makespan = row.makespan;
+      for (const auto& u : {row.makespan, row.upper_bound})
+        if (u && (!lowest_upper || *u < lowest)) {
+          lowest_upper = &row;
+          lowest = *u;
+        }
+    }
+    if (s.best_lower && lowest_upper && *s.best_lower > lowest + 1e-9 * std::max(1.0, lowest)) {
+      char buf[160];
+      std::snprintf(buf, sizeof buf, "its lower bound %.9g exceeds %.9g, found by job ",
+                    *s.best_lower, lowest);
+      throw InputError(dir + "/records/" + s.best_lower_job + ".json",
+                       buf + lowest_upper->job->id + ": a bound that is no bound");
+    }
+    rep.instances.push_back(s);
+  }
+
+  for (std::size_t i = 0; i < sweep.instances.size(); ++i) {
+    const InstanceSummary& is = rep.instances[i];
+    for (const SweepMethod& m : sweep.methods) {
+      MethodSummary ms;
+      ms.instance = is.name;
+      ms.method = m.name;
+      ms.kind = m.kind;
+      std::vector<double> values, uppers, gaps, reach, walls;
+      for (const RunRow& row : rep.runs) {
+        if (row.instance != is.name || row.method != m.name) continue;
+        ++ms.runs;
+        walls.push_back(row.wall);
+        if (row.status == "interrupted") ++ms.interrupted;
+        if (row.status == "error") {
+          ++ms.errors;
+          continue;
+        }
+        const std::optional<double> v = m.kind == RunKind::Solve ? row.makespan : row.lower_bound;
+        if (v) values.push_back(*v);
+        if (row.upper_bound) uppers.push_back(*row.upper_bound);
+        if (m.kind == RunKind::Solve && row.makespan && is.best_lower && *is.best_lower > 0)
+          gaps.push_back((*row.makespan - *is.best_lower) / *is.best_lower);
+        if (m.kind == RunKind::Solve && is.best_makespan)
+          for (const auto& [t, value] : row.history)
+            if (value <= 1.01 * *is.best_makespan) {
+              reach.push_back(t);
+              break;
+            }
+      }
+      if (ms.runs == 0) continue;
+      if (!values.empty()) {
+        ms.mean = mean(values);
+        const auto [lo, hi] = std::minmax_element(values.begin(), values.end());
+        ms.best = m.kind == RunKind::Solve ? *lo : *hi;
+        ms.worst = m.kind == RunKind::Solve ? *hi : *lo;
+      }
+      if (!uppers.empty()) {
+        ms.mean_upper = mean(uppers);
+        ms.best_upper = *std::min_element(uppers.begin(), uppers.end());
+      }
+      if (!gaps.empty()) {
+        ms.gap_mean = mean(gaps);
+        ms.gap_best = *std::min_element(gaps.begin(), gaps.end());
+        ms.gap_worst = *std::max_element(gaps.begin(), gaps.end());
+      }
+      if (m.kind == RunKind::Bound && ms.best && ms.best_upper && *ms.best_upper > 0)
+        ms.gap_best = (*ms.best_upper - *ms.best) / *ms.best;
+      ms.reached_1pct = static_cast<int>(reach.size());
+      if (!reach.empty()) ms.time_to_1pct = mean(reach);
+      ms.mean_wall = mean(walls);
+      rep.summary.push_back(ms);
+    }
+  }
+  return rep;
+}
+
+std::string markdown_report(const Report& rep, bool runs) {
+  std::string out;
+  std::vector<std::string> solve_methods;
+  bool any_bound = false;
+  for (const MethodSummary& m : rep.summary) {
+    if (m.kind == RunKind::Bound) any_bound = true;
+    if (m.kind == RunKind::Solve &&
+        std::find(solve_methods.begin(), solve_methods.end(), m.method) == solve_methods.end())
+      solve_methods.push_back(m.method);
+  }
+  auto find = [&](const std::string& inst, const std::string& method) -> const MethodSummary* {
+    for (const MethodSummary& m : rep.summary)
+      if (m.instance == inst && m.method == method) return &m;
+    return nullptr;
+  };
+  if (!solve_methods.empty()) {
+    out +=
+        "Mean verified makespan over the seeds (s); LB: the best proven lower bound any run "
+        "found; gap: (best makespan - LB) / LB.\n\n";
+    std::vector<std::string> head{"instance"}, rule{"---"};
+    for (const auto& m : solve_methods) head.push_back(m);
+    for (const char* h : {"best", "LB", "gap"}) head.emplace_back(h);
+    rule.resize(head.size(), "---");
+    out += md_row(head) + md_row(rule);
+    for (const InstanceSummary& is : rep.instances) {
+      std::vector<std::string> cells{is.name};
+      for (const auto& m : solve_methods) {
+        const MethodSummary* s = find(is.name, m);
+        cells.push_back(s ? fmt(s->mean) : std::string("-"));
+      }
+      std::optional<double> gap;
+      if (is.best_makespan && is.best_lower && *is.best_lower > 0)
+        gap = (*is.best_makespan - *is.best_lower) / *is.best_lower;
+      cells.push_back(fmt(is.best_makespan));
+      cells.push_back(fmt(is.best_lower));
+      cells.push_back(pct(gap));
+      out += md_row(cells);
+    }
+    out +=
+        "\nPer method: runs (interrupted, failed), makespans over the seeds, gap to the "
+        "instance's LB (mean, range), the mean time from the command's start to within 1 % of "
+        "the best makespan any run found (runs that got there), mean wall time.\n\n"
+        "| instance | method | runs | mean | best | worst | gap (range) | to within 1 % | "
+        "wall |\n| --- | --- | --- | --- | --- | --- | --- | --- | --- |\n";
+    for (const MethodSummary& m : rep.summary) {
+      if (m.kind != RunKind::Solve) continue;
+      std::string runs_text = std::to_string(m.runs);
+      if (m.interrupted || m.errors)
+        runs_text.append(" (")
+            .append(std::to_string(m.interrupted))
+            .append(" interrupted, ")
+            .append(std::to_string(m.errors))
+            .append(" failed)");
+      std::string gap = pct(m.gap_mean);
+      if (m.gap_best && m.gap_worst && *m.gap_worst > *m.gap_best + 5e-5)
+        gap.append(" (")
+            .append(fmt(100.0 * *m.gap_best, 2))
+            .append("-")
+            .append(fmt(100.0 * *m.gap_worst, 2))
+            .append(")");
+      std::string reach = secs(m.time_to_1pct);
+      if (m.reached_1pct < m.runs - m.errors)
+        reach.append(" (")
+            .append(std::to_string(m.reached_1pct))
+            .append(" of ")
+            .append(std::to_string(m.runs - m.errors))
+            .append(")");
+      out += md_row({m.instance, m.method, runs_text, fmt(m.mean), fmt(m.best), fmt(m.worst), gap,
+                     reach, secs(m.mean_wall)});
+    }
+  }
+  if (any_bound) {
+    out += std::string(solve_methods.empty() ? "" : "\n") +
+           "Bounds of the collision-free relaxation: the best proven lower bound and the best "
+           "upper bound (verified tours) over the seeds; gap (UB - LB) / LB.\n\n"
+           "| instance | method | runs | LB | UB | gap | mean LB | wall |\n"
+           "| --- | --- | --- | --- | --- | --- | --- | --- |\n";
+    for (const MethodSummary& m : rep.summary) {
+      if (m.kind != RunKind::Bound) continue;
+      out += md_row({m.instance, m.method, std::to_string(m.runs), fmt(m.best), fmt(m.best_upper),
+                     pct(m.gap_best), fmt(m.mean), secs(m.mean_wall)});
+    }
+  }
+  if (runs) {
+    out +=
+        "\nEvery run:\n\n| job | status | makespan | LB | UB | wall | CPU | memory |\n"
+        "| --- | --- | --- | --- | --- | --- | --- | --- |\n";
+    for (const RunRow& r : rep.runs)
+      out += md_row({r.job->id, r.status, fmt(r.makespan), fmt(r.lower_bound), fmt(r.upper_bound),
+                     secs(r.wall), secs(r.cpu), fmt(r.memory_mb, 1) + " MB"});
+  }
+  if (!rep.missing.empty()) {
+    out += "\nMissing (" + std::to_string(rep.missing.size()) + " jobs without a valid record):";
+    for (const auto& [id, why] : rep.missing) out += "\n- " + id + ": " + why;
+    out += "\n";
+  }
+  return out;
+}
+
+std::string runs_csv(const Report& rep) {
+  std::string out =
+      "job,instance,method,kind,seed,time_limit,status,makespan,lower_bound,upper_bound,"
+      "wall_seconds,cpu_seconds,peak_memory_mb,host,git_commit,error\n";
+  for (const RunRow& r : rep.runs) {
+    const std::optional<double> limit = r.job->time_limit;
+    out += csv_field(r.job->id) + "," + csv_field(r.instance) + "," + csv_field(r.method) + "," +
+           std::string(to_string(r.kind)) + "," + std::to_string(r.job->seed) + "," +
+           csv_number(limit) + "," + r.status + "," + csv_number(r.makespan) + "," +
+           csv_number(r.lower_bound) + "," + csv_number(r.upper_bound) + "," + csv_number(r.wall) +
+           "," + csv_number(r.cpu) + "," + csv_number(r.memory_mb) + "," + csv_field(r.host) + "," +
+           csv_field(r.commit) + "," + csv_field(r.error) + "\n";
+  }
+  return out;
+}
+
+std::string summary_csv(const Report& rep) {
+  std::string out =
+      "instance,method,kind,runs,interrupted,errors,mean,best,worst,mean_upper,best_upper,"
+      "gap_mean,gap_best,gap_worst,time_to_1pct,reached_1pct,mean_wall\n";
+  for (const MethodSummary& m : rep.summary)
+    out += csv_field(m.instance) + "," + csv_field(m.method) + "," +
+           std::string(to_string(m.kind)) + "," + std::to_string(m.runs) + "," +
+           std::to_string(m.interrupted) + "," + std::to_string(m.errors) + "," +
+           csv_number(m.mean) + "," + csv_number(m.best) + "," + csv_number(m.worst) + "," +
+           csv_number(m.mean_upper) + "," + csv_number(m.best_upper) + "," +
+           csv_number(m.gap_mean) + "," + csv_number(m.gap_best) + "," + csv_number(m.gap_worst) +
+           "," + csv_number(m.time_to_1pct) + "," + std::to_string(m.reached_1pct) + "," +
+           csv_number(m.mean_wall) + "\n";
+  return out;
+}
+
+std::string replace_block(const std::string& document, const std::string& name,
+                          const std::string& block, const std::string& what) {
+  const std::string open = "<!-- sweep:" + name + " -->", close = "<!-- /sweep:" + name + " -->";
+  const std::size_t a = document.find(open);
+  const std::size_t b = a == std::string::npos ? a : document.find(close, a);
+  if (b == std::string::npos)
+    throw InputError(what, "has no block " + open + " ... " + close + " to replace");
+  return document.substr(0, a + open.size()) + "\n" + block + document.substr(b);
+}
+
+}  // namespace duet::sweep

@@ -1,0 +1,81 @@
+#pragma once
+// `duet sweep report DIR`: every record of the sweep read back and checked, then the tables.
+//
+// Checks (a failed one is an InputError naming the record; nothing is written):
+//   - each record is complete and current (record.hpp), else its job is listed as missing;
+//   - each solve's plan file is read and verified again by the independent verifier, against
+//     the sweep's copy of the instance (unless `verify_plans` is off);
+//   - on each instance, every proven lower bound is at most every makespan and every upper
+//     bound of the relaxation found on it (a violated bound is an error, never a table).
+// Tables: per instance x method the runs, mean, best and worst makespan (solves) or bounds
+// (bound runs), the gap to the best proven bound of the instance, (makespan - LB) / LB, and the
+// time to within 1 % of the best makespan any run found on the instance.
+#include <optional>
+#include <string>
+#include <utility>
+#include <vector>
+
+#include "solvers/sweep/spec.hpp"
+
+namespace duet::sweep {
+
+struct RunRow {
+  const Job* job = nullptr;
+  std::string instance, method;
+  RunKind kind = RunKind::Solve;
+  std::string status;  // a solve status, or "error"
+  std::string error;
+  std::optional<double> makespan, lower_bound, upper_bound;
+  std::vector<std::pair<double, double>> history;  // (seconds since the command's start, value)
+  double wall = 0.0, cpu = 0.0, memory_mb = 0.0;
+  std::string host, commit;
+};
+
+struct InstanceSummary {
+  std::string name;
+  std::optional<double> best_lower;  // the best proven bound any run found
+  std::string best_lower_job;
+  std::optional<double> best_makespan;  // the best verified makespan any run found
+};
+
+struct MethodSummary {  // one instance x method
+  std::string instance, method;
+  RunKind kind = RunKind::Solve;
+  int runs = 0, errors = 0, interrupted = 0;
+  // Solves: makespans; bound runs: the lower bounds (mean, best = highest, worst = lowest).
+  std::optional<double> mean, best, worst;
+  std::optional<double> mean_upper, best_upper;         // bound runs: the relaxation's upper bounds
+  std::optional<double> gap_mean, gap_best, gap_worst;  // to the instance's best bound
+  // Time to within 1 % of the instance's best makespan: the mean over the runs that got there.
+  std::optional<double> time_to_1pct;
+  int reached_1pct = 0;
+  double mean_wall = 0.0;
+};
+
+struct Report {
+  std::string name;
+  std::vector<RunRow> runs;                                  // job order
+  std::vector<std::pair<std::string, std::string>> missing;  // job id, why
+  std::vector<InstanceSummary> instances;
+  std::vector<MethodSummary> summary;  // instance-major, methods in spec order
+  std::vector<std::string> commits;    // distinct git commits of the records
+};
+
+struct ReportOptions {
+  bool verify_plans = true;
+};
+
+Report build_report(const std::string& dir, const Sweep& sweep, const ReportOptions& options = {});
+
+// Markdown: the side-by-side table (instances x methods), the per-method table, the missing
+// jobs; `runs` adds one row per run.
+std::string markdown_report(const Report& report, bool runs);
+std::string runs_csv(const Report& report);
+std::string summary_csv(const Report& report);
+
+// Replaces the text between "<!-- sweep:NAME -->" and "<!-- /sweep:NAME -->" in `document`
+// with `block`; throws InputError(what, ...) when the markers are missing.
+std::string replace_block(const std::string& document, const std::string& name,
+                          const std::string& block, const std::string& what);
+
+}  // namespace duet::sweep

@@ -1,0 +1,476 @@
+#include "solvers/sweep/spec.hpp"
+
+#include <CLI/CLI.hpp>
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <set>
+#include <sstream>
+
+#include "model/errors.hpp"
+#include "model/files.hpp"
+#include "model/generators.hpp"
+#include "model/hash.hpp"
+#include "model/instance.hpp"
+#include "model/json_input.hpp"
+#include "model/printable.hpp"
+#include "model/tsplib.hpp"
+#include "solvers/sweep/options.hpp"
+
+namespace duet::sweep {
+namespace fs = std::filesystem;
+
+std::string_view to_string(RunKind k) {
+  return k == RunKind::Solve ? "solve" : "bound";
+}
+
+namespace {
+
+using nlohmann::json;
+
+constexpr int kFormatVersion = 1;
+constexpr std::size_t kMaxJobs = 1000000;
+
+void check_keys(const json& j, const std::string& field, std::initializer_list<const char*> keys) {
+  if (!j.is_object()) throw InputError(field, "expected a JSON object");
+  for (const auto& [key, value] : j.items())
+    if (std::find_if(keys.begin(), keys.end(), [&k = key](const char* a) { return k == a; }) ==
+        keys.end())
+      throw InputError(field + "." + printable(key, 60), "unknown field");
+}
+
+std::string string_field(const json& j, const std::string& field) {
+  if (!j.is_string() || j.get<std::string>().empty())
+    throw InputError(field, "expected a non-empty string");
+  return j.get<std::string>();
+}
+
+// "t30", "t0.5", "tnone": the limit's part of a job id.
+std::string limit_text(const std::optional<double>& limit) {
+  if (!limit) return "none";
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "%g", *limit);
+  return buf;
+}
+
+std::optional<double> limit_from_json(const json& j, const std::string& field) {
+  if (j.is_null()) return std::nullopt;
+  if (!j.is_number() || !(j.get<double>() > 0.0) || !std::isfinite(j.get<double>()) ||
+      j.get<double>() > 1e9)
+    throw InputError(field, "expected a number of seconds in (0, 1e9] or null (no limit)");
+  return j.get<double>();
+}
+
+std::vector<std::optional<double>> limits_from_json(const json& j, const std::string& field) {
+  std::vector<std::optional<double>> out;
+  if (!j.is_array()) {
+    out.push_back(limit_from_json(j, field));
+    return out;
+  }
+  if (j.empty()) throw InputError(field, "is empty");
+  for (std::size_t k = 0; k < j.size(); ++k)
+    out.push_back(limit_from_json(j[k], field + "[" + std::to_string(k) + "]"));
+  return out;
+}
+
+std::vector<std::uint64_t> seeds_from_json(const json& j, const std::string& field) {
+  std::vector<std::uint64_t> out;
+  auto one = [&](const json& v, const std::string& f) {
+    if (v.is_string()) {
+      for (std::uint64_t s : expand_range(v.get<std::string>(), f)) out.push_back(s);
+    } else if (v.is_number_unsigned()) {
+      out.push_back(v.get<std::uint64_t>());
+    } else {
+      throw InputError(f, "expected a seed (an integer >= 0) or a range \"1..5\"");
+    }
+  };
+  if (j.is_array()) {
+    if (j.empty()) throw InputError(field, "is empty");
+    for (std::size_t k = 0; k < j.size(); ++k) one(j[k], field + "[" + std::to_string(k) + "]");
+  } else {
+    one(j, field);
+  }
+  return out;
+}
+
+std::string resolve(const std::string& path, const std::string& base_dir) {
+  if (fs::path(path).is_absolute()) return path;
+  const fs::path beside = fs::path(base_dir) / path;
+  std::error_code ec;
+  if (!base_dir.empty() && fs::exists(beside, ec)) return beside.string();
+  return path;
+}
+
+// One generator call, ranges already expanded: "random --tasks 200 --seed 3 --restricted 0.3".
+Instance generate(const std::string& call, const std::string& field) {
+  CLI::App app{"generate"};
+  app.allow_windows_style_options(false);
+  auto* paper = app.add_subcommand("paper102");
+  auto* random = app.add_subcommand("random");
+  int tasks = 100;
+  std::uint64_t seed = 1;
+  double restricted = 0.0;
+  random->add_option("--tasks", tasks)->check(CLI::Range(1, 100000));
+  random->add_option("--seed", seed);
+  random->add_option("--restricted", restricted)->check(CLI::Range(0.0, 1.0));
+  app.require_subcommand(1, 1);
+  try {
+    app.parse(call, false);
+  } catch (const CLI::ParseError& e) {
+    throw InputError(field, "generator call \"" + printable(call, 80) + "\": " + e.what());
+  }
+  if (paper->parsed()) return paper102();
+  return random_cell(tasks, seed, restricted);
+}
+
+// "random --tasks 50..52 --seed 1..2" -> the calls of the cartesian product, in order.
+std::vector<std::string> expand_call(const std::string& call, const std::string& field) {
+  std::vector<std::vector<std::string>> choices;
+  std::istringstream words(call);
+  for (std::string w; words >> w;) {
+    if (w.find("..") != std::string::npos) {
+      std::vector<std::string> alt;
+      for (std::uint64_t v : expand_range(w, field)) alt.push_back(std::to_string(v));
+      choices.push_back(alt);
+    } else {
+      choices.push_back({w});
+    }
+  }
+  std::vector<std::string> calls{""};
+  for (const auto& alt : choices) {
+    std::vector<std::string> next;
+    for (const std::string& prefix : calls)
+      for (const std::string& a : alt) next.push_back(prefix.empty() ? a : prefix + " " + a);
+    calls = std::move(next);
+    if (calls.size() > kMaxJobs) throw InputError(field, "expands to too many instances");
+  }
+  return calls;
+}
+
+struct Materialized {
+  SweepInstance instance;
+  std::string text;  // the file to write under DIR
+};
+
+std::vector<Materialized> instances_of(const json& entry, const std::string& field,
+                                       const std::string& base_dir) {
+  check_keys(entry, field, {"file", "generate", "tsplib", "vehicles", "name"});
+  const int given = static_cast<int>(entry.contains("file")) +
+                    static_cast<int>(entry.contains("generate")) +
+                    static_cast<int>(entry.contains("tsplib"));
+  if (given != 1) throw InputError(field, "give exactly one of \"file\", \"generate\", \"tsplib\"");
+  std::vector<Materialized> out;
+  if (entry.contains("vehicles") && !entry.contains("tsplib"))
+    throw InputError(field + ".vehicles", "applies to TSPLIB instances only");
+  if (entry.contains("file")) {
+    const std::string path = resolve(string_field(entry["file"], field + ".file"), base_dir);
+    Materialized m;
+    m.text = read_text_file(path);
+    const Instance inst = Instance::from_json(parse_json_as<InstanceError>(m.text, path));
+    m.instance = {inst.name(), path, "", false, 2, inst.fingerprint(), inst.num_tasks()};
+    out.push_back(std::move(m));
+  } else if (entry.contains("generate")) {
+    const std::string call = string_field(entry["generate"], field + ".generate");
+    for (const std::string& c : expand_call(call, field + ".generate")) {
+      const Instance inst = generate(c, field + ".generate");
+      Materialized m;
+      m.text = inst.to_json().dump(2) + "\n";
+      // What the runs read is the written text: fingerprint that, not the generator's object.
+      const Instance back = Instance::from_json(parse_json_as<InstanceError>(m.text, c));
+      m.instance = {back.name(),        "generate " + c, "", false, 2,
+                    back.fingerprint(), back.num_tasks()};
+      out.push_back(std::move(m));
+    }
+  } else {
+    const std::string path = resolve(string_field(entry["tsplib"], field + ".tsplib"), base_dir);
+    const std::string text = read_text_file(path);
+    const TsplibInstance tsp = parse_tsplib(text, path);
+    std::vector<std::uint64_t> fleet{2};
+    if (entry.contains("vehicles")) fleet = seeds_from_json(entry["vehicles"], field + ".vehicles");
+    for (std::uint64_t v : fleet) {
+      if (v < 1 || v > 1000) throw InputError(field + ".vehicles", "expected 1 to 1000 vehicles");
+      const int vehicles = static_cast<int>(v);
+      Materialized m;
+      m.text = text;
+      m.instance = {tsp.name + "-m" + std::to_string(vehicles),
+                    path,
+                    "",
+                    true,
+                    vehicles,
+                    tsplib_fingerprint(text, vehicles),
+                    static_cast<int>(tsp.x.size()) - 1};
+      out.push_back(std::move(m));
+    }
+  }
+  if (entry.contains("name")) {
+    if (out.size() != 1)
+      throw InputError(field + ".name", "names one instance, but the entry expands to " +
+                                            std::to_string(out.size()));
+    out[0].instance.name = string_field(entry["name"], field + ".name");
+  }
+  return out;
+}
+
+SweepMethod method_of(const json& entry, const std::string& field) {
+  check_keys(entry, field, {"name", "solve", "bound", "time_limits"});
+  SweepMethod m;
+  m.name = string_field(entry.value("name", json()), field + ".name");
+  if (entry.contains("solve") == entry.contains("bound"))
+    throw InputError(field, "give exactly one of \"solve\" or \"bound\" (the run's options)");
+  m.kind = entry.contains("solve") ? RunKind::Solve : RunKind::Bound;
+  m.options = entry.contains("solve") ? entry["solve"] : entry["bound"];
+  const std::string ofield = field + "." + std::string(to_string(m.kind));
+  if (!m.options.is_object()) throw InputError(ofield, "expected a JSON object of options");
+  for (const char* fixed : {"seed", "time_limit"})
+    if (m.options.contains(fixed))
+      throw InputError(ofield + "." + fixed, "is set by the sweep (\"seeds\", \"time_limits\")");
+  check_run_options(m.kind, m.options, ofield);  // unknown options and bad values, now
+  if (entry.contains("time_limits"))
+    m.time_limits = limits_from_json(entry["time_limits"], field + ".time_limits");
+  return m;
+}
+
+std::uint64_t definition_of(const SweepInstance& inst, const SweepMethod& m, const Job& job) {
+  Hasher h;
+  h.u64(inst.fingerprint).str(inst.tsplib ? "tsplib" : "cell");
+  h.u64(static_cast<std::uint64_t>(inst.vehicles));
+  h.str(to_string(m.kind)).str(m.options.dump()).u64(job.seed);
+  h.f64(job.time_limit ? *job.time_limit : -1.0);
+  return h.digest();
+}
+
+json instance_json(const SweepInstance& i) {
+  return {{"name", i.name},     {"source", i.source},     {"file", i.file},
+          {"tsplib", i.tsplib}, {"vehicles", i.vehicles}, {"fingerprint", to_hex(i.fingerprint)},
+          {"tasks", i.tasks}};
+}
+
+std::uint64_t from_hex(const std::string& s, const std::string& field) {
+  if (s.empty() || s.size() > 16 || s.find_first_not_of("0123456789abcdef") != std::string::npos)
+    throw InputError(field, "expected a hexadecimal fingerprint");
+  return std::stoull(s, nullptr, 16);
+}
+
+}  // namespace
+
+std::uint64_t tsplib_fingerprint(const std::string& text, int vehicles) {
+  return Hasher().str("tsplib").str(text).u64(static_cast<std::uint64_t>(vehicles)).digest();
+}
+
+std::vector<std::uint64_t> expand_range(const std::string& text, const std::string& field) {
+  auto number = [&](const std::string& s) {
+    if (s.empty() || s.size() > 19 || s.find_first_not_of("0123456789") != std::string::npos)
+      throw InputError(
+          field, "\"" + printable(text, 40) + "\": expected an integer or a range such as 1..5");
+    return std::stoull(s);
+  };
+  const std::size_t dots = text.find("..");
+  if (dots == std::string::npos) return {number(text)};
+  const std::uint64_t lo = number(text.substr(0, dots)), hi = number(text.substr(dots + 2));
+  if (hi < lo) throw InputError(field, "\"" + printable(text, 40) + "\": empty range");
+  if (hi - lo >= kMaxJobs) throw InputError(field, "\"" + printable(text, 40) + "\": too long");
+  std::vector<std::uint64_t> out;
+  for (std::uint64_t v = lo; v <= hi; ++v) out.push_back(v);
+  return out;
+}
+
+const Job& Sweep::job(const std::string& id) const {
+  for (const Job& j : jobs)
+    if (j.id == id) return j;
+  throw UsageError("--job", "no job " + printable(id, 80) + " in sweep " + name);
+}
+
+const Job& Sweep::job_at(int index) const {
+  if (index < 1 || index > static_cast<int>(jobs.size()))
+    throw UsageError("--index",
+                     std::to_string(index) + " is not in 1.." + std::to_string(jobs.size()));
+  return jobs[static_cast<std::size_t>(index - 1)];
+}
+
+namespace {
+// The expansion; `texts` (when given) receives each instance's file text, in order.
+Sweep expand(const json& spec, const std::string& base_dir, std::vector<std::string>* texts) {
+  check_keys(spec, "spec",
+             {"name", "description", "instances", "methods", "seeds", "time_limits", "record"});
+  Sweep s;
+  s.spec = spec;
+  s.name = file_name_part(string_field(spec.value("name", json()), "name"));
+  if (!spec.contains("instances") || !spec["instances"].is_array() || spec["instances"].empty())
+    throw InputError("instances", "expected a non-empty array");
+  if (!spec.contains("methods") || !spec["methods"].is_array() || spec["methods"].empty())
+    throw InputError("methods", "expected a non-empty array");
+  std::set<std::string> names;
+  for (std::size_t k = 0; k < spec["instances"].size(); ++k) {
+    const std::string field = "instances[" + std::to_string(k) + "]";
+    for (Materialized& m : instances_of(spec["instances"][k], field, base_dir)) {
+      m.instance.name = file_name_part(m.instance.name);
+      if (!names.insert(m.instance.name).second)
+        throw InputError(field, "instance name " + m.instance.name +
+                                    " appears twice (give \"name\" to tell them apart)");
+      m.instance.file = "instances/" + m.instance.name + (m.instance.tsplib ? ".tsp" : ".json");
+      s.instances.push_back(m.instance);
+      if (texts) texts->push_back(std::move(m.text));
+    }
+  }
+  names.clear();
+  for (std::size_t k = 0; k < spec["methods"].size(); ++k) {
+    SweepMethod m = method_of(spec["methods"][k], "methods[" + std::to_string(k) + "]");
+    m.name = file_name_part(m.name);
+    if (!names.insert(m.name).second)
+      throw InputError("methods[" + std::to_string(k) + "].name", m.name + " appears twice");
+    s.methods.push_back(std::move(m));
+  }
+  const std::vector<std::uint64_t> seeds = spec.contains("seeds")
+                                               ? seeds_from_json(spec["seeds"], "seeds")
+                                               : std::vector<std::uint64_t>{1};
+  const std::vector<std::optional<double>> limits =
+      spec.contains("time_limits") ? limits_from_json(spec["time_limits"], "time_limits")
+                                   : std::vector<std::optional<double>>{std::nullopt};
+  if (spec.contains("record")) {
+    check_keys(spec["record"], "record", {"plan"});
+    if (spec["record"].contains("plan")) {
+      if (!spec["record"]["plan"].is_boolean())
+        throw InputError("record.plan", "expected a boolean");
+      s.record_plans = spec["record"]["plan"].get<bool>();
+    }
+  }
+  std::set<std::string> ids;
+  for (std::size_t i = 0; i < s.instances.size(); ++i) {
+    for (std::size_t m = 0; m < s.methods.size(); ++m) {
+      const SweepMethod& method = s.methods[m];
+      if (s.instances[i].tsplib && method.kind == RunKind::Solve) {
+        ++s.not_applicable;  // a TSPLIB file is a routing problem, not a cell: bounds only
+        continue;
+      }
+      for (std::uint64_t seed : seeds) {
+        for (const auto& limit : method.time_limits.empty() ? limits : method.time_limits) {
+          Job job;
+          job.instance = static_cast<int>(i);
+          job.method = static_cast<int>(m);
+          job.seed = seed;
+          job.time_limit = limit;
+          job.id = s.instances[i].name + "." + method.name + ".s" + std::to_string(seed) + ".t" +
+                   limit_text(limit);
+          if (!ids.insert(job.id).second)
+            throw InputError("seeds", "job " + job.id + " appears twice");
+          job.definition = definition_of(s.instances[i], method, job);
+          job.index = static_cast<int>(s.jobs.size()) + 1;
+          s.jobs.push_back(job);
+          if (s.jobs.size() > kMaxJobs) throw InputError("spec", "more than a million jobs");
+        }
+      }
+    }
+  }
+  return s;
+}
+}  // namespace
+
+Sweep expand_spec(const json& spec, const std::string& base_dir) {
+  return expand(spec, base_dir, nullptr);
+}
+
+json Sweep::to_json() const {
+  json inst = json::array(), meth = json::array(), js = json::array();
+  for (const SweepInstance& i : instances) inst.push_back(instance_json(i));
+  for (const SweepMethod& m : methods) {
+    json limits = json::array();
+    for (const auto& l : m.time_limits) limits.push_back(l ? json(*l) : json(nullptr));
+    meth.push_back({{"name", m.name},
+                    {"kind", std::string(to_string(m.kind))},
+                    {"options", m.options},
+                    {"time_limits", limits}});
+  }
+  for (const Job& j : jobs)
+    js.push_back({{"id", j.id},
+                  {"index", j.index},
+                  {"instance", j.instance},
+                  {"method", j.method},
+                  {"seed", j.seed},
+                  {"time_limit", j.time_limit ? json(*j.time_limit) : json(nullptr)},
+                  {"definition", to_hex(j.definition)}});
+  return {{"format", "duet-sweep"}, {"version", kFormatVersion},
+          {"name", name},           {"record_plans", record_plans},
+          {"spec", spec},           {"instances", inst},
+          {"methods", meth},        {"jobs", js}};
+}
+
+Sweep Sweep::from_json(const json& j) {
+  try {
+    if (j.at("format") != "duet-sweep" || j.at("version") != kFormatVersion)
+      throw InputError("format", "not a duet sweep of version " + std::to_string(kFormatVersion));
+    Sweep s;
+    s.name = j.at("name").get<std::string>();
+    s.spec = j.at("spec");
+    s.record_plans = j.at("record_plans").get<bool>();
+    for (const json& i : j.at("instances"))
+      s.instances.push_back({i.at("name").get<std::string>(), i.at("source").get<std::string>(),
+                             i.at("file").get<std::string>(), i.at("tsplib").get<bool>(),
+                             i.at("vehicles").get<int>(),
+                             from_hex(i.at("fingerprint").get<std::string>(), "fingerprint"),
+                             i.at("tasks").get<int>()});
+    for (const json& m : j.at("methods")) {
+      SweepMethod sm;
+      sm.name = m.at("name").get<std::string>();
+      sm.kind = m.at("kind") == "solve" ? RunKind::Solve : RunKind::Bound;
+      sm.options = m.at("options");
+      for (const json& l : m.at("time_limits"))
+        sm.time_limits.push_back(l.is_null() ? std::nullopt : std::optional(l.get<double>()));
+      s.methods.push_back(std::move(sm));
+    }
+    for (const json& x : j.at("jobs")) {
+      Job job;
+      job.id = x.at("id").get<std::string>();
+      job.index = x.at("index").get<int>();
+      job.instance = x.at("instance").get<int>();
+      job.method = x.at("method").get<int>();
+      job.seed = x.at("seed").get<std::uint64_t>();
+      if (!x.at("time_limit").is_null()) job.time_limit = x.at("time_limit").get<double>();
+      job.definition = from_hex(x.at("definition").get<std::string>(), "definition");
+      if (job.instance < 0 || job.instance >= static_cast<int>(s.instances.size()) ||
+          job.method < 0 || job.method >= static_cast<int>(s.methods.size()) ||
+          job.index != static_cast<int>(s.jobs.size()) + 1)
+        throw InputError("jobs", "job " + printable(job.id, 80) + " is inconsistent");
+      s.jobs.push_back(job);
+    }
+    return s;
+  } catch (const json::exception& e) {
+    throw InputError("sweep", std::string("malformed: ") + printable(e.what(), 120));
+  }
+}
+
+Sweep plan_sweep(const std::string& spec_path, const std::string& dir) {
+  const json spec = parse_json(read_text_file(spec_path), spec_path);
+  Sweep s;
+  std::vector<std::string> texts;
+  try {
+    s = expand(spec, fs::path(spec_path).parent_path().string(), &texts);
+  } catch (const InputError& e) {
+    throw InputError(spec_path + ": " + e.what());
+  }
+  // Instances first, the job list last: a sweep folder with a jobs.txt is complete.
+  for (std::size_t i = 0; i < s.instances.size(); ++i)
+    write_file_atomic(dir + "/" + s.instances[i].file, texts[i]);
+  write_file_atomic(dir + "/sweep.json", s.to_json().dump(2) + "\n");
+  std::string lines;
+  for (const Job& j : s.jobs) {
+    const SweepMethod& m = s.methods[static_cast<std::size_t>(j.method)];
+    lines += j.id + "\t" + s.instances[static_cast<std::size_t>(j.instance)].name + "\t" + m.name +
+             "\t" + std::to_string(j.seed) + "\t" + limit_text(j.time_limit) + "\n";
+  }
+  write_file_atomic(dir + "/jobs.txt", lines);
+  return s;
+}
+
+Sweep load_sweep(const std::string& dir) {
+  const std::string path = dir + "/sweep.json";
+  try {
+    return Sweep::from_json(parse_json(read_text_file(path), path));
+  } catch (const InputError& e) {
+    const std::string what = e.what();
+    if (what.rfind(path, 0) == 0) throw;
+    throw InputError(path + ": " + what);
+  }
+}
+
+}  // namespace duet::sweep
