@@ -103,20 +103,19 @@ void plan(const PlanFlags& f) {
 
 // ---- run ----
 struct RunFlagsCli {
-  std::string dir, job;
-  int index = 0;
+  std::string dir;
+  std::vector<std::string> ids;  // positional and --job
+  std::vector<int> indices;
   bool force = false, rerun_interrupted = false, progress = false;
 };
 
-int run(const RunFlagsCli& f, std::chrono::steady_clock::time_point start) {
-  const Sweep s = load_sweep(f.dir);
-  if (f.job.empty() == (f.index == 0)) throw UsageError("--job", "give --job ID or --index K");
-  const Job& job = f.job.empty() ? s.job_at(f.index) : s.job(f.job);
+int run_one(const std::string& dir, const Sweep& s, const Job& job, const RunFlagsCli& f,
+            std::chrono::steady_clock::time_point start) {
   RunFlags flags;
   flags.force = f.force;
   flags.rerun_interrupted = f.rerun_interrupted;
   flags.progress = f.progress ? &std::cerr : nullptr;
-  const RunOutcome o = run_job(f.dir, s, job, flags, Termination::interrupted(), start);
+  const RunOutcome o = run_job(dir, s, job, flags, Termination::interrupted(), start);
   const nlohmann::json& r = o.record;
   std::cout << job.id << ": "
             << (o.skipped ? "skipped, " + o.reason : r["status"].get<std::string>());
@@ -125,8 +124,42 @@ int run(const RunFlagsCli& f, std::chrono::steady_clock::time_point start) {
     if (r["lower_bound"].is_number()) std::cout << ", LB " << r["lower_bound"].get<double>();
     if (r["error"].is_string()) std::cout << ", " << r["error"].get<std::string>();
   }
-  std::cout << "\n";
+  std::cout << std::endl;
   return o.exit_code;
+}
+
+// One job in-process; several (a runner's batch), each in a child forked after start-up, so that
+// each record has its own clock, CPU time and peak memory while the batch loads duet once.
+int run(const RunFlagsCli& f, std::chrono::steady_clock::time_point start) {
+  const Sweep s = load_sweep(f.dir);
+  std::vector<const Job*> jobs;
+  for (const std::string& id : f.ids) jobs.push_back(&s.job(id));
+  for (int index : f.indices) jobs.push_back(&s.job_at(index));
+  if (jobs.empty()) throw UsageError("--job", "give --job ID or --index K");
+  if (jobs.size() == 1) return run_one(f.dir, s, *jobs[0], f, start);
+  int result = 0;
+  for (const Job* job : jobs) {
+    if (interrupt_flag().load()) break;  // stopped: the rest of the batch waits for a resume
+    std::cout.flush();
+    std::cerr.flush();
+    const pid_t pid = fork();
+    if (pid < 0) throw std::runtime_error("fork failed");
+    if (pid == 0) {
+      int code = 4;
+      try {
+        code = run_one(f.dir, s, *job, f, std::chrono::steady_clock::now());
+      } catch (const std::exception& e) {
+        std::cerr << "duet: " << job->id << ": " << e.what() << std::endl;
+      }
+      std::_Exit(code);  // the record is written; the parent owns everything else
+    }
+    int status = 0;
+    while (waitpid(pid, &status, 0) < 0)
+      if (errno != EINTR) throw std::runtime_error("waitpid failed");
+    const int code = WIFEXITED(status) ? WEXITSTATUS(status) : 128 + WTERMSIG(status);
+    if (code == 5 || result == 0) result = code;
+  }
+  return result;
 }
 
 // ---- local ----
@@ -136,6 +169,7 @@ struct LocalFlags {
   bool sequential = false;
   std::string sshloginfile;
   bool force = false, rerun_interrupted = false;
+  int batch = 1;
 };
 
 void local(const LocalFlags& f) {
@@ -157,18 +191,39 @@ void local(const LocalFlags& f) {
     check_records(dir, s, "sweep local (sequential)");
     return;
   }
-  // GNU parallel over the job list: column 1 of jobs.txt is the job id. --halt never: one
-  // failed job (it wrote an error record) does not stop the others.
-  std::vector<std::string> args{
-      "parallel", "--will-cite", "--jobs",   std::to_string(f.jobs),       "--colsep", "\t",
-      "--halt",   "never",       "--joblog", dir + "/logs/parallel.joblog"};
+  // GNU parallel over the job ids, --batch of them per `duet sweep run` (one process loads duet
+  // once and forks per job). --halt never: a failed job (it wrote an error record) does not
+  // stop the others.
+  // Only the jobs a run would not skip (sweep run decides again, so this is only fewer starts).
+  std::string ids;
+  int count = 0;
+  for (const Job& job : s.jobs) {
+    std::string why;
+    const nlohmann::json r = f.force ? nlohmann::json() : read_record(dir, s, job, why);
+    if (r.is_null() || r["status"] == "error" ||
+        (f.rerun_interrupted && r["status"] == "interrupted")) {
+      ids += job.id + "\n";
+      ++count;
+    }
+  }
+  if (count == 0) {
+    check_records(dir, s, "sweep local: nothing to run");
+    return;
+  }
+  const std::string id_file = dir + "/logs/local-ids.txt";
+  write_file_atomic(id_file, ids);
+  std::vector<std::string> args{"parallel", "--will-cite",
+                                "--jobs",   std::to_string(f.jobs),
+                                "-N",       std::to_string(f.batch),
+                                "--halt",   "never",
+                                "--joblog", dir + "/logs/parallel.joblog"};
   if (!f.sshloginfile.empty()) {
     // Every host sees the same binary and sweep folder at the same paths (a shared file system).
     args.insert(args.end(), {"--sshloginfile", f.sshloginfile, "--workdir", dir});
   }
-  args.insert(args.end(), {exe, "sweep", "run", dir, "--job", "{1}"});
+  args.insert(args.end(), {exe, "sweep", "run", dir});
   args.insert(args.end(), extra.begin(), extra.end());
-  args.insert(args.end(), {"::::", dir + "/jobs.txt"});
+  args.insert(args.end(), {"{}", "::::", id_file});
   run_program(args, "sweep local");  // its exit code counts failed jobs; the records tell more
   check_records(dir, s, "sweep local (GNU parallel)");
 }
@@ -221,9 +276,8 @@ void slurm(const SlurmFlags& f) {
   std::vector<int> todo;
   for (const Job& job : s.jobs) {
     std::string why;
-    if (f.all || read_record(dir, s, job, why).is_null() ||
-        read_record(dir, s, job, why)["status"] == "error")
-      todo.push_back(job.index);
+    const nlohmann::json r = f.all ? nlohmann::json() : read_record(dir, s, job, why);
+    if (r.is_null() || r["status"] == "error") todo.push_back(job.index);
   }
   const std::string script = f.script.empty() ? dir + "/slurm.sbatch" : f.script;
   std::string text = "#!/bin/bash\n# Generated by duet sweep slurm: one array task per job of " +
@@ -273,7 +327,8 @@ void slurm(const SlurmFlags& f) {
 // ---- report ----
 struct ReportFlags {
   std::string dir, out, update;
-  bool markdown = false, csv = false, figures = false, runs = false, no_verify = false;
+  bool markdown = false, csv = false, figures = false, runs = false, brief = false,
+       no_verify = false;
 };
 
 // Per method, the mean over its runs of the best-so-far gap to the instance's reference value.
@@ -348,7 +403,10 @@ void report(const ReportFlags& f) {
   o.verify_plans = !f.no_verify;
   const Report rep = build_report(f.dir, s, o);
   const std::string out = f.out.empty() ? f.dir + "/report" : f.out;
-  const std::string md = markdown_report(rep, f.runs);
+  MarkdownParts parts;
+  parts.runs = f.runs;
+  if (f.brief) parts.per_method = parts.runs = false;
+  const std::string md = markdown_report(rep, parts);
   if (f.markdown || (!f.csv && !f.figures && f.update.empty())) std::cout << md;
   if (f.csv) {
     write_file_atomic(out + "/runs.csv", runs_csv(rep));
@@ -411,10 +469,11 @@ const CommandRegistrar reg{
       p->callback([pf] { plan(*pf); });
 
       auto rf = std::make_shared<RunFlagsCli>();
-      auto* r = sweep->add_subcommand("run", "run one job and write its record");
+      auto* r = sweep->add_subcommand("run", "run jobs, one record each");
       r->add_option("dir", rf->dir, "sweep folder")->required();
-      r->add_option("--job", rf->job, "job id (column 1 of jobs.txt)");
-      r->add_option("--index", rf->index, "job number (line of jobs.txt, 1-based)")
+      r->add_option("ids", rf->ids, "job ids (column 1 of jobs.txt), run one after another");
+      r->add_option("--job", rf->ids, "job id (repeatable)");
+      r->add_option("--index", rf->indices, "job number: line of jobs.txt, 1-based (repeatable)")
           ->check(CLI::PositiveNumber);
       r->add_flag("--force", rf->force, "run even when a valid record exists");
       r->add_flag("--rerun-interrupted", rf->rerun_interrupted,
@@ -433,6 +492,10 @@ const CommandRegistrar reg{
           ->check(CLI::Range(1, 4096))
           ->capture_default_str();
       l->add_flag("--sequential", lf->sequential, "one run after another, without GNU parallel");
+      l->add_option("--batch", lf->batch,
+                    "jobs per duet process (GNU parallel -N): fewer start-ups for short runs")
+          ->check(CLI::Range(1, 100000))
+          ->capture_default_str();
       l->add_option("--sshloginfile", lf->sshloginfile,
                     "GNU parallel's host list: run on these machines (shared file system)");
       l->add_flag("--force", lf->force, "run every job again");
@@ -478,6 +541,7 @@ const CommandRegistrar reg{
       q->add_option("dir", qf->dir, "sweep folder")->required();
       q->add_flag("--markdown", qf->markdown, "the Markdown tables on stdout (the default)");
       q->add_flag("--runs", qf->runs, "with the tables, one row per run");
+      q->add_flag("--brief", qf->brief, "only the side-by-side table (and the bound runs')");
       q->add_flag("--csv", qf->csv, "write runs.csv and summary.csv");
       q->add_flag("--figures", qf->figures,
                   "write convergence-INSTANCE.svg (gap over time per method) and profile.svg");

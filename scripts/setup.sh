@@ -11,6 +11,8 @@ packages=(
   libnlopt-cxx-dev            # duet layout: the global stage (DIRECT-L, CRS2, ISRES) and SLSQP
   coinor-libipopt-dev         # duet layout: the fixed-sequence NLP (interior point)
   clang libclang-rt-14-dev    # the fuzz targets (scripts/fuzz.sh): clang++ and libFuzzer, ASan, UBSan
+  parallel                    # duet sweep local: GNU parallel runs the jobs (one machine or over ssh)
+  slurm-wlm munge             # duet sweep slurm: sbatch arrays; the tests' one-node cluster (scripts/slurm_local.sh)
 )
 missing=()
 for p in "${packages[@]}"; do

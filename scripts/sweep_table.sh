@@ -3,12 +3,12 @@
 # sweeps/NAME), runs every job with GNU parallel (JOBS at a time), checks every record (plans
 # verified again, bounds against makespans) and writes the report: CSV files and figures in
 # DIR/report, and the Markdown tables into each DOCUMENT's <!-- sweep:NAME --> block (DOC:runs
-# adds one row per run). The documents' tables are this output, never edited by hand.
-# Usage: scripts/sweep_table.sh SPEC [--jobs N] [--dir DIR] [DOCUMENT[:runs]...]
-#   scripts/sweep_table.sh scripts/sweeps/search.json README.md papers/search_benchmark.md:runs
+# adds one row per run, DOC:brief keeps only the side-by-side table). The documents' tables are this output, never edited by hand.
+# Usage: scripts/sweep_table.sh SPEC [--jobs N] [--dir DIR] [DOCUMENT[:runs|:brief]...]
+#   scripts/sweep_table.sh scripts/sweeps/search.json README.md:brief papers/search_benchmark.md:runs
 set -euo pipefail
 duet=${DUET:-./build/app/duet}
-spec=${1:?usage: sweep_table.sh SPEC [--jobs N] [--dir DIR] [DOCUMENT[:runs]...]}
+spec=${1:?usage: sweep_table.sh SPEC [--jobs N] [--dir DIR] [DOCUMENT[:runs|:brief]...]}
 shift
 jobs=2
 dir=sweeps/$(basename "$spec" .json)
@@ -31,9 +31,9 @@ end=$(date +%s.%N)
 echo "sweep_table.sh: $(awk -v a="$start" -v b="$end" 'BEGIN {printf "%.0f", b - a}') s with $jobs jobs at a time" >&2
 "$duet" sweep report "$dir" --csv --figures
 for doc in ${docs[@]+"${docs[@]}"}; do
-  if [[ $doc == *:runs ]]; then
-    "$duet" sweep report "$dir" --runs --update "${doc%:runs}"
-  else
-    "$duet" sweep report "$dir" --update "$doc"
-  fi
+  case $doc in
+    *:runs) "$duet" sweep report "$dir" --runs --update "${doc%:runs}" ;;
+    *:brief) "$duet" sweep report "$dir" --brief --update "${doc%:brief}" ;;
+    *) "$duet" sweep report "$dir" --update "$doc" ;;
+  esac
 done

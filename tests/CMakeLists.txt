@@ -15,7 +15,7 @@ if(DUET_SANITIZE)
 endif()
 add_executable(duet_tests main.cpp ${DUET_TEST_SOURCES})
 target_include_directories(duet_tests PRIVATE ${DUET_ROOT})
-target_link_libraries(duet_tests PRIVATE duet_model duet_plot duet_timing duet_paper duet_bounds duet_search duet_pipeline duet_layout duet_bench_support Catch2::Catch2)
+target_link_libraries(duet_tests PRIVATE duet_model duet_plot duet_timing duet_paper duet_bounds duet_search duet_pipeline duet_layout duet_sweep duet_bench_support Catch2::Catch2)
 target_compile_definitions(duet_tests PRIVATE
   DUET_SOURCE_DIR="${DUET_ROOT}" DUET_BINARY="$<TARGET_FILE:duet>")
 add_dependencies(duet_tests duet)
@@ -25,13 +25,13 @@ if(DUET_SANITIZE)
   # small problems and its cross-checks, the verifier, the CLI's error paths; not the long
   # search and pipeline runs. A sanitizer report aborts (so a CLI test sees a signal, not an
   # exit code it may expect).
-  foreach(tag model timing paper bounds search layout app)
+  foreach(tag model timing paper bounds search layout sweep app)
     add_test(NAME fast-${tag} COMMAND duet_tests "[fast][${tag}]")
     set_tests_properties(fast-${tag} PROPERTIES ENVIRONMENT
       "ASAN_OPTIONS=abort_on_error=1:detect_leaks=1;UBSAN_OPTIONS=abort_on_error=1:print_stacktrace=1")
   endforeach()
 else()
-  foreach(tag model timing paper bounds search pipeline layout app)
+  foreach(tag model timing paper bounds search pipeline layout sweep app slurm)
     add_test(NAME ${tag} COMMAND duet_tests "[${tag}]")
   endforeach()
 endif()

@@ -241,7 +241,7 @@ Report build_report(const std::string& dir, const Sweep& sweep, const ReportOpti
   return rep;
 }
 
-std::string markdown_report(const Report& rep, bool runs) {
+std::string markdown_report(const Report& rep, const MarkdownParts& parts) {
   std::string out;
   std::vector<std::string> solve_methods;
   bool any_bound = false;
@@ -256,7 +256,10 @@ std::string markdown_report(const Report& rep, bool runs) {
       if (m.instance == inst && m.method == method) return &m;
     return nullptr;
   };
-  if (!solve_methods.empty()) {
+  auto blank_line = [&out] {
+    if (!out.empty()) out += "\n";
+  };
+  if (!solve_methods.empty() && parts.side_by_side) {
     out +=
         "Mean verified makespan over the seeds (s); LB: the best proven lower bound any run "
         "found; gap: (best makespan - LB) / LB.\n\n";
@@ -279,8 +282,11 @@ std::string markdown_report(const Report& rep, bool runs) {
       cells.push_back(pct(gap));
       out += md_row(cells);
     }
+  }
+  if (!solve_methods.empty() && parts.per_method) {
+    blank_line();
     out +=
-        "\nPer method: runs (interrupted, failed), makespans over the seeds, gap to the "
+        "Per method: runs (interrupted, failed), makespans over the seeds, gap to the "
         "instance's LB (mean, range), the mean time from the command's start to within 1 % of "
         "the best makespan any run found (runs that got there), mean wall time.\n\n"
         "| instance | method | runs | mean | best | worst | gap (range) | to within 1 % | "
@@ -312,21 +318,23 @@ std::string markdown_report(const Report& rep, bool runs) {
                      reach, secs(m.mean_wall)});
     }
   }
-  if (any_bound) {
-    out += std::string(solve_methods.empty() ? "" : "\n") +
-           "Bounds of the collision-free relaxation: the best proven lower bound and the best "
-           "upper bound (verified tours) over the seeds; gap (UB - LB) / LB.\n\n"
-           "| instance | method | runs | LB | UB | gap | mean LB | wall |\n"
-           "| --- | --- | --- | --- | --- | --- | --- | --- |\n";
+  if (any_bound && parts.bounds) {
+    blank_line();
+    out +=
+        "Bounds of the collision-free relaxation: the best proven lower bound and the best "
+        "upper bound (verified tours) over the seeds; gap (UB - LB) / LB.\n\n"
+        "| instance | method | runs | LB | UB | gap | mean LB | wall |\n"
+        "| --- | --- | --- | --- | --- | --- | --- | --- |\n";
     for (const MethodSummary& m : rep.summary) {
       if (m.kind != RunKind::Bound) continue;
       out += md_row({m.instance, m.method, std::to_string(m.runs), fmt(m.best), fmt(m.best_upper),
                      pct(m.gap_best), fmt(m.mean), secs(m.mean_wall)});
     }
   }
-  if (runs) {
+  if (parts.runs) {
+    blank_line();
     out +=
-        "\nEvery run:\n\n| job | status | makespan | LB | UB | wall | CPU | memory |\n"
+        "Every run:\n\n| job | status | makespan | LB | UB | wall | CPU | memory |\n"
         "| --- | --- | --- | --- | --- | --- | --- | --- |\n";
     for (const RunRow& r : rep.runs)
       out += md_row({r.job->id, r.status, fmt(r.makespan), fmt(r.lower_bound), fmt(r.upper_bound),

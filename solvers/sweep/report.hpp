@@ -67,9 +67,15 @@ struct ReportOptions {
 
 Report build_report(const std::string& dir, const Sweep& sweep, const ReportOptions& options = {});
 
-// Markdown: the side-by-side table (instances x methods), the per-method table, the missing
-// jobs; `runs` adds one row per run.
-std::string markdown_report(const Report& report, bool runs);
+// Which Markdown tables: the side-by-side table (instances x solve methods), the per-method
+// table of solves, the bound runs' table, one row per run. Missing jobs are always listed.
+struct MarkdownParts {
+  bool side_by_side = true;
+  bool per_method = true;
+  bool bounds = true;
+  bool runs = false;
+};
+std::string markdown_report(const Report& report, const MarkdownParts& parts = {});
 std::string runs_csv(const Report& report);
 std::string summary_csv(const Report& report);
 
