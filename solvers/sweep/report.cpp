@@ -193,10 +193,17 @@ Report build_report(const std::string& dir, const Sweep& sweep, const ReportOpti
       ms.method = m.name;
       ms.kind = m.kind;
       std::vector<double> values, uppers, gaps, reach, walls;
+      std::vector<std::pair<std::string, int>> status_counts;
       for (const RunRow& row : rep.runs) {
         if (row.instance != is.name || row.method != m.name) continue;
         ++ms.runs;
         walls.push_back(row.wall);
+        auto sc = std::find_if(status_counts.begin(), status_counts.end(),
+                               [&row](const auto& c) { return c.first == row.status; });
+        if (sc == status_counts.end())
+          status_counts.emplace_back(row.status, 1);
+        else
+          ++sc->second;
         if (row.status == "interrupted") ++ms.interrupted;
         if (row.status == "error") {
           ++ms.errors;
@@ -215,6 +222,10 @@ Report build_report(const std::string& dir, const Sweep& sweep, const ReportOpti
             }
       }
       if (ms.runs == 0) continue;
+      for (const auto& [status, count] : status_counts) {
+        if (!ms.statuses.empty()) ms.statuses += ", ";
+        ms.statuses += status_counts.size() == 1 ? status : std::to_string(count) + " " + status;
+      }
       if (!values.empty()) {
         ms.mean = mean(values);
         const auto [lo, hi] = std::minmax_element(values.begin(), values.end());
@@ -323,12 +334,12 @@ std::string markdown_report(const Report& rep, const MarkdownParts& parts) {
     out +=
         "Bounds of the collision-free relaxation: the best proven lower bound and the best "
         "upper bound (verified tours) over the seeds; gap (UB - LB) / LB.\n\n"
-        "| instance | method | runs | LB | UB | gap | mean LB | wall |\n"
-        "| --- | --- | --- | --- | --- | --- | --- | --- |\n";
+        "| instance | method | runs | LB | UB | gap | status | mean LB | wall |\n"
+        "| --- | --- | --- | --- | --- | --- | --- | --- | --- |\n";
     for (const MethodSummary& m : rep.summary) {
       if (m.kind != RunKind::Bound) continue;
       out += md_row({m.instance, m.method, std::to_string(m.runs), fmt(m.best), fmt(m.best_upper),
-                     pct(m.gap_best), fmt(m.mean), secs(m.mean_wall)});
+                     pct(m.gap_best), m.statuses, fmt(m.mean), secs(m.mean_wall)});
     }
   }
   if (parts.runs) {
@@ -366,17 +377,17 @@ std::string runs_csv(const Report& rep) {
 
 std::string summary_csv(const Report& rep) {
   std::string out =
-      "instance,method,kind,runs,interrupted,errors,mean,best,worst,mean_upper,best_upper,"
-      "gap_mean,gap_best,gap_worst,time_to_1pct,reached_1pct,mean_wall\n";
+      "instance,method,kind,runs,interrupted,errors,statuses,mean,best,worst,mean_upper,"
+      "best_upper,gap_mean,gap_best,gap_worst,time_to_1pct,reached_1pct,mean_wall\n";
   for (const MethodSummary& m : rep.summary)
     out += csv_field(m.instance) + "," + csv_field(m.method) + "," +
            std::string(to_string(m.kind)) + "," + std::to_string(m.runs) + "," +
            std::to_string(m.interrupted) + "," + std::to_string(m.errors) + "," +
-           csv_number(m.mean) + "," + csv_number(m.best) + "," + csv_number(m.worst) + "," +
-           csv_number(m.mean_upper) + "," + csv_number(m.best_upper) + "," +
-           csv_number(m.gap_mean) + "," + csv_number(m.gap_best) + "," + csv_number(m.gap_worst) +
-           "," + csv_number(m.time_to_1pct) + "," + std::to_string(m.reached_1pct) + "," +
-           csv_number(m.mean_wall) + "\n";
+           csv_field(m.statuses) + "," + csv_number(m.mean) + "," + csv_number(m.best) + "," +
+           csv_number(m.worst) + "," + csv_number(m.mean_upper) + "," + csv_number(m.best_upper) +
+           "," + csv_number(m.gap_mean) + "," + csv_number(m.gap_best) + "," +
+           csv_number(m.gap_worst) + "," + csv_number(m.time_to_1pct) + "," +
+           std::to_string(m.reached_1pct) + "," + csv_number(m.mean_wall) + "\n";
   return out;
 }
 

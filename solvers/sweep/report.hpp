@@ -42,6 +42,7 @@ struct MethodSummary {  // one instance x method
   std::string instance, method;
   RunKind kind = RunKind::Solve;
   int runs = 0, errors = 0, interrupted = 0;
+  std::string statuses;  // "optimal" when every run's, else "2 optimal, 1 time_limit"
   // Solves: makespans; bound runs: the lower bounds (mean, best = highest, worst = lowest).
   std::optional<double> mean, best, worst;
   std::optional<double> mean_upper, best_upper;         // bound runs: the relaxation's upper bounds
