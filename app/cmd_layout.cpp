@@ -29,26 +29,6 @@ struct LayoutFlags {
   ConflictOptions conflict;
 };
 
-OptionTable conflict_table(ConflictOptions& c) {
-  return OptionTable("relation")
-      .number("tolerance", c.tolerance_mm,
-              "conflict tolerance in mm: shadows closer than this may count as conflicting", 0.0,
-              1e6, true, false, "mm")
-      .integer("threads", c.threads, "threads for building the relation (0: all cores)", 0, 4096);
-}
-
-OptionTable region_table(LayoutRegionDefaults& d) {
-  return OptionTable("region")
-      .number("half_side", d.half_side_mm,
-              "default region: each base (or the board's shift) within this many mm of today's",
-              0.0, 1e6, false, false, "mm")
-      .number("turn", d.turn_deg, "default region: mounting angles within +-this many degrees", 0.0,
-              180.0, false, false, "deg")
-      .number("board_turn", d.board_turn_deg,
-              "default region: the board's angle within +-this many degrees", 0.0, 180.0, false,
-              false, "deg");
-}
-
 void run(const LayoutFlags& f) {
   SolveControl control;
   check_writable(f.out);
@@ -61,7 +41,7 @@ void run(const LayoutFlags& f) {
     control.progress = &std::cerr;
     std::vector<std::string> changed = f.options.non_defaults();
     ConflictOptions copy = f.conflict, defaults;
-    for (const auto& s : non_defaults(conflict_table(copy), conflict_table(defaults)))
+    for (const auto& s : non_defaults(layout_conflict_table(copy), layout_conflict_table(defaults)))
       changed.push_back(s);
     log_settings(changed);
   }
@@ -153,8 +133,8 @@ const CommandRegistrar reg{
       sub->add_flag("--json", f->json, "machine-readable report on stdout");
       sub->add_flag("--quiet", f->quiet, "no progress on stderr");
       add_options(sub, f->options.table());
-      add_options(sub, region_table(f->region));
-      add_options(sub, conflict_table(f->conflict));
+      add_options(sub, layout_region_table(f->region));
+      add_options(sub, layout_conflict_table(f->conflict));
       sub->callback([f] {
         stop_on_signals();
         run(*f);

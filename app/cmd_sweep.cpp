@@ -2,6 +2,7 @@
 // are real engines: GNU parallel (one machine, or many over ssh with --sshloginfile) and Slurm
 // job arrays; duet itself only expands the spec, runs one job per process and merges records.
 #include <spawn.h>
+#include <sys/prctl.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
@@ -11,6 +12,7 @@
 #include <filesystem>
 #include <iostream>
 #include <map>
+#include <thread>
 
 #include "app/command.hpp"
 #include "app/common.hpp"
@@ -41,9 +43,31 @@ std::string absolute(const std::string& dir) {
   return fs::absolute(dir).lexically_normal().string();
 }
 
-// Runs a program (searched in PATH) and waits; its exit code, or 128 + the signal that ended it.
-// Throws UsageError(what) when the program is not installed.
-int run_program(const std::vector<std::string>& args, const std::string& what) {
+// Waits for a child; a stop request (SIGINT, SIGTERM: the flag) is passed on as SIGTERM, `times`
+// times 0.2 s apart (GNU parallel stops starting jobs at the first and stops its running jobs
+// at the second). Its exit code, or 128 + the signal that ended it.
+int wait_child(pid_t pid, int times) {
+  int status = 0, sent = 0;
+  auto last = std::chrono::steady_clock::now() - std::chrono::seconds(1);
+  for (;;) {
+    const pid_t r = waitpid(pid, &status, WNOHANG);
+    if (r == pid) break;
+    if (r < 0 && errno != EINTR) throw std::runtime_error("waitpid failed");
+    const auto now = std::chrono::steady_clock::now();
+    if (interrupt_flag().load() && sent < times && now - last >= std::chrono::milliseconds(200)) {
+      kill(pid, SIGTERM);
+      ++sent;
+      last = now;
+    }
+    std::this_thread::sleep_for(std::chrono::milliseconds(20));
+  }
+  if (WIFEXITED(status)) return WEXITSTATUS(status);
+  return 128 + (WIFSIGNALED(status) ? WTERMSIG(status) : 0);
+}
+
+// Runs a program (searched in PATH) and waits (wait_child). Throws UsageError(what) when the
+// program is not installed.
+int run_program(const std::vector<std::string>& args, const std::string& what, int forward = 1) {
   std::vector<char*> argv;
   for (const std::string& a : args) argv.push_back(const_cast<char*>(a.c_str()));
   argv.push_back(nullptr);
@@ -51,17 +75,21 @@ int run_program(const std::vector<std::string>& args, const std::string& what) {
   if (const int err = posix_spawnp(&pid, argv[0], nullptr, nullptr, argv.data(), environ); err)
     throw UsageError(what, "cannot start " + args[0] + " (" + std::strerror(err) +
                                "; scripts/setup.sh installs it)");
-  int status = 0;
-  while (waitpid(pid, &status, 0) < 0)
-    if (errno != EINTR) throw std::runtime_error("waitpid failed");
-  if (WIFEXITED(status)) return WEXITSTATUS(status);
-  return 128 + (WIFSIGNALED(status) ? WTERMSIG(status) : 0);
+  return wait_child(pid, forward);
+}
+
+// A word for a POSIX shell, single-quoted.
+std::string shell_quote(const std::string& s) {
+  std::string out = "'";
+  for (char c : s) out += c == '\'' ? std::string("'\\''") : std::string(1, c);
+  return out + "'";
 }
 
 // After a runner: every job's record checked; throws NoSolution when some job has none.
 void check_records(const std::string& dir, const Sweep& sweep, const std::string& runner) {
   int ok = 0, failed = 0, interrupted = 0;
   std::vector<std::string> missing;
+  std::string first_failure;
   for (const Job& job : sweep.jobs) {
     std::string why;
     const nlohmann::json r = read_record(dir, sweep, job, why);
@@ -71,6 +99,8 @@ void check_records(const std::string& dir, const Sweep& sweep, const std::string
     }
     const std::string status = r["status"];
     (status == "error" ? failed : status == "interrupted" ? interrupted : ok) += 1;
+    if (status == "error" && first_failure.empty())
+      first_failure = job.id + ": " + text_of(r, "error");
   }
   std::cerr << runner << ": " << sweep.jobs.size() << " jobs: " << ok << " done, " << interrupted
             << " interrupted, " << failed << " failed (error records), " << missing.size()
@@ -78,6 +108,9 @@ void check_records(const std::string& dir, const Sweep& sweep, const std::string
   if (!missing.empty())
     throw NoSolution("sweep: " + std::to_string(missing.size()) + " jobs have no valid record, " +
                      "first " + missing.front() + "; run the sweep again to resume");
+  if (failed)
+    throw NoSolution("sweep: " + std::to_string(failed) + " jobs failed, first " + first_failure +
+                     " (their records hold the errors; they run again on a resume)");
 }
 
 // ---- plan ----
@@ -145,6 +178,7 @@ int run(const RunFlagsCli& f, std::chrono::steady_clock::time_point start) {
     const pid_t pid = fork();
     if (pid < 0) throw std::runtime_error("fork failed");
     if (pid == 0) {
+      prctl(PR_SET_PDEATHSIG, SIGTERM);  // the batch killed outright: the job still stops cleanly
       int code = 4;
       try {
         code = run_one(f.dir, s, *job, f, std::chrono::steady_clock::now());
@@ -153,10 +187,7 @@ int run(const RunFlagsCli& f, std::chrono::steady_clock::time_point start) {
       }
       std::_Exit(code);  // the record is written; the parent owns everything else
     }
-    int status = 0;
-    while (waitpid(pid, &status, 0) < 0)
-      if (errno != EINTR) throw std::runtime_error("waitpid failed");
-    const int code = WIFEXITED(status) ? WEXITSTATUS(status) : 128 + WTERMSIG(status);
+    const int code = wait_child(pid, 1);  // a stop reaches the running job
     if (code == 5 || result == 0) result = code;
   }
   return result;
@@ -212,26 +243,36 @@ void local(const LocalFlags& f) {
   }
   const std::string id_file = dir + "/logs/local-ids.txt";
   write_file_atomic(id_file, ids);
-  std::vector<std::string> args{"parallel", "--will-cite",
-                                "--jobs",   std::to_string(f.jobs),
-                                "-N",       std::to_string(f.batch),
-                                "--halt",   "never",
-                                "--joblog", dir + "/logs/parallel.joblog"};
+  // -q: the command's words (paths with spaces) reach duet as they are, through parallel's shell.
+  // --termseq: a running job stopped by parallel gets SIGTERM and 5 s to write its record.
+  std::vector<std::string> args{"parallel",
+                                "--will-cite",
+                                "-q",
+                                "--jobs",
+                                std::to_string(f.jobs),
+                                "-N",
+                                std::to_string(f.batch),
+                                "--halt",
+                                "never",
+                                "--termseq",
+                                "TERM,5000,KILL,25",
+                                "--joblog",
+                                dir + "/logs/parallel.joblog"};
   if (!f.sshloginfile.empty()) {
     // Every host sees the same binary and sweep folder at the same paths (a shared file system).
     args.insert(args.end(), {"--sshloginfile", f.sshloginfile, "--workdir", dir});
   }
   args.insert(args.end(), {exe, "sweep", "run", dir});
   args.insert(args.end(), extra.begin(), extra.end());
-  args.insert(args.end(), {"{}", "::::", id_file});
-  run_program(args, "sweep local");  // its exit code counts failed jobs; the records tell more
+  args.insert(args.end(), {"--", "{}", "::::", id_file});
+  run_program(args, "sweep local", 2);  // its exit code counts failed jobs; the records tell more
   check_records(dir, s, "sweep local (GNU parallel)");
 }
 
 // ---- slurm ----
 struct SlurmFlags {
   std::string dir;
-  bool submit = false, wait = false, all = false;
+  bool submit = false, wait = false, all = false, rerun_interrupted = false;
   int throttle = 0;
   double margin = 60.0;
   double time = 0.0;
@@ -277,7 +318,9 @@ void slurm(const SlurmFlags& f) {
   for (const Job& job : s.jobs) {
     std::string why;
     const nlohmann::json r = f.all ? nlohmann::json() : read_record(dir, s, job, why);
-    if (r.is_null() || r["status"] == "error") todo.push_back(job.index);
+    if (r.is_null() || r["status"] == "error" ||
+        (f.rerun_interrupted && r["status"] == "interrupted"))
+      todo.push_back(job.index);
   }
   const std::string script = f.script.empty() ? dir + "/slurm.sbatch" : f.script;
   std::string text = "#!/bin/bash\n# Generated by duet sweep slurm: one array task per job of " +
@@ -288,9 +331,10 @@ void slurm(const SlurmFlags& f) {
   if (f.mem > 0) text += "#SBATCH --mem=" + std::to_string(f.mem) + "M\n";
   if (!f.partition.empty()) text += "#SBATCH --partition=" + f.partition + "\n";
   if (!f.account.empty()) text += "#SBATCH --account=" + f.account + "\n";
-  text += "#SBATCH --output=" + dir + "/logs/slurm-%A_%a.out\n";
+
   text += "# At the time limit Slurm sends SIGTERM: the run writes its record (interrupted).\n";
-  text += "exec " + exe + " sweep run " + dir +
+  text += "exec " + shell_quote(exe) + " sweep run " + shell_quote(dir) +
+          (f.rerun_interrupted ? " --rerun-interrupted" : "") +
           " --index $((SLURM_ARRAY_TASK_ID + ${DUET_SWEEP_OFFSET:-0}))\n";
   fs::create_directories(dir + "/logs");
   write_file_atomic(script, text);
@@ -305,7 +349,8 @@ void slurm(const SlurmFlags& f) {
     std::string array = ranges(local);
     if (f.throttle > 0) array += "%" + std::to_string(f.throttle);
     std::vector<std::string> cmd{"sbatch", "--array=" + array,
-                                 "--export=ALL,DUET_SWEEP_OFFSET=" + std::to_string(offset)};
+                                 "--export=ALL,DUET_SWEEP_OFFSET=" + std::to_string(offset),
+                                 "--output=" + dir + "/logs/slurm-%A_%a.out"};
     if (f.wait) cmd.push_back("--wait");
     cmd.push_back(script);
     commands.push_back(cmd);
@@ -320,7 +365,14 @@ void slurm(const SlurmFlags& f) {
   }
   if (!f.submit) return;
   std::cout.flush();
-  for (const auto& cmd : commands) run_program(cmd, "sweep slurm");  // --wait: until it ends
+  for (const auto& cmd : commands) {
+    // Without --wait a non-zero exit is a refused submission; with it, also a failed task, which
+    // the records tell about.
+    const int code = run_program(cmd, "sweep slurm");  // --wait: until the array ends
+    if (code != 0 && !f.wait)
+      throw NoSolution("sweep slurm: sbatch exited with " + std::to_string(code) +
+                       " (nothing submitted by this call)");
+  }
   if (f.wait) check_records(dir, s, "sweep slurm");
 }
 
@@ -328,7 +380,7 @@ void slurm(const SlurmFlags& f) {
 struct ReportFlags {
   std::string dir, out, update;
   bool markdown = false, csv = false, figures = false, runs = false, brief = false,
-       no_verify = false;
+       no_verify = false, allow_missing = false;
 };
 
 // Per method, the mean over its runs of the best-so-far gap to the instance's reference value.
@@ -449,6 +501,13 @@ void report(const ReportFlags& f) {
     std::cerr << "wrote " << written << " figures in " << out << "\n";
   }
   if (!f.update.empty()) {
+    // A document's table stands for the whole sweep: not while jobs lack a result.
+    int failed = 0;
+    for (const RunRow& r : rep.runs) failed += r.status == "error";
+    if ((!rep.missing.empty() || failed) && !f.allow_missing)
+      throw NoSolution("sweep report: " + std::to_string(rep.missing.size()) +
+                       " jobs missing and " + std::to_string(failed) + " failed: " + f.update +
+                       " not updated (--allow-missing to update anyway)");
     const std::string doc = read_text_file(f.update);
     write_file_atomic(f.update, replace_block(doc, s.name, md, f.update));
     std::cerr << "updated the block sweep:" << s.name << " of " << f.update << "\n";
@@ -512,6 +571,8 @@ const CommandRegistrar reg{
       sl->add_flag("--wait", sf->wait,
                    "with --submit: wait until every task ended (sbatch --wait)");
       sl->add_flag("--all", sf->all, "submit every job, not only those without a valid record");
+      sl->add_flag("--rerun-interrupted", sf->rerun_interrupted,
+                   "also submit (and run again) the jobs whose record says interrupted");
       sl->add_option("--throttle", sf->throttle, "at most this many tasks at once (%N; 0: no cap)")
           ->check(CLI::NonNegativeNumber);
       sl->add_option("--margin", sf->margin, "seconds added to the longest job's limit")
@@ -549,6 +610,8 @@ const CommandRegistrar reg{
       q->add_option("--update", qf->update,
                     "replace the block <!-- sweep:NAME --> ... <!-- /sweep:NAME --> of this file");
       q->add_flag("--no-verify", qf->no_verify, "do not verify the plans again");
+      q->add_flag("--allow-missing", qf->allow_missing,
+                  "--update even when jobs are missing or failed (the tables list them)");
       q->callback([qf] { report(*qf); });
     }};
 

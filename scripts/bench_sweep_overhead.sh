@@ -24,7 +24,7 @@ cat >"$tmp/spec.json" <<SPEC
 SPEC
 "$duet" sweep plan "$tmp/spec.json" --out "$tmp/d" >/dev/null
 # The relation cache is built once beforehand, as a sweep's first run would.
-"$duet" info instances/paper102.json --cache-dir "$tmp/d/cache" >/dev/null
+"$duet" info "$here/instances/paper102.json" --cache-dir "$tmp/d/cache" >/dev/null
 start=$(date +%s.%N)
 "$duet" sweep local "$tmp/d" --jobs "$jobs" --batch "$batch" >/dev/null 2>"$tmp/err"
 end=$(date +%s.%N)

@@ -341,6 +341,26 @@ nlohmann::json cell_json(const LayoutSpace& space, const CellReport& c) {
 }
 }  // namespace
 
+OptionTable layout_conflict_table(ConflictOptions& c) {
+  return OptionTable("relation")
+      .number("tolerance", c.tolerance_mm,
+              "conflict tolerance in mm: shadows closer than this may count as conflicting", 0.0,
+              1e6, true, false, "mm")
+      .integer("threads", c.threads, "threads for building the relation (0: all cores)", 0, 4096);
+}
+
+OptionTable layout_region_table(LayoutRegionDefaults& d) {
+  return OptionTable("region")
+      .number("half_side", d.half_side_mm,
+              "default region: each base (or the board's shift) within this many mm of today's",
+              0.0, 1e6, false, false, "mm")
+      .number("turn", d.turn_deg, "default region: mounting angles within +-this many degrees", 0.0,
+              180.0, false, false, "deg")
+      .number("board_turn", d.board_turn_deg,
+              "default region: the board's angle within +-this many degrees", 0.0, 180.0, false,
+              false, "deg");
+}
+
 nlohmann::json layout_json(const LayoutSpace& space, const LayoutResult& r) {
   nlohmann::json rounds = nlohmann::json::array();
   for (const LayoutRound& lr : r.rounds)

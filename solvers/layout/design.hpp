@@ -108,6 +108,11 @@ LayoutResult design_layout(const Instance& today, const LayoutSpace& space,
                            const LayoutOptions& options, const ConflictOptions& conflict,
                            const SolveControl& control = {});
 
+// The options of a layout run besides LayoutOptions: the relation's (the layout builds each
+// cell's relation itself) and the default region's.
+OptionTable layout_conflict_table(ConflictOptions& c);
+OptionTable layout_region_table(LayoutRegionDefaults& d);
+
 // The report of `duet layout --json`.
 nlohmann::json layout_json(const LayoutSpace& space, const LayoutResult& result);
 

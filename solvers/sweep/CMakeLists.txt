@@ -1,6 +1,6 @@
 # Benchmark sweeps: the spec and its jobs, one run's record, the report over all records.
 add_library(duet_sweep STATIC spec.cpp options.cpp record.cpp run.cpp report.cpp)
-target_link_libraries(duet_sweep PUBLIC duet_model duet_pipeline duet_bounds CLI11::CLI11)
+target_link_libraries(duet_sweep PUBLIC duet_model duet_pipeline duet_bounds duet_layout CLI11::CLI11)
 # The record names the build: version and the commit at configure time (re-read when HEAD moves).
 find_package(Git QUIET)
 set(DUET_GIT_COMMIT "unknown")

@@ -9,9 +9,11 @@
 namespace duet::sweep {
 namespace {
 
-// Sets each key of `options` in whichever table has an entry of that name.
-void apply(std::vector<OptionTable> tables, const nlohmann::json& options,
-           const std::string& field) {
+// Sets each key of `options` in whichever table has an entry of that name; returns the options
+// as the tables hold them (60 and "60" alike become 60), so equal settings hash alike.
+nlohmann::json apply(std::vector<OptionTable> tables, const nlohmann::json& options,
+                     const std::string& field) {
+  nlohmann::json canonical = nlohmann::json::object();
   if (!options.is_object()) throw InputError(field, "expected a JSON object of options");
   for (const auto& [key, value] : options.items()) {
     const std::string where = field + "." + printable(key, 60);
@@ -22,6 +24,7 @@ void apply(std::vector<OptionTable> tables, const nlohmann::json& options,
     if (!entry) throw InputError(where, "unknown option");
     try {
       entry->from_json(value);
+      canonical[key] = entry->to_json();
     } catch (const UsageError& e) {
       // "--flag: reason" -> "field.key: reason"
       const std::string what = e.what();
@@ -36,6 +39,18 @@ void apply(std::vector<OptionTable> tables, const nlohmann::json& options,
       throw InputError(field, e.what());
     }
   }
+  return canonical;
+}
+
+std::vector<OptionTable> layout_tables(LayoutSetup& s) {
+  return {s.layout.table(), layout_conflict_table(s.conflict), layout_region_table(s.region)};
+}
+
+// A layout's options without "space", which is a layout spec, not an option.
+nlohmann::json without_space(const nlohmann::json& options) {
+  nlohmann::json o = options;
+  if (o.is_object()) o.erase("space");
+  return o;
 }
 
 std::vector<OptionTable> solve_tables(SolveSetup& s) {
@@ -46,14 +61,24 @@ std::vector<OptionTable> solve_tables(SolveSetup& s) {
 
 }  // namespace
 
-void check_run_options(RunKind kind, const nlohmann::json& options, const std::string& field) {
+nlohmann::json check_run_options(RunKind kind, const nlohmann::json& options,
+                                 const std::string& field) {
   if (kind == RunKind::Solve) {
     SolveSetup s;
-    apply(solve_tables(s), options, field);
-  } else {
-    BoundOptions b;
-    apply({b.table()}, options, field);
+    return apply(solve_tables(s), options, field);
   }
+  if (kind == RunKind::Bound) {
+    BoundOptions b;
+    return apply({b.table()}, options, field);
+  }
+  LayoutSetup s;
+  nlohmann::json canonical = apply(layout_tables(s), without_space(options), field);
+  if (options.contains("space")) {
+    if (!options["space"].is_object())
+      throw InputError(field + ".space", "expected a layout spec (a JSON object)");
+    canonical["space"] = options["space"];
+  }
+  return canonical;
 }
 
 SolveSetup solve_setup(const nlohmann::json& options, std::uint64_t seed,
@@ -74,6 +99,17 @@ BoundOptions bound_setup(const nlohmann::json& options, std::uint64_t seed,
   b.seed = seed;
   if (time_limit) b.time_limit = *time_limit;
   return b;
+}
+
+LayoutSetup layout_setup(const nlohmann::json& options, std::uint64_t seed,
+                         std::optional<double> time_limit) {
+  LayoutSetup s;
+  s.conflict.threads = 1;
+  apply(layout_tables(s), without_space(options), "options");
+  if (options.contains("space")) s.space = options["space"];
+  s.layout.seed = seed;
+  if (time_limit) s.layout.time_limit = *time_limit;
+  return s;
 }
 
 }  // namespace duet::sweep

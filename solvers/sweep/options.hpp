@@ -8,14 +8,18 @@
 #include <string>
 
 #include "model/conflict_cache.hpp"
+#include "model/layout.hpp"
 #include "solvers/bounds/bounds.hpp"
+#include "solvers/layout/design.hpp"
 #include "solvers/pipeline/solve.hpp"
 #include "solvers/sweep/spec.hpp"
 
 namespace duet::sweep {
 
-// Throws InputError(field.KEY, reason) for an unknown option or a bad value.
-void check_run_options(RunKind kind, const nlohmann::json& options, const std::string& field);
+// Throws InputError(field.KEY, reason) for an unknown option or a bad value; returns the options
+// in canonical form (each value as its option table writes it).
+nlohmann::json check_run_options(RunKind kind, const nlohmann::json& options,
+                                 const std::string& field);
 
 struct SolveSetup {
   SolveOptions solve;
@@ -27,6 +31,17 @@ struct SolveSetup {
 SolveSetup solve_setup(const nlohmann::json& options, std::uint64_t seed,
                        std::optional<double> time_limit, const std::string& dir);
 BoundOptions bound_setup(const nlohmann::json& options, std::uint64_t seed,
+                         std::optional<double> time_limit);
+
+struct LayoutSetup {
+  LayoutOptions layout;
+  ConflictOptions conflict;
+  LayoutRegionDefaults region;
+  nlohmann::json space = nlohmann::json::object();  // the layout spec ("vary", "region")
+};
+// A layout run: `duet layout`'s options, its relation's and region defaults', and "space", a
+// layout spec (papers/formats.md); the sweep's time limit is the layout's whole limit.
+LayoutSetup layout_setup(const nlohmann::json& options, std::uint64_t seed,
                          std::optional<double> time_limit);
 
 }  // namespace duet::sweep

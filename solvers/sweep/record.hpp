@@ -18,11 +18,17 @@ inline constexpr int kRecordVersion = 1;
 std::string record_path(const std::string& dir, const Job& job);
 std::string plan_path(const std::string& dir, const Job& job);
 std::string plan_file_name(const Job& job);  // DIR-relative: plans/ID.json
+// Layout runs: the written cell, DIR-relative plans/ID.cell.json.
+std::string cell_file_name(const Job& job);
+std::string cell_path(const std::string& dir, const Job& job);
 
 // "" when `record` is a complete record of `job` as the sweep defines it now, else the reason
 // (malformed, another job, the job's definition changed, fields missing or of the wrong type, a
 // result without a verified plan). Never throws.
 std::string check_record(const nlohmann::json& record, const Sweep& sweep, const Job& job);
+
+// j[key] when it is a string, else "" (never throws).
+std::string text_of(const nlohmann::json& j, const char* key);
 
 // Reads and checks DIR/records/ID.json: the record, or null with `why` set (no file, unreadable,
 // not JSON, or check_record's reason).

@@ -9,6 +9,7 @@
 
 #include "model/conflict_cache.hpp"
 #include "model/errors.hpp"
+#include "model/hash.hpp"
 #include "model/instance.hpp"
 #include "model/plan_file.hpp"
 #include "model/verify.hpp"
@@ -41,8 +42,14 @@ RunRow row_of(const json& r, const Sweep& sweep, const Job& job) {
   row.wall = number(r, "wall_seconds").value_or(0.0);
   row.cpu = number(r, "cpu_seconds").value_or(0.0);
   row.memory_mb = number(r, "peak_memory_mb").value_or(0.0);
-  row.host = r.value("host", "");
-  row.commit = r.value("git_commit", "");
+  if (row.kind == RunKind::Layout && r.contains("layout") && r["layout"].is_object()) {
+    const json& today = r["layout"].value("today", json::object());
+    row.today_makespan = number(today, "makespan");
+    row.today_lower = number(today, "lower_bound");
+    if (r.contains("cell")) row.cell = text_of(r["cell"], "fingerprint");
+  }
+  row.host = text_of(r, "host");
+  row.commit = text_of(r, "git_commit");
   return row;
 }
 
@@ -56,15 +63,26 @@ class PlanChecker {
     const SweepInstance& si = sweep_.instances[static_cast<std::size_t>(job.instance)];
     const std::string where = record_path(dir_, job);
     if (!record.contains("plan") || !record["plan"].is_string()) return;  // plans not recorded
-    const SolveSetup setup = solve_setup(m.options, job.seed, job.time_limit, dir_);
-    const std::string key = si.name + "@" + std::to_string(setup.relation.conflict.tolerance_mm);
+    // The cell the plan is of: the sweep's instance, or a layout run's written cell.
+    RelationOptions relation;
+    std::string file = si.file;
+    std::uint64_t fingerprint = si.fingerprint;
+    if (m.kind == RunKind::Layout) {
+      relation.conflict = layout_setup(m.options, job.seed, job.time_limit).conflict;
+      relation.cache_dir = dir_ + "/cache";
+      file = record["cell"]["file"].get<std::string>();
+      fingerprint = std::stoull(record["cell"]["fingerprint"].get<std::string>(), nullptr, 16);
+    } else {
+      relation = solve_setup(m.options, job.seed, job.time_limit, dir_).relation;
+    }
+    const std::string key = file + "@" + std::to_string(relation.conflict.tolerance_mm);
     auto it = loaded_.find(key);
     if (it == loaded_.end()) {
       Entry e;
-      e.instance = std::make_unique<Instance>(Instance::load(dir_ + "/" + si.file));
-      if (e.instance->fingerprint() != si.fingerprint)
-        throw InputError(dir_ + "/" + si.file, "changed since the sweep was planned");
-      e.relation = load_relation(*e.instance, setup.relation);
+      e.instance = std::make_unique<Instance>(Instance::load(dir_ + "/" + file));
+      if (e.instance->fingerprint() != fingerprint)
+        throw InputError(dir_ + "/" + file, "is not the cell its run solved (fingerprint)");
+      e.relation = load_relation(*e.instance, relation);
       it = loaded_.emplace(key, std::move(e)).first;
     }
     const Instance& instance = *it->second.instance;
@@ -148,39 +166,61 @@ Report build_report(const std::string& dir, const Sweep& sweep, const ReportOpti
       continue;
     }
     if (options.verify_plans && r["status"] != "error" &&
-        sweep.methods[static_cast<std::size_t>(job.method)].kind == RunKind::Solve)
+        sweep.methods[static_cast<std::size_t>(job.method)].kind != RunKind::Bound)
       checker.check(job, r);
     rep.runs.push_back(row_of(r, sweep, job));
     if (!rep.runs.back().commit.empty()) commits.insert(rep.runs.back().commit);
   }
   rep.commits.assign(commits.begin(), commits.end());
 
-  // Per instance: the best bound, and every bound against every upper value found on it.
+  // Every proven bound against every upper value (makespan, relaxation tours) found on the same
+  // cell, by fingerprint: the sweep's instances, and the cells that layout runs wrote.
+  struct Fact {
+    std::string cell, job;
+    std::optional<double> lower, upper;
+  };
+  std::vector<Fact> facts;
+  for (const RunRow& row : rep.runs) {
+    if (row.status == "error") continue;
+    const std::string inst =
+        to_hex(sweep.instances[static_cast<std::size_t>(row.job->instance)].fingerprint);
+    if (row.kind == RunKind::Layout) {
+      facts.push_back({row.cell, row.job->id, row.lower_bound, row.makespan});
+      facts.push_back({inst, row.job->id, row.today_lower, row.today_makespan});
+    } else {
+      facts.push_back({inst, row.job->id, row.lower_bound, row.makespan});
+      if (row.upper_bound) facts.push_back({inst, row.job->id, std::nullopt, row.upper_bound});
+    }
+  }
+  // Per cell the highest bound and the lowest upper value decide: one pass, any sweep size.
+  std::map<std::string, std::pair<const Fact*, const Fact*>> extremes;
+  for (const Fact& f : facts) {
+    auto& [lb, ub] = extremes[f.cell];
+    if (f.lower && (!lb || *f.lower > *lb->lower)) lb = &f;
+    if (f.upper && (!ub || *f.upper < *ub->upper)) ub = &f;
+  }
+  for (const auto& [cell, e] : extremes) {
+    const auto [lb, ub] = e;
+    if (lb && ub && *lb->lower > *ub->upper + 1e-9 * std::max(1.0, *ub->upper)) {
+      char buf[160];
+      std::snprintf(buf, sizeof buf, "its lower bound %.9g exceeds %.9g, found by job ", *lb->lower,
+                    *ub->upper);
+      throw InputError(dir + "/records/" + lb->job + ".json",
+                       buf + ub->job + ": a bound that is no bound");
+    }
+  }
+  // Per instance: the best bound and makespan of its solve and bound runs.
   for (std::size_t i = 0; i < sweep.instances.size(); ++i) {
     InstanceSummary s;
     s.name = sweep.instances[i].name;
-    const RunRow* lowest_upper = nullptr;
-    double lowest = 0.0;
     for (const RunRow& row : rep.runs) {
-      if (row.instance != s.name || row.status == "error") continue;
+      if (row.instance != s.name || row.status == "error" || row.kind == RunKind::Layout) continue;
       if (row.lower_bound && (!s.best_lower || *row.lower_bound > *s.best_lower)) {
         s.best_lower = row.lower_bound;
         s.best_lower_job = row.job->id;
       }
       if (row.makespan && (!s.best_makespan || *row.makespan < *s.best_makespan))
         s.best_makespan = row.makespan;
-      for (const auto& u : {row.makespan, row.upper_bound})
-        if (u && (!lowest_upper || *u < lowest)) {
-          lowest_upper = &row;
-          lowest = *u;
-        }
-    }
-    if (s.best_lower && lowest_upper && *s.best_lower > lowest + 1e-9 * std::max(1.0, lowest)) {
-      char buf[160];
-      std::snprintf(buf, sizeof buf, "its lower bound %.9g exceeds %.9g, found by job ",
-                    *s.best_lower, lowest);
-      throw InputError(dir + "/records/" + s.best_lower_job + ".json",
-                       buf + lowest_upper->job->id + ": a bound that is no bound");
     }
     rep.instances.push_back(s);
   }
@@ -192,7 +232,7 @@ Report build_report(const std::string& dir, const Sweep& sweep, const ReportOpti
       ms.instance = is.name;
       ms.method = m.name;
       ms.kind = m.kind;
-      std::vector<double> values, uppers, gaps, reach, walls;
+      std::vector<double> values, uppers, gaps, reach, walls, todays, reductions;
       std::vector<std::pair<std::string, int>> status_counts;
       for (const RunRow& row : rep.runs) {
         if (row.instance != is.name || row.method != m.name) continue;
@@ -209,11 +249,17 @@ Report build_report(const std::string& dir, const Sweep& sweep, const ReportOpti
           ++ms.errors;
           continue;
         }
-        const std::optional<double> v = m.kind == RunKind::Solve ? row.makespan : row.lower_bound;
+        const std::optional<double> v = m.kind == RunKind::Bound ? row.lower_bound : row.makespan;
         if (v) values.push_back(*v);
         if (row.upper_bound) uppers.push_back(*row.upper_bound);
         if (m.kind == RunKind::Solve && row.makespan && is.best_lower && *is.best_lower > 0)
           gaps.push_back((*row.makespan - *is.best_lower) / *is.best_lower);
+        if (m.kind == RunKind::Layout && row.makespan && row.lower_bound && *row.lower_bound > 0)
+          gaps.push_back((*row.makespan - *row.lower_bound) / *row.lower_bound);
+        if (m.kind == RunKind::Layout && row.today_makespan && row.makespan) {
+          todays.push_back(*row.today_makespan);
+          reductions.push_back(1.0 - *row.makespan / *row.today_makespan);
+        }
         if (m.kind == RunKind::Solve && is.best_makespan)
           for (const auto& [t, value] : row.history)
             if (value <= 1.01 * *is.best_makespan) {
@@ -229,8 +275,14 @@ Report build_report(const std::string& dir, const Sweep& sweep, const ReportOpti
       if (!values.empty()) {
         ms.mean = mean(values);
         const auto [lo, hi] = std::minmax_element(values.begin(), values.end());
-        ms.best = m.kind == RunKind::Solve ? *lo : *hi;
-        ms.worst = m.kind == RunKind::Solve ? *hi : *lo;
+        ms.best = m.kind == RunKind::Bound ? *hi : *lo;
+        ms.worst = m.kind == RunKind::Bound ? *lo : *hi;
+      }
+      if (!todays.empty()) {
+        ms.today_mean = mean(todays);
+        ms.reduction_mean = mean(reductions);
+        ms.reduction_best = *std::max_element(reductions.begin(), reductions.end());
+        ms.reduction_worst = *std::min_element(reductions.begin(), reductions.end());
       }
       if (!uppers.empty()) {
         ms.mean_upper = mean(uppers);
@@ -241,8 +293,9 @@ Report build_report(const std::string& dir, const Sweep& sweep, const ReportOpti
         ms.gap_best = *std::min_element(gaps.begin(), gaps.end());
         ms.gap_worst = *std::max_element(gaps.begin(), gaps.end());
       }
+      // As `duet bound` reports it: (UB - LB) / UB.
       if (m.kind == RunKind::Bound && ms.best && ms.best_upper && *ms.best_upper > 0)
-        ms.gap_best = (*ms.best_upper - *ms.best) / *ms.best;
+        ms.gap_best = (*ms.best_upper - *ms.best) / *ms.best_upper;
       ms.reached_1pct = static_cast<int>(reach.size());
       if (!reach.empty()) ms.time_to_1pct = mean(reach);
       ms.mean_wall = mean(walls);
@@ -333,13 +386,50 @@ std::string markdown_report(const Report& rep, const MarkdownParts& parts) {
     blank_line();
     out +=
         "Bounds of the collision-free relaxation: the best proven lower bound and the best "
-        "upper bound (verified tours) over the seeds; gap (UB - LB) / LB.\n\n"
+        "upper bound (verified tours) over the seeds; gap (UB - LB) / UB, as `duet bound` reports "
+        "it.\n\n"
         "| instance | method | runs | LB | UB | gap | status | mean LB | wall |\n"
         "| --- | --- | --- | --- | --- | --- | --- | --- | --- |\n";
     for (const MethodSummary& m : rep.summary) {
       if (m.kind != RunKind::Bound) continue;
       out += md_row({m.instance, m.method, std::to_string(m.runs), fmt(m.best), fmt(m.best_upper),
                      pct(m.gap_best), m.statuses, fmt(m.mean), secs(m.mean_wall)});
+    }
+  }
+  bool any_layout = false;
+  for (const MethodSummary& m : rep.summary) any_layout = any_layout || m.kind == RunKind::Layout;
+  if (any_layout && parts.layouts) {
+    blank_line();
+    out +=
+        "Layout runs: today's cell and the written cell (verified makespans, means over the "
+        "seeds), the reduction 1 - new / today (mean, range), the written cell's own proven bound "
+        "and gap (mean).\n\n"
+        "| instance | method | runs | today | new | reduction (range) | new: LB | new: gap | "
+        "wall |\n| --- | --- | --- | --- | --- | --- | --- | --- | --- |\n";
+    for (const MethodSummary& m : rep.summary) {
+      if (m.kind != RunKind::Layout) continue;
+      std::string red = pct(m.reduction_mean);
+      if (m.reduction_best && m.reduction_worst && *m.reduction_best > *m.reduction_worst + 5e-5)
+        red.append(" (")
+            .append(fmt(100.0 * *m.reduction_worst, 2))
+            .append("-")
+            .append(fmt(100.0 * *m.reduction_best, 2))
+            .append(")");
+      std::optional<double> lb;
+      std::vector<double> lbs;
+      for (const RunRow& r : rep.runs)
+        if (r.instance == m.instance && r.method == m.method && r.lower_bound)
+          lbs.push_back(*r.lower_bound);
+      if (!lbs.empty()) lb = mean(lbs);
+      std::string runs_text = std::to_string(m.runs);
+      if (m.interrupted || m.errors)
+        runs_text.append(" (")
+            .append(std::to_string(m.interrupted))
+            .append(" interrupted, ")
+            .append(std::to_string(m.errors))
+            .append(" failed)");
+      out += md_row({m.instance, m.method, runs_text, fmt(m.today_mean), fmt(m.mean), red, fmt(lb),
+                     pct(m.gap_mean), secs(m.mean_wall)});
     }
   }
   if (parts.runs) {

@@ -29,6 +29,10 @@ struct RunRow {
   std::vector<std::pair<double, double>> history;  // (seconds since the command's start, value)
   double wall = 0.0, cpu = 0.0, memory_mb = 0.0;
   std::string host, commit;
+  // Layout runs: the makespan and bound above are the written cell's (fingerprint `cell`);
+  // today's cell is the sweep's instance.
+  std::string cell;
+  std::optional<double> today_makespan, today_lower;
 };
 
 struct InstanceSummary {
@@ -45,7 +49,9 @@ struct MethodSummary {  // one instance x method
   std::string statuses;  // "optimal" when every run's, else "2 optimal, 1 time_limit"
   // Solves: makespans; bound runs: the lower bounds (mean, best = highest, worst = lowest).
   std::optional<double> mean, best, worst;
-  std::optional<double> mean_upper, best_upper;         // bound runs: the relaxation's upper bounds
+  std::optional<double> mean_upper, best_upper;  // bound runs: the relaxation's upper bounds
+  // Layout runs: today's mean makespan, and the written cell's reduction 1 - new / today.
+  std::optional<double> today_mean, reduction_mean, reduction_best, reduction_worst;
   std::optional<double> gap_mean, gap_best, gap_worst;  // to the instance's best bound
   // Time to within 1 % of the instance's best makespan: the mean over the runs that got there.
   std::optional<double> time_to_1pct;
@@ -74,6 +80,7 @@ struct MarkdownParts {
   bool side_by_side = true;
   bool per_method = true;
   bool bounds = true;
+  bool layouts = true;
   bool runs = false;
 };
 std::string markdown_report(const Report& report, const MarkdownParts& parts = {});

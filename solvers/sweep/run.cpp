@@ -16,6 +16,7 @@
 #include "model/tsplib.hpp"
 #include "model/verify.hpp"
 #include "solvers/bounds/bounds.hpp"
+#include "solvers/layout/design.hpp"
 #include "solvers/pipeline/solve.hpp"
 #include "solvers/sweep/options.hpp"
 #include "solvers/sweep/record.hpp"
@@ -172,6 +173,62 @@ void run_bound(const std::string& dir, const Sweep& sweep, const Job& job, const
   r["tours"] = b.tours.tours;
 }
 
+// A layout run: duet layout's library call on the job's cell; the written cell (today's or the
+// new one) and its verified plan go to plans/ID.cell.json and plans/ID.json, and the record's
+// makespan and bound are that cell's.
+void run_layout(const std::string& dir, const Sweep& sweep, const Job& job, const RunFlags& flags,
+                const Termination& stop, Clock::time_point start, json& r) {
+  const SweepInstance& inst = sweep.instances[static_cast<std::size_t>(job.instance)];
+  const SweepMethod& m = sweep.methods[static_cast<std::size_t>(job.method)];
+  const LayoutSetup setup = layout_setup(m.options, job.seed, job.time_limit);
+  const std::string path = dir + "/" + inst.file;
+  const Instance today = Instance::load(path);
+  check_fingerprint(inst, today.fingerprint(), path);
+  const LayoutSpace space = [&] {
+    try {
+      return LayoutSpace::from_spec(today, setup.space, nullptr, setup.region);
+    } catch (const InputError& e) {
+      throw InputError("options.space." + std::string(e.what()));
+    }
+  }();
+  SolveControl control;
+  control.stop = stop;
+  control.start = start;
+  control.progress = flags.progress;
+  const LayoutResult result = design_layout(today, space, setup.layout, setup.conflict, control);
+  const CellReport& chosen = result.chosen_report();
+  if (!result.chosen || !chosen.solve)
+    throw NoSolution("layout: no verified plan of the written cell", result.status);
+  const Instance& cell = *result.chosen;
+  // The written cell's plan, verified again on a relation built here for that cell.
+  RelationOptions rel;
+  rel.conflict = setup.conflict;
+  rel.cache_dir = dir + "/cache";
+  const LoadedRelation loaded = load_relation(cell, rel);
+  const VerifyReport check =
+      verify_schedule(cell, *loaded.relation, chosen.solve->file.plan, chosen.solve->file.schedule);
+  const json report = layout_json(space, result);
+  r["status"] = report["status"];
+  r["makespan"] = chosen.solve->makespan();
+  r["verified"] = check.ok();
+  if (!check.ok()) r["verify_error"] = check.errors.front();
+  r["lower_bound"] = chosen.solve->lower_bound ? json(*chosen.solve->lower_bound) : json(nullptr);
+  r["gap"] = chosen.solve->gap() ? json(*chosen.solve->gap()) : json(nullptr);
+  r["history"] = json::array({json::array({result.seconds, chosen.solve->makespan()})});
+  r["phases"] = {{"layout", result.seconds}};
+  r["counters"] = {{"global", report["global"]}, {"rounds", report["rounds"].size()}};
+  r["layout"] = {
+      {"written", report["written"]},     {"improved", report["improved"]},
+      {"reduction", report["reduction"]}, {"candidate_reduction", report["candidate_reduction"]},
+      {"today", report["today"]},         {"new", report["new"]},
+      {"space", space.region_json()}};
+  // The cell first, then its plan: the record (written last) names both.
+  write_file_atomic(cell_path(dir, job), cell.to_json().dump(2) + "\n");
+  r["cell"] = {{"file", cell_file_name(job)}, {"fingerprint", to_hex(cell.fingerprint())}};
+  write_plan_file(cell, chosen.solve->file, plan_path(dir, job));
+  r["plan"] = plan_file_name(job);
+}
+
 }  // namespace
 
 RunOutcome run_job(const std::string& dir, const Sweep& sweep, const Job& job,
@@ -193,40 +250,54 @@ RunOutcome run_job(const std::string& dir, const Sweep& sweep, const Job& job,
     out.reason = why;
   }
   json r = record_head(sweep, job);
-  try {
-    const SweepMethod& m = sweep.methods[static_cast<std::size_t>(job.method)];
-    if (m.kind == RunKind::Solve)
-      run_solve(dir, sweep, job, flags, stop, start, r);
-    else
-      run_bound(dir, sweep, job, stop, start, r);
-    r["interrupted"] = r["status"] == "interrupted";
-    out.exit_code = r["interrupted"] == true ? 5 : 0;
-  } catch (const NoSolution& e) {
+  // The run fills a copy; a failure keeps only the head and the error, never part of a result.
+  auto fail = [&r](const std::string& kind, const std::string& message) {
     r["status"] = "error";
-    r["error"] = message_line(e.what());
-    r["error_kind"] = "no_solution";
+    r["error"] = message_line(message);
+    r["error_kind"] = kind;
+  };
+  try {
+    json result = r;
+    const SweepMethod& m = sweep.methods[static_cast<std::size_t>(job.method)];
+    switch (m.kind) {
+      case RunKind::Solve:
+        run_solve(dir, sweep, job, flags, stop, start, result);
+        break;
+      case RunKind::Bound:
+        run_bound(dir, sweep, job, stop, start, result);
+        break;
+      case RunKind::Layout:
+        run_layout(dir, sweep, job, flags, stop, start, result);
+        break;
+    }
+    if (result["verified"] != true) {
+      // The pipeline verified its plan (or tours) itself: a second opinion that disagrees is a bug.
+      fail("internal",
+           "the result fails the independent check: " +
+               (result.contains("verify_error") ? result["verify_error"].get<std::string>()
+                                                : std::string("tours re-evaluated differ")));
+      out.exit_code = 4;
+    } else {
+      r = std::move(result);
+      r["interrupted"] = r["status"] == "interrupted";
+      out.exit_code = r["interrupted"] == true ? 5 : 0;
+    }
+  } catch (const NoSolution& e) {
+    fail("no_solution", e.what());
     r["no_solution_status"] = std::string(to_string(e.status()));
     r["interrupted"] = e.status() == SolveStatus::Interrupted;
-    out.exit_code = 3;
+    out.exit_code = e.status() == SolveStatus::Interrupted ? 5 : 3;
   } catch (const InputError& e) {
-    r["status"] = "error";
-    r["error"] = message_line(e.what());
-    r["error_kind"] = "input";
+    fail("input", e.what());
     out.exit_code = 1;
   } catch (const UsageError& e) {
-    r["status"] = "error";
-    r["error"] = message_line(e.what());
-    r["error_kind"] = "usage";
+    fail("usage", e.what());
     out.exit_code = 2;
   } catch (const std::bad_alloc&) {
-    r["status"] = "error";
-    r["error"] = "out of memory";
-    r["error_kind"] = "internal";
+    fail("internal", "out of memory");
     out.exit_code = 4;
   } catch (const std::exception& e) {
-    r["status"] = "error";
-    r["error"] = message_line(e.what());
-    r["error_kind"] = "internal";
+    fail("internal", e.what());
     out.exit_code = 4;
   }
   rusage usage{};

@@ -22,7 +22,15 @@ namespace duet::sweep {
 namespace fs = std::filesystem;
 
 std::string_view to_string(RunKind k) {
-  return k == RunKind::Solve ? "solve" : "bound";
+  switch (k) {
+    case RunKind::Solve:
+      return "solve";
+    case RunKind::Bound:
+      return "bound";
+    case RunKind::Layout:
+      return "layout";
+  }
+  return "solve";
 }
 
 namespace {
@@ -31,6 +39,8 @@ using nlohmann::json;
 
 constexpr int kFormatVersion = 1;
 constexpr std::size_t kMaxJobs = 1000000;
+constexpr std::size_t kMaxInstances = 100000;
+constexpr long kMaxTasks = 10000000;  // over all instances: their files are generated at once
 
 void check_keys(const json& j, const std::string& field, std::initializer_list<const char*> keys) {
   if (!j.is_object()) throw InputError(field, "expected a JSON object");
@@ -62,13 +72,14 @@ std::optional<double> limit_from_json(const json& j, const std::string& field) {
   return j.get<double>();
 }
 
-std::vector<std::optional<double>> limits_from_json(const json& j, const std::string& field) {
+std::vector<std::optional<double>> limits_from_json(const json& j, const std::string& field,
+                                                    bool allow_empty = false) {
   std::vector<std::optional<double>> out;
   if (!j.is_array()) {
     out.push_back(limit_from_json(j, field));
     return out;
   }
-  if (j.empty()) throw InputError(field, "is empty");
+  if (j.empty() && !allow_empty) throw InputError(field, "is empty");
   for (std::size_t k = 0; k < j.size(); ++k)
     out.push_back(limit_from_json(j[k], field + "[" + std::to_string(k) + "]"));
   return out;
@@ -187,7 +198,11 @@ std::vector<Materialized> instances_of(const json& entry, const std::string& fie
     const std::string text = read_text_file(path);
     const TsplibInstance tsp = parse_tsplib(text, path);
     std::vector<std::uint64_t> fleet{2};
-    if (entry.contains("vehicles")) fleet = seeds_from_json(entry["vehicles"], field + ".vehicles");
+    if (entry.contains("vehicles")) {
+      if (!entry["vehicles"].is_number_unsigned() && !entry["vehicles"].is_string())
+        throw InputError(field + ".vehicles", "expected a number of vehicles or a range \"2..5\"");
+      fleet = seeds_from_json(entry["vehicles"], field + ".vehicles");
+    }
     for (std::uint64_t v : fleet) {
       if (v < 1 || v > 1000) throw InputError(field + ".vehicles", "expected 1 to 1000 vehicles");
       const int vehicles = static_cast<int>(v);
@@ -213,22 +228,35 @@ std::vector<Materialized> instances_of(const json& entry, const std::string& fie
 }
 
 SweepMethod method_of(const json& entry, const std::string& field) {
-  check_keys(entry, field, {"name", "solve", "bound", "time_limits"});
+  check_keys(entry, field, {"name", "solve", "bound", "layout", "time_limits"});
   SweepMethod m;
   m.name = string_field(entry.value("name", json()), field + ".name");
-  if (entry.contains("solve") == entry.contains("bound"))
-    throw InputError(field, "give exactly one of \"solve\" or \"bound\" (the run's options)");
-  m.kind = entry.contains("solve") ? RunKind::Solve : RunKind::Bound;
-  m.options = entry.contains("solve") ? entry["solve"] : entry["bound"];
+  const int kinds = static_cast<int>(entry.contains("solve")) +
+                    static_cast<int>(entry.contains("bound")) +
+                    static_cast<int>(entry.contains("layout"));
+  if (kinds != 1)
+    throw InputError(field,
+                     "give exactly one of \"solve\", \"bound\" or \"layout\" (the run's options)");
+  m.kind = entry.contains("solve")   ? RunKind::Solve
+           : entry.contains("bound") ? RunKind::Bound
+                                     : RunKind::Layout;
+  m.options = entry[std::string(to_string(m.kind))];
   const std::string ofield = field + "." + std::string(to_string(m.kind));
   if (!m.options.is_object()) throw InputError(ofield, "expected a JSON object of options");
   for (const char* fixed : {"seed", "time_limit"})
     if (m.options.contains(fixed))
       throw InputError(ofield + "." + fixed, "is set by the sweep (\"seeds\", \"time_limits\")");
-  check_run_options(m.kind, m.options, ofield);  // unknown options and bad values, now
+  m.options = check_run_options(m.kind, m.options, ofield);  // bad options fail now
   if (entry.contains("time_limits"))
     m.time_limits = limits_from_json(entry["time_limits"], field + ".time_limits");
   return m;
+}
+
+// A name as it names files and job ids: a path part (files.hpp) that cannot pass for an option.
+std::string safe_name(const std::string& name) {
+  std::string n = file_name_part(name);
+  if (n[0] == '-') n[0] = '_';
+  return n;
 }
 
 std::uint64_t definition_of(const SweepInstance& inst, const SweepMethod& m, const Job& job) {
@@ -289,62 +317,22 @@ const Job& Sweep::job_at(int index) const {
 }
 
 namespace {
-// The expansion; `texts` (when given) receives each instance's file text, in order.
-Sweep expand(const json& spec, const std::string& base_dir, std::vector<std::string>* texts) {
-  check_keys(spec, "spec",
-             {"name", "description", "instances", "methods", "seeds", "time_limits", "record"});
-  Sweep s;
-  s.spec = spec;
-  s.name = file_name_part(string_field(spec.value("name", json()), "name"));
-  if (!spec.contains("instances") || !spec["instances"].is_array() || spec["instances"].empty())
-    throw InputError("instances", "expected a non-empty array");
-  if (!spec.contains("methods") || !spec["methods"].is_array() || spec["methods"].empty())
-    throw InputError("methods", "expected a non-empty array");
-  std::set<std::string> names;
-  for (std::size_t k = 0; k < spec["instances"].size(); ++k) {
-    const std::string field = "instances[" + std::to_string(k) + "]";
-    for (Materialized& m : instances_of(spec["instances"][k], field, base_dir)) {
-      m.instance.name = file_name_part(m.instance.name);
-      if (!names.insert(m.instance.name).second)
-        throw InputError(field, "instance name " + m.instance.name +
-                                    " appears twice (give \"name\" to tell them apart)");
-      m.instance.file = "instances/" + m.instance.name + (m.instance.tsplib ? ".tsp" : ".json");
-      s.instances.push_back(m.instance);
-      if (texts) texts->push_back(std::move(m.text));
-    }
-  }
-  names.clear();
-  for (std::size_t k = 0; k < spec["methods"].size(); ++k) {
-    SweepMethod m = method_of(spec["methods"][k], "methods[" + std::to_string(k) + "]");
-    m.name = file_name_part(m.name);
-    if (!names.insert(m.name).second)
-      throw InputError("methods[" + std::to_string(k) + "].name", m.name + " appears twice");
-    s.methods.push_back(std::move(m));
-  }
-  const std::vector<std::uint64_t> seeds = spec.contains("seeds")
-                                               ? seeds_from_json(spec["seeds"], "seeds")
-                                               : std::vector<std::uint64_t>{1};
-  const std::vector<std::optional<double>> limits =
-      spec.contains("time_limits") ? limits_from_json(spec["time_limits"], "time_limits")
-                                   : std::vector<std::optional<double>>{std::nullopt};
-  if (spec.contains("record")) {
-    check_keys(spec["record"], "record", {"plan"});
-    if (spec["record"].contains("plan")) {
-      if (!spec["record"]["plan"].is_boolean())
-        throw InputError("record.plan", "expected a boolean");
-      s.record_plans = spec["record"]["plan"].get<bool>();
-    }
-  }
+
+// Every instance x method x seed x limit, in that order (the job list is never stored: it is
+// this function of sweep.json, so a job's definition is always computed from what is there).
+void expand_jobs(Sweep& s) {
+  s.jobs.clear();
+  s.not_applicable = 0;
   std::set<std::string> ids;
   for (std::size_t i = 0; i < s.instances.size(); ++i) {
     for (std::size_t m = 0; m < s.methods.size(); ++m) {
       const SweepMethod& method = s.methods[m];
-      if (s.instances[i].tsplib && method.kind == RunKind::Solve) {
+      if (s.instances[i].tsplib && method.kind != RunKind::Bound) {
         ++s.not_applicable;  // a TSPLIB file is a routing problem, not a cell: bounds only
         continue;
       }
-      for (std::uint64_t seed : seeds) {
-        for (const auto& limit : method.time_limits.empty() ? limits : method.time_limits) {
+      for (std::uint64_t seed : s.seeds) {
+        for (const auto& limit : method.time_limits.empty() ? s.time_limits : method.time_limits) {
           Job job;
           job.instance = static_cast<int>(i);
           job.method = static_cast<int>(m);
@@ -353,7 +341,9 @@ Sweep expand(const json& spec, const std::string& base_dir, std::vector<std::str
           job.id = s.instances[i].name + "." + method.name + ".s" + std::to_string(seed) + ".t" +
                    limit_text(limit);
           if (!ids.insert(job.id).second)
-            throw InputError("seeds", "job " + job.id + " appears twice");
+            throw InputError("time_limits", "job " + job.id +
+                                                " appears twice (two limits or seeds that print "
+                                                "alike)");
           job.definition = definition_of(s.instances[i], method, job);
           job.index = static_cast<int>(s.jobs.size()) + 1;
           s.jobs.push_back(job);
@@ -362,6 +352,63 @@ Sweep expand(const json& spec, const std::string& base_dir, std::vector<std::str
       }
     }
   }
+}
+
+// The expansion; `texts` (when given) receives each instance's file text, in order.
+Sweep expand(const json& spec, const std::string& base_dir, std::vector<std::string>* texts) {
+  check_keys(spec, "spec",
+             {"name", "description", "instances", "methods", "seeds", "time_limits", "record"});
+  Sweep s;
+  s.spec = spec;
+  s.name = safe_name(string_field(spec.value("name", json()), "name"));
+  if (!spec.contains("instances") || !spec["instances"].is_array() || spec["instances"].empty())
+    throw InputError("instances", "expected a non-empty array");
+  if (!spec.contains("methods") || !spec["methods"].is_array() || spec["methods"].empty())
+    throw InputError("methods", "expected a non-empty array");
+  // Methods, seeds and limits first: a spec whose jobs could never run fails before any instance
+  // is generated.
+  std::set<std::string> names;
+  for (std::size_t k = 0; k < spec["methods"].size(); ++k) {
+    SweepMethod m = method_of(spec["methods"][k], "methods[" + std::to_string(k) + "]");
+    m.name = safe_name(m.name);
+    if (!names.insert(m.name).second)
+      throw InputError("methods[" + std::to_string(k) + "].name", m.name + " appears twice");
+    s.methods.push_back(std::move(m));
+  }
+  s.seeds = spec.contains("seeds") ? seeds_from_json(spec["seeds"], "seeds")
+                                   : std::vector<std::uint64_t>{1};
+  s.time_limits = spec.contains("time_limits")
+                      ? limits_from_json(spec["time_limits"], "time_limits")
+                      : std::vector<std::optional<double>>{std::nullopt};
+  if (s.seeds.size() * s.methods.size() > kMaxJobs)
+    throw InputError("seeds", "more than a million jobs");
+  if (spec.contains("record")) {
+    check_keys(spec["record"], "record", {"plan"});
+    if (spec["record"].contains("plan")) {
+      if (!spec["record"]["plan"].is_boolean())
+        throw InputError("record.plan", "expected a boolean");
+      s.record_plans = spec["record"]["plan"].get<bool>();
+    }
+  }
+  names.clear();
+  long tasks = 0;
+  for (std::size_t k = 0; k < spec["instances"].size(); ++k) {
+    const std::string field = "instances[" + std::to_string(k) + "]";
+    for (Materialized& m : instances_of(spec["instances"][k], field, base_dir)) {
+      m.instance.name = safe_name(m.instance.name);
+      if (!names.insert(m.instance.name).second)
+        throw InputError(field, "instance name " + m.instance.name +
+                                    " appears twice (give \"name\" to tell them apart)");
+      m.instance.file = "instances/" + m.instance.name + (m.instance.tsplib ? ".tsp" : ".json");
+      tasks += m.instance.tasks;
+      if (s.instances.size() >= kMaxInstances || tasks > kMaxTasks)
+        throw InputError(field, "more than " + std::to_string(kMaxInstances) + " instances or " +
+                                    std::to_string(kMaxTasks) + " tasks in all: split the sweep");
+      s.instances.push_back(m.instance);
+      if (texts) texts->push_back(std::move(m.text));
+    }
+  }
+  expand_jobs(s);
   return s;
 }
 }  // namespace
@@ -371,68 +418,68 @@ Sweep expand_spec(const json& spec, const std::string& base_dir) {
 }
 
 json Sweep::to_json() const {
-  json inst = json::array(), meth = json::array(), js = json::array();
+  json inst = json::array(), meth = json::array(), limits = json::array();
   for (const SweepInstance& i : instances) inst.push_back(instance_json(i));
   for (const SweepMethod& m : methods) {
-    json limits = json::array();
-    for (const auto& l : m.time_limits) limits.push_back(l ? json(*l) : json(nullptr));
+    json ml = json::array();
+    for (const auto& l : m.time_limits) ml.push_back(l ? json(*l) : json(nullptr));
     meth.push_back({{"name", m.name},
                     {"kind", std::string(to_string(m.kind))},
                     {"options", m.options},
-                    {"time_limits", limits}});
+                    {"time_limits", ml}});
   }
-  for (const Job& j : jobs)
-    js.push_back({{"id", j.id},
-                  {"index", j.index},
-                  {"instance", j.instance},
-                  {"method", j.method},
-                  {"seed", j.seed},
-                  {"time_limit", j.time_limit ? json(*j.time_limit) : json(nullptr)},
-                  {"definition", to_hex(j.definition)}});
+  for (const auto& l : time_limits) limits.push_back(l ? json(*l) : json(nullptr));
   return {{"format", "duet-sweep"}, {"version", kFormatVersion},
           {"name", name},           {"record_plans", record_plans},
           {"spec", spec},           {"instances", inst},
-          {"methods", meth},        {"jobs", js}};
+          {"methods", meth},        {"seeds", seeds},
+          {"time_limits", limits},  {"jobs", jobs.size()}};
 }
 
 Sweep Sweep::from_json(const json& j) {
+  // Everything is checked again as if planned (names, options, limits), and the jobs and their
+  // definitions are expanded anew: an edited sweep.json changes the jobs it defines.
   try {
     if (j.at("format") != "duet-sweep" || j.at("version") != kFormatVersion)
       throw InputError("format", "not a duet sweep of version " + std::to_string(kFormatVersion));
     Sweep s;
-    s.name = j.at("name").get<std::string>();
+    s.name = safe_name(j.at("name").get<std::string>());
     s.spec = j.at("spec");
     s.record_plans = j.at("record_plans").get<bool>();
-    for (const json& i : j.at("instances"))
-      s.instances.push_back({i.at("name").get<std::string>(), i.at("source").get<std::string>(),
-                             i.at("file").get<std::string>(), i.at("tsplib").get<bool>(),
-                             i.at("vehicles").get<int>(),
-                             from_hex(i.at("fingerprint").get<std::string>(), "fingerprint"),
-                             i.at("tasks").get<int>()});
+    std::set<std::string> names;
+    for (const json& i : j.at("instances")) {
+      SweepInstance si{i.at("name").get<std::string>(),
+                       i.at("source").get<std::string>(),
+                       i.at("file").get<std::string>(),
+                       i.at("tsplib").get<bool>(),
+                       i.at("vehicles").get<int>(),
+                       from_hex(i.at("fingerprint").get<std::string>(), "fingerprint"),
+                       i.at("tasks").get<int>()};
+      if (si.name != safe_name(si.name) || !names.insert(si.name).second ||
+          si.file != "instances/" + si.name + (si.tsplib ? ".tsp" : ".json") || si.vehicles < 1)
+        throw InputError("instances", "entry " + printable(si.name, 60) + " is inconsistent");
+      s.instances.push_back(si);
+    }
+    names.clear();
     for (const json& m : j.at("methods")) {
       SweepMethod sm;
       sm.name = m.at("name").get<std::string>();
-      sm.kind = m.at("kind") == "solve" ? RunKind::Solve : RunKind::Bound;
-      sm.options = m.at("options");
-      for (const json& l : m.at("time_limits"))
-        sm.time_limits.push_back(l.is_null() ? std::nullopt : std::optional(l.get<double>()));
+      const std::string kind = m.at("kind").get<std::string>();
+      if (kind != "solve" && kind != "bound" && kind != "layout")
+        throw InputError("methods", "unknown kind " + printable(kind, 40));
+      sm.kind = kind == "solve"   ? RunKind::Solve
+                : kind == "bound" ? RunKind::Bound
+                                  : RunKind::Layout;
+      sm.options = check_run_options(sm.kind, m.at("options"), "methods." + sm.name);
+      sm.time_limits =
+          limits_from_json(m.at("time_limits"), "methods." + sm.name + ".time_limits", true);
+      if (sm.name != safe_name(sm.name) || !names.insert(sm.name).second)
+        throw InputError("methods", "entry " + printable(sm.name, 60) + " is inconsistent");
       s.methods.push_back(std::move(sm));
     }
-    for (const json& x : j.at("jobs")) {
-      Job job;
-      job.id = x.at("id").get<std::string>();
-      job.index = x.at("index").get<int>();
-      job.instance = x.at("instance").get<int>();
-      job.method = x.at("method").get<int>();
-      job.seed = x.at("seed").get<std::uint64_t>();
-      if (!x.at("time_limit").is_null()) job.time_limit = x.at("time_limit").get<double>();
-      job.definition = from_hex(x.at("definition").get<std::string>(), "definition");
-      if (job.instance < 0 || job.instance >= static_cast<int>(s.instances.size()) ||
-          job.method < 0 || job.method >= static_cast<int>(s.methods.size()) ||
-          job.index != static_cast<int>(s.jobs.size()) + 1)
-        throw InputError("jobs", "job " + printable(job.id, 80) + " is inconsistent");
-      s.jobs.push_back(job);
-    }
+    s.seeds = seeds_from_json(j.at("seeds"), "seeds");
+    s.time_limits = limits_from_json(j.at("time_limits"), "time_limits");
+    expand_jobs(s);
     return s;
   } catch (const json::exception& e) {
     throw InputError("sweep", std::string("malformed: ") + printable(e.what(), 120));

@@ -3,7 +3,8 @@
 // generator calls, TSPLIB files), methods with their options, seeds and time limits; planning
 // expands it into jobs, one run each, and materializes every instance once in the sweep folder:
 //
-//   DIR/sweep.json         the expanded sweep: the spec, the instances, every job
+//   DIR/sweep.json         the expanded sweep: the spec, the instances, methods, seeds and
+//                          limits (the jobs are their product, expanded again by each reader)
 //   DIR/jobs.txt           one line per job, "ID<TAB>INSTANCE<TAB>METHOD<TAB>SEED<TAB>LIMIT";
 //                          line k is Slurm array index k
 //   DIR/instances/NAME.*   every instance, copied or generated (the runs read only these)
@@ -23,7 +24,7 @@
 
 namespace duet::sweep {
 
-enum class RunKind { Solve, Bound };
+enum class RunKind { Solve, Bound, Layout };
 std::string_view to_string(RunKind k);
 
 struct SweepInstance {
@@ -39,8 +40,9 @@ struct SweepInstance {
 struct SweepMethod {
   std::string name;  // unique in the sweep: the report's column
   RunKind kind = RunKind::Solve;
-  // The options as given: keys are the option names of `duet solve` / `duet bound` (snake_case,
-  // as in plan files' settings), checked when the sweep is planned.
+  // The options as given: keys are the option names of `duet solve` / `duet bound` /
+  // `duet layout` (snake_case, as in plan files' settings; a layout's "space" is a layout spec),
+  // checked when the sweep is planned.
   nlohmann::json options = nlohmann::json::object();
   std::vector<std::optional<double>> time_limits;  // empty: the spec's
 };
@@ -62,7 +64,9 @@ struct Sweep {
   std::vector<SweepMethod> methods;
   std::vector<Job> jobs;
   bool record_plans = true;  // "record": {"plan": false} keeps no plan files
-  int not_applicable = 0;    // instance x method pairs left out: solves of TSPLIB instances
+  std::vector<std::uint64_t> seeds{1};
+  std::vector<std::optional<double>> time_limits{std::nullopt};
+  int not_applicable = 0;  // instance x method pairs left out: solves and layouts of TSPLIB files
 
   [[nodiscard]] const Job& job(const std::string& id) const;  // throws UsageError naming --job
   [[nodiscard]] const Job& job_at(int index) const;           // throws UsageError (--index)

@@ -151,3 +151,51 @@ TEST_CASE("sweep slurm writes an array script from the job list", "[sweep][fast]
   CHECK(r.out.find("--array=1-5%3 --export=ALL,DUET_SWEEP_OFFSET=5 ") != std::string::npos);
   CHECK(r.out.find("--array=1-2%3 --export=ALL,DUET_SWEEP_OFFSET=10 ") != std::string::npos);
 }
+
+TEST_CASE("sweep runners: paths with spaces, a stop passed on, a refused submission", "[sweep]") {
+  const std::string dir = duet::test::temp_dir("sweep-runners") + "/with space";
+  std::filesystem::create_directories(dir);
+  json spec = {{"name", "runners"},
+               {"instances",
+                {{{"file", source_path("tests/data/tiny.json")}},
+                 {{"generate", "random --tasks 40 --seed 3"}}}},
+               {"methods",
+                {{{"name", "ga"}, {"solve", {{"method", "sync-ga"}, {"generations", 2}}}},
+                 {{"name", "memetic"}, {"solve", {{"method", "memetic"}}}, {"time_limits", {20}}}}},
+               {"seeds", {1}}};
+  std::ofstream(dir + "/spec.json") << spec.dump();
+  const std::string d = dir + "/d";
+  const std::string q = "'" + d + "'";
+  REQUIRE(run_duet("sweep plan '" + dir + "/spec.json' --out " + q).exit_code == 0);
+  // SIGTERM to the runner (not to its process group) reaches the running jobs through GNU
+  // parallel: they stop and write their records, marked interrupted; the runner exits 5.
+  const auto t0 = std::chrono::steady_clock::now();
+  const int code = std::system(("timeout --preserve-status -s TERM 3 " + std::string(DUET_BINARY) +
+                                " sweep local " + q + " --jobs 2 >/dev/null 2>&1")
+                                   .c_str());
+  const double took = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  CHECK(WEXITSTATUS(code) == 5);
+  CHECK(took < 15.0);  // not the memetic runs' 20 s
+  const json r = json::parse(read_text(d + "/records/random40-s3.memetic.s1.t20.json"));
+  CHECK(r["status"] == "interrupted");
+  CHECK(r["verified"] == true);
+  // The same folder through GNU parallel and a batch: spaces in the paths are no problem.
+  const auto rest = run_duet("sweep local " + q + " --jobs 2 --batch 2 --rerun-interrupted");
+  INFO(rest.err);
+  CHECK(rest.exit_code == 0);
+  CHECK(rest.err.find("4 jobs: 4 done") != std::string::npos);
+  CHECK(run_duet("sweep report " + q + " --csv").exit_code == 0);
+  // The Slurm script quotes its paths; a refused submission is an error, not a silent 0.
+  const std::string bin = dir + "/bin";
+  std::filesystem::create_directories(bin);
+  std::ofstream(bin + "/sbatch") << "#!/bin/sh\necho 'sbatch: error: refused' >&2\nexit 1\n";
+  std::filesystem::permissions(bin + "/sbatch", std::filesystem::perms::owner_all);
+  const int submitted =
+      std::system(("PATH='" + bin + "':$PATH " + std::string(DUET_BINARY) + " sweep slurm " + q +
+                   " --all --submit --time 60 >/dev/null 2>'" + dir + "/sbatch.err'")
+                      .c_str());
+  CHECK(WEXITSTATUS(submitted) == 3);
+  CHECK(read_text(dir + "/sbatch.err").find("sbatch exited with 1") != std::string::npos);
+  const std::string script = read_text(d + "/slurm.sbatch");
+  CHECK(script.find("sweep run '" + d + "' --index") != std::string::npos);
+}

@@ -82,6 +82,26 @@ TEST_CASE("sweep ranges and generator calls expand in order, with stable ids", "
   const sw::Sweep u = sw::expand_spec(changed, "");
   CHECK(u.job("tiny.ga.s1.t20").definition != s.job("tiny.ga.s1.t20").definition);
   CHECK(u.job("tiny.lp.s1.t20").definition == s.job("tiny.lp.s1.t20").definition);
+  // An edited sweep.json defines other jobs: their definitions are computed again, not trusted.
+  json edited = s.to_json();
+  edited["methods"][0]["options"]["generations"] = 50;
+  CHECK(sw::Sweep::from_json(edited).job("tiny.ga.s1.t20").definition !=
+        s.job("tiny.ga.s1.t20").definition);
+  edited = s.to_json();
+  edited["methods"][0]["kind"] = "annealing";
+  CHECK_THROWS_AS(sw::Sweep::from_json(edited), duet::InputError);
+  edited = s.to_json();
+  edited["instances"][1]["file"] = "../../etc/passwd";
+  CHECK_THROWS_AS(sw::Sweep::from_json(edited), duet::InputError);
+  // Equal settings written differently are one definition.
+  json quoted = small_spec();
+  quoted["methods"][0]["solve"]["generations"] = "3";
+  CHECK(sw::expand_spec(quoted, "").job("tiny.ga.s1.t20").definition ==
+        s.job("tiny.ga.s1.t20").definition);
+  // Names that could pass for options are made safe.
+  json dash = small_spec();
+  dash["instances"][0]["name"] = "--force";
+  CHECK(sw::expand_spec(dash, "").instances[0].name == "_-force");
   // The expanded sweep round-trips through sweep.json.
   const sw::Sweep back = sw::Sweep::from_json(s.to_json());
   REQUIRE(back.jobs.size() == s.jobs.size());
@@ -215,6 +235,19 @@ TEST_CASE("sweep run: one verified record per job, skipped when valid, re-run wh
   CHECK_FALSE(fixed.skipped);
   CHECK(fixed.record["status"] == "feasible");
 
+  // A run that fails after its solve (its plan file cannot be written): an error record with no
+  // part of the result.
+  std::filesystem::remove(sw::plan_path(d, ga));
+  std::filesystem::create_directories(sw::plan_path(d, ga));  // a folder where the file goes
+  const sw::RunOutcome late =
+      sw::run_job(d, s, ga, {true, false, nullptr}, duet::Termination::never(), start);
+  CHECK(late.exit_code == 1);
+  CHECK(late.record["status"] == "error");
+  CHECK(late.record["makespan"].is_null());
+  CHECK(late.record["verified"] == false);
+  CHECK(late.record["history"].empty());
+  std::filesystem::remove(sw::plan_path(d, ga));
+
   // A bound run on a cell: proven bound, verified tours.
   const sw::RunOutcome lp =
       sw::run_job(d, s, s.job("tiny.lp.s1.t20"), {}, duet::Termination::never(), start);
@@ -246,12 +279,22 @@ TEST_CASE("sweep report: plans verified again, a bound above a makespan refused"
   const sw::Job& lp = s.job("tiny.lp.s2.t20");
   const std::string lp_text = read_text(sw::record_path(d, lp));
   json bad = json::parse(lp_text);
-  bad["lower_bound"] = *rep.instances[0].best_makespan * 1.01;
+  // Above the GA's makespan, below the record's own upper bound: only the makespan refutes it.
+  const double ga_makespan =
+      json::parse(read_text(sw::record_path(d, s.job("tiny.ga.s1.t20"))))["makespan"];
+  bad["lower_bound"] = ga_makespan * 1.001;
+  bad["upper_bound"] = ga_makespan * 1.01;
   std::ofstream(sw::record_path(d, lp)) << bad.dump();
+  // The other bound run's tours (tiny's optimum) would refute it too: leave that record out.
+  const sw::Job& lp1 = s.job("tiny.lp.s1.t20");
+  const std::string lp1_text = read_text(sw::record_path(d, lp1));
+  std::filesystem::remove(sw::record_path(d, lp1));
   const std::string refused = input_error([&] { (void)sw::build_report(d, s); });
   CHECK(refused.find("records/tiny.lp.s2.t20.json: its lower bound") != std::string::npos);
   CHECK(refused.find("a bound that is no bound") != std::string::npos);
+  CHECK(refused.find("found by job tiny.ga.") != std::string::npos);
   std::ofstream(sw::record_path(d, lp)) << lp_text;
+  std::ofstream(sw::record_path(d, lp1)) << lp1_text;
 
   // A plan changed after its run: the verifier rejects it.
   const sw::Job& ga = s.job("tiny.ga.s1.t20");
@@ -268,6 +311,26 @@ TEST_CASE("sweep report: plans verified again, a bound above a makespan refused"
   CHECK_NOTHROW(sw::build_report(d, s, unchecked));
   std::ofstream(sw::plan_path(d, ga)) << plan_text;
 
+  // Records with fields of the wrong type are rejected as records, never a crash of the reader.
+  const std::string ga_text = read_text(sw::record_path(d, ga));
+  for (const auto& [key, value] :
+       std::vector<std::pair<std::string, json>>{{"format", 1},
+                                                 {"host", 5},
+                                                 {"verified", "yes"},
+                                                 {"peak_memory_mb", "a lot"},
+                                                 {"plan", json::array()},
+                                                 {"history", {{1, "x"}}}}) {
+    INFO(key);
+    json t = json::parse(ga_text);
+    t[key] = value;
+    std::ofstream(sw::record_path(d, ga)) << t.dump();
+    std::string why;
+    CHECK(sw::read_record(d, s, ga, why).is_null());
+    CHECK_FALSE(why.empty());
+    CHECK(sw::build_report(d, s).missing.size() == 1);
+  }
+  std::ofstream(sw::record_path(d, ga)) << ga_text;
+
   // A missing record is listed, not invented.
   std::filesystem::remove(sw::record_path(d, ga));
   rep = sw::build_report(d, s);
@@ -280,4 +343,56 @@ TEST_CASE("sweep report: plans verified again, a bound above a makespan refused"
   CHECK(sw::replace_block(doc, "unit", "new\n", "doc") ==
         "a\n<!-- sweep:unit -->\nnew\n<!-- /sweep:unit -->\nb\n");
   CHECK_THROWS_AS(sw::replace_block(doc, "other", "x", "doc"), duet::InputError);
+}
+
+TEST_CASE("sweep layout runs: the written cell's plan verified, its bound kept to its own cell",
+          "[sweep]") {
+  const std::string dir = duet::test::temp_dir("sweep-layout");
+  const json spec = {
+      {"name", "lay"},
+      {"instances", {{{"file", source_path("tests/data/tiny.json")}}}},
+      {"methods",
+       {{{"name", "nlopt"},
+         {"layout", {{"evaluations", 20}, {"solve_time", 1}, {"space", {{"vary", "bases"}}}}}},
+        {{"name", "lp"}, {"bound", {{"branch_and_cut", false}}}}}},
+      {"time_limits", {15}}};
+  const sw::Sweep s = sw::plan_sweep(write_spec(dir, spec), dir + "/d");
+  const std::string d = dir + "/d";
+  const auto start = std::chrono::steady_clock::now();
+  for (const sw::Job& j : s.jobs)
+    REQUIRE(sw::run_job(d, s, j, {}, duet::Termination::never(), start).exit_code == 0);
+  const sw::Job& lay = s.job("tiny.nlopt.s1.t15");
+  const json r = json::parse(read_text(sw::record_path(d, lay)));
+  CHECK(r["verified"] == true);
+  CHECK(r["cell"]["file"] == "plans/tiny.nlopt.s1.t15.cell.json");
+  const double today = r["layout"]["today"]["makespan"].get<double>();
+  CHECK(r["makespan"].get<double>() <= today + 1e-9);  // never slower than today's cell
+  // The moved cell is faster than tiny's proven bound (the bound of another cell): the report
+  // must not hold one cell's bound against the other's makespan.
+  const json lp = json::parse(read_text(sw::record_path(d, s.job("tiny.lp.s1.t15"))));
+  REQUIRE(r["makespan"].get<double>() < lp["lower_bound"].get<double>());
+  sw::Report rep = sw::build_report(d, s);
+  REQUIRE(rep.summary.size() == 2);
+  CHECK(rep.summary[0].reduction_mean);
+  CHECK(sw::markdown_report(rep).find("| tiny | nlopt | 1 |") != std::string::npos);
+  // Its own cell's bound above its makespan is refused; so is today's bound above today's.
+  const std::string text = read_text(sw::record_path(d, lay));
+  json bad = r;
+  bad["lower_bound"] = r["makespan"].get<double>() * 1.01;
+  std::ofstream(sw::record_path(d, lay)) << bad.dump();
+  CHECK(input_error([&] { (void)sw::build_report(d, s); }).find("a bound that is no bound") !=
+        std::string::npos);
+  bad = r;
+  bad["layout"]["today"]["lower_bound"] = today * 1.01;
+  std::ofstream(sw::record_path(d, lay)) << bad.dump();
+  CHECK(input_error([&] { (void)sw::build_report(d, s); }).find("a bound that is no bound") !=
+        std::string::npos);
+  std::ofstream(sw::record_path(d, lay)) << text;
+  // A written cell changed after its run is not the cell the plan was verified on.
+  const std::string cell_path = sw::cell_path(d, lay);
+  json cell = json::parse(read_text(cell_path));
+  cell["tasks"][0]["x"] = cell["tasks"][0]["x"].get<double>() + 0.5;
+  std::ofstream(cell_path) << cell.dump();
+  CHECK(input_error([&] { (void)sw::build_report(d, s); }).find("is not the cell its run solved") !=
+        std::string::npos);
 }
