@@ -5,8 +5,11 @@
 #include <unistd.h>
 
 #include <catch2/catch.hpp>
+#include <cstdio>
 #include <cstdlib>
 #include <filesystem>
+#include <fstream>
+#include <nlohmann/json.hpp>
 
 #include "tests/app/sweep_support.hpp"
 #include "tests/support.hpp"
@@ -62,5 +65,38 @@ TEST_CASE("sweep slurm: an sbatch array on a one-node Slurm equals the sequentia
   // Submitted again, nothing is left to run.
   const auto again = run_duet("sweep slurm " + dir + "/slurm");
   CHECK(again.err.find("(0 of 12 jobs to run") != std::string::npos);
+
+  // The scheduler's stop (SIGTERM, as at a task's time limit; here scancel) reaches the run: it
+  // writes its record with its best plan, marked interrupted.
+  const nlohmann::json long_spec = {
+      {"name", "stop"},
+      {"instances", {{{"generate", "random --tasks 40 --seed 3"}}}},
+      {"methods", {{{"name", "memetic"}, {"solve", {{"method", "memetic"}}}}}},
+      {"time_limits", {40}}};
+  std::ofstream(dir + "/stop.json") << long_spec.dump();
+  REQUIRE(run_duet("sweep plan " + dir + "/stop.json --out " + dir + "/stop").exit_code == 0);
+  const auto submitted = run_duet("sweep slurm " + dir + "/stop --submit");
+  INFO(submitted.out + submitted.err);
+  REQUIRE(submitted.exit_code == 0);
+  const std::size_t at = submitted.out.find("Submitted batch job ");
+  REQUIRE(at != std::string::npos);
+  const std::string job = std::to_string(std::stol(submitted.out.substr(at + 20)));
+  const std::string record = dir + "/stop/records/random40-s3.memetic.s1.t40.json";
+  auto state = [&] {
+    FILE* p = ::popen(("squeue -h -o %T -j " + job + " 2>/dev/null").c_str(), "r");
+    char buf[64] = {};
+    const std::size_t n = p ? std::fread(buf, 1, sizeof buf - 1, p) : 0;
+    if (p) ::pclose(p);
+    return std::string(buf, n);
+  };
+  for (int k = 0; k < 150 && state().find("RUNNING") == std::string::npos; ++k) ::usleep(100000);
+  ::sleep(3);  // the run is in its search
+  CHECK(std::system(("scancel --batch --signal=TERM " + job).c_str()) == 0);
+  for (int k = 0; k < 200 && !std::filesystem::exists(record); ++k) ::usleep(100000);
+  REQUIRE(std::filesystem::exists(record));
+  const nlohmann::json stopped = nlohmann::json::parse(duet::test::read_text(record));
+  CHECK(stopped["status"] == "interrupted");
+  CHECK(stopped["verified"] == true);
+  CHECK(stopped["wall_seconds"].get<double>() < 30.0);
   ::unsetenv("SLURM_CONF");
 }
