@@ -129,8 +129,9 @@ void plan(const PlanFlags& f) {
             << s.methods.size() << " methods, " << s.jobs.size() << " jobs (" << valid
             << " with a valid record) in " << f.out << "/jobs.txt";
   if (s.not_applicable)
-    std::cout << "; " << s.not_applicable
-              << " instance x method pairs left out (solves of TSPLIB instances: bounds only)";
+    std::cout
+        << "; " << s.not_applicable
+        << " instance x method pairs left out (solves and layouts of TSPLIB files: bounds only)";
   std::cout << "\n";
 }
 
