@@ -130,6 +130,28 @@ std::string secs(const std::optional<double>& v) {
   return buf;
 }
 
+// "3", or "3 (1 interrupted, 0 failed)".
+std::string runs_cell(const MethodSummary& m) {
+  std::string out = std::to_string(m.runs);
+  if (m.interrupted || m.errors)
+    out.append(" (")
+        .append(std::to_string(m.interrupted))
+        .append(" interrupted, ")
+        .append(std::to_string(m.errors))
+        .append(" failed)");
+  return out;
+}
+
+// " (lo-hi)" in percent, or "" when the range is one value (to the table's two decimals).
+std::string range_cell(const std::optional<double>& lo, const std::optional<double>& hi) {
+  if (!lo || !hi || !(*hi > *lo + 5e-5)) return "";
+  return std::string(" (")
+      .append(fmt(100.0 * *lo, 2))
+      .append("-")
+      .append(fmt(100.0 * *hi, 2))
+      .append(")");
+}
+
 // One Markdown table row.
 std::string md_row(const std::vector<std::string>& cells) {
   std::string out = "|";
@@ -357,20 +379,8 @@ std::string markdown_report(const Report& rep, const MarkdownParts& parts) {
         "wall |\n| --- | --- | --- | --- | --- | --- | --- | --- | --- |\n";
     for (const MethodSummary& m : rep.summary) {
       if (m.kind != RunKind::Solve) continue;
-      std::string runs_text = std::to_string(m.runs);
-      if (m.interrupted || m.errors)
-        runs_text.append(" (")
-            .append(std::to_string(m.interrupted))
-            .append(" interrupted, ")
-            .append(std::to_string(m.errors))
-            .append(" failed)");
-      std::string gap = pct(m.gap_mean);
-      if (m.gap_best && m.gap_worst && *m.gap_worst > *m.gap_best + 5e-5)
-        gap.append(" (")
-            .append(fmt(100.0 * *m.gap_best, 2))
-            .append("-")
-            .append(fmt(100.0 * *m.gap_worst, 2))
-            .append(")");
+      const std::string runs_text = runs_cell(m);
+      const std::string gap = pct(m.gap_mean) + range_cell(m.gap_best, m.gap_worst);
       std::string reach = secs(m.time_to_1pct);
       if (m.reached_1pct < m.runs - m.errors)
         reach.append(" (")
@@ -408,26 +418,15 @@ std::string markdown_report(const Report& rep, const MarkdownParts& parts) {
         "wall |\n| --- | --- | --- | --- | --- | --- | --- | --- | --- |\n";
     for (const MethodSummary& m : rep.summary) {
       if (m.kind != RunKind::Layout) continue;
-      std::string red = pct(m.reduction_mean);
-      if (m.reduction_best && m.reduction_worst && *m.reduction_best > *m.reduction_worst + 5e-5)
-        red.append(" (")
-            .append(fmt(100.0 * *m.reduction_worst, 2))
-            .append("-")
-            .append(fmt(100.0 * *m.reduction_best, 2))
-            .append(")");
+      const std::string red =
+          pct(m.reduction_mean) + range_cell(m.reduction_worst, m.reduction_best);
       std::optional<double> lb;
       std::vector<double> lbs;
       for (const RunRow& r : rep.runs)
         if (r.instance == m.instance && r.method == m.method && r.lower_bound)
           lbs.push_back(*r.lower_bound);
       if (!lbs.empty()) lb = mean(lbs);
-      std::string runs_text = std::to_string(m.runs);
-      if (m.interrupted || m.errors)
-        runs_text.append(" (")
-            .append(std::to_string(m.interrupted))
-            .append(" interrupted, ")
-            .append(std::to_string(m.errors))
-            .append(" failed)");
+      const std::string runs_text = runs_cell(m);
       out += md_row({m.instance, m.method, runs_text, fmt(m.today_mean), fmt(m.mean), red, fmt(lb),
                      pct(m.gap_mean), secs(m.mean_wall)});
     }
