@@ -254,7 +254,7 @@ Report build_report(const std::string& dir, const Sweep& sweep, const ReportOpti
       ms.instance = is.name;
       ms.method = m.name;
       ms.kind = m.kind;
-      std::vector<double> values, uppers, gaps, reach, walls, todays, reductions;
+      std::vector<double> values, uppers, gaps, reach, walls, todays, reductions, lowers;
       std::vector<std::pair<std::string, int>> status_counts;
       for (const RunRow& row : rep.runs) {
         if (row.instance != is.name || row.method != m.name) continue;
@@ -278,6 +278,7 @@ Report build_report(const std::string& dir, const Sweep& sweep, const ReportOpti
           gaps.push_back((*row.makespan - *is.best_lower) / *is.best_lower);
         if (m.kind == RunKind::Layout && row.makespan && row.lower_bound && *row.lower_bound > 0)
           gaps.push_back((*row.makespan - *row.lower_bound) / *row.lower_bound);
+        if (m.kind == RunKind::Layout && row.lower_bound) lowers.push_back(*row.lower_bound);
         if (m.kind == RunKind::Layout && row.today_makespan && row.makespan) {
           todays.push_back(*row.today_makespan);
           reductions.push_back(1.0 - *row.makespan / *row.today_makespan);
@@ -300,6 +301,7 @@ Report build_report(const std::string& dir, const Sweep& sweep, const ReportOpti
         ms.best = m.kind == RunKind::Bound ? *hi : *lo;
         ms.worst = m.kind == RunKind::Bound ? *lo : *hi;
       }
+      if (!lowers.empty()) ms.lower_mean = mean(lowers);
       if (!todays.empty()) {
         ms.today_mean = mean(todays);
         ms.reduction_mean = mean(reductions);
@@ -420,15 +422,9 @@ std::string markdown_report(const Report& rep, const MarkdownParts& parts) {
       if (m.kind != RunKind::Layout) continue;
       const std::string red =
           pct(m.reduction_mean) + range_cell(m.reduction_worst, m.reduction_best);
-      std::optional<double> lb;
-      std::vector<double> lbs;
-      for (const RunRow& r : rep.runs)
-        if (r.instance == m.instance && r.method == m.method && r.lower_bound)
-          lbs.push_back(*r.lower_bound);
-      if (!lbs.empty()) lb = mean(lbs);
       const std::string runs_text = runs_cell(m);
-      out += md_row({m.instance, m.method, runs_text, fmt(m.today_mean), fmt(m.mean), red, fmt(lb),
-                     pct(m.gap_mean), secs(m.mean_wall)});
+      out += md_row({m.instance, m.method, runs_text, fmt(m.today_mean), fmt(m.mean), red,
+                     fmt(m.lower_mean), pct(m.gap_mean), secs(m.mean_wall)});
     }
   }
   if (parts.runs) {

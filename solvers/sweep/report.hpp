@@ -52,6 +52,7 @@ struct MethodSummary {  // one instance x method
   std::optional<double> mean_upper, best_upper;  // bound runs: the relaxation's upper bounds
   // Layout runs: today's mean makespan, and the written cell's reduction 1 - new / today.
   std::optional<double> today_mean, reduction_mean, reduction_best, reduction_worst;
+  std::optional<double> lower_mean;  // layout runs: the written cells' proven bounds
   std::optional<double> gap_mean, gap_best, gap_worst;  // to the instance's best bound
   // Time to within 1 % of the instance's best makespan: the mean over the runs that got there.
   std::optional<double> time_to_1pct;

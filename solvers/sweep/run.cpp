@@ -231,6 +231,12 @@ void run_layout(const std::string& dir, const Sweep& sweep, const Job& job, cons
 
 }  // namespace
 
+bool should_run(const json& record, const RunFlags& flags) {
+  if (flags.force || record.is_null()) return true;
+  const std::string status = record["status"];
+  return status == "error" || (flags.rerun_interrupted && status == "interrupted");
+}
+
 RunOutcome run_job(const std::string& dir, const Sweep& sweep, const Job& job,
                    const RunFlags& flags, const Termination& stop, Clock::time_point start) {
   RunOutcome out;
@@ -238,8 +244,7 @@ RunOutcome run_job(const std::string& dir, const Sweep& sweep, const Job& job,
   const json existing = read_record(dir, sweep, job, why);
   if (!existing.is_null()) {
     const std::string status = existing["status"];
-    if (!flags.force && status != "error" &&
-        !(flags.rerun_interrupted && status == "interrupted")) {
+    if (!should_run(existing, flags)) {
       out.skipped = true;
       out.reason = "a valid record exists (" + status + ")";
       out.record = existing;

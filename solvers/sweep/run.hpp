@@ -21,6 +21,11 @@ struct RunFlags {
   std::ostream* progress = nullptr;
 };
 
+// Whether a job runs, given its record (null: no valid one): no valid record, an error record,
+// `force`, or an interrupted record with `rerun_interrupted`. The one rule of `sweep run` and
+// of the runners that pick the jobs to start.
+bool should_run(const nlohmann::json& record, const RunFlags& flags);
+
 struct RunOutcome {
   bool skipped = false;
   std::string reason;  // why the job ran ("no record", "corrupt: ...") or was skipped
