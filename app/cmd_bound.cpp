@@ -38,7 +38,9 @@ nlohmann::json report_json(const BoundReport& r) {
           {"lower_bounds", lbs},
           {"vehicle_times", r.evaluation.vehicle_times},
           {"bc_nodes", r.bc_nodes},
-          {"seconds", r.seconds}};
+          {"seconds", r.seconds},
+          {"upper_seconds", r.upper_seconds},
+          {"lower_seconds", r.lower_seconds}};
 }
 
 void run(const BoundFlags& f) {

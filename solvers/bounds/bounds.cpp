@@ -2,12 +2,16 @@
 
 #include <algorithm>
 #include <chrono>
+#include <optional>
 #include <string>
+#include <thread>
+#include <vector>
 
 #include "model/hash.hpp"
 
 #include "solvers/bounds/branch_and_cut.hpp"
 #include "solvers/bounds/heuristic.hpp"
+#include "solvers/bounds/lagrangian.hpp"
 #include "solvers/bounds/lower_bounds.hpp"
 
 namespace duet {
@@ -22,23 +26,45 @@ BoundReport compute_bounds(const RoutingProblem& p, const BoundOptions& options,
   const double budget = std::min(options.time_limit, deadline.remaining_seconds());
   BoundReport rep;
 
-  // Upper bound. The heuristic stops by its iteration count (deterministic); a guard at
-  // 40 % of the budget keeps it from eating branch and cut's time.
+  // Upper bound. Each heuristic run stops by its iteration count (deterministic); a guard at
+  // 40 % of the budget keeps them from eating branch and cut's time. Runs go `threads` at a
+  // time; the best makespan wins, ties to the lower run, so the result does not depend on
+  // the number of threads.
   const Termination heuristic_stop = Termination::after_seconds(0.4 * budget) || stop;
-  bool have = false;
-  for (int run = 0; run < std::max(1, options.heuristic_runs); ++run) {
+  const int runs = std::max(1, options.heuristic_runs);
+  std::vector<std::optional<HeuristicResult>> results(static_cast<std::size_t>(runs));
+  std::vector<double> found_at(static_cast<std::size_t>(runs), 0.0);
+  auto run_one = [&](int run) {
+    if (run > 0 && heuristic_stop.should_stop()) return;
     HeuristicOptions ho;
     ho.seed = derive_seed(options.seed, "run " + std::to_string(run));
     ho.iterations = options.heuristic_iterations;
-    const HeuristicResult h = solve_heuristic(p, ho, heuristic_stop);
-    if (!have || h.evaluation.makespan < rep.upper_bound) {
-      have = true;
-      rep.upper_bound = h.evaluation.makespan;
-      rep.tours = h.solution;
-      rep.evaluation = h.evaluation;
-      rep.upper_method = "heuristic";
-    }
-    if (heuristic_stop.should_stop()) break;
+    const double run_start = elapsed();
+    results[static_cast<std::size_t>(run)] = solve_heuristic(p, ho, heuristic_stop);
+    found_at[static_cast<std::size_t>(run)] =
+        run_start + results[static_cast<std::size_t>(run)]->seconds_to_best;
+  };
+  const int threads = std::clamp(options.threads, 1, runs);
+  if (threads == 1) {
+    for (int run = 0; run < runs; ++run) run_one(run);
+  } else {
+    std::vector<std::thread> pool;
+    for (int t = 0; t < threads; ++t)
+      pool.emplace_back([&, t] {
+        for (int run = t; run < runs; run += threads) run_one(run);
+      });
+    for (auto& th : pool) th.join();
+  }
+  bool have = false;
+  for (std::size_t run = 0; run < results.size(); ++run) {
+    const auto& h = results[run];
+    if (!h || (have && !(h->evaluation.makespan < rep.upper_bound))) continue;
+    have = true;
+    rep.upper_bound = h->evaluation.makespan;
+    rep.tours = h->solution;
+    rep.evaluation = h->evaluation;
+    rep.upper_method = "heuristic";
+    rep.upper_seconds = found_at[run];
   }
 
   auto offer = [&](const std::string& method, double value) {
@@ -46,6 +72,7 @@ BoundReport compute_bounds(const RoutingProblem& p, const BoundOptions& options,
     if (rep.lower_method.empty() || value > rep.lower_bound) {
       rep.lower_bound = value;
       rep.lower_method = method;
+      rep.lower_seconds = elapsed();
     }
   };
   const auto round_trip_start = Clock::now();
@@ -54,17 +81,29 @@ BoundReport compute_bounds(const RoutingProblem& p, const BoundOptions& options,
   // interruptible, so without about five passes' time left it could only overrun the limit.
   const double pass = std::chrono::duration<double>(Clock::now() - round_trip_start).count();
   if (!deadline.should_stop()) offer("dedicated_tasks", dedicated_tasks_bound(p, deadline));
-  if (!deadline.should_stop() && deadline.remaining_seconds() >= 5.0 * pass) {
+  // The Lagrangian bound costs O(n^2) per iteration and no LP: at most 15 % of the budget.
+  if (!deadline.should_stop()) {
+    double sum_upper = 0.0;
+    for (double t : rep.evaluation.vehicle_times) sum_upper += t;
+    const Termination lagrangian_stop =
+        Termination::after_seconds(0.15 * deadline.remaining_seconds()) || deadline;
+    offer("lagrangian", lagrangian_bound(p, sum_upper, {}, lagrangian_stop).bound);
+  }
+  if (rep.lower_bound < rep.upper_bound * (1 - 1e-9) && !deadline.should_stop() &&
+      deadline.remaining_seconds() >= 5.0 * pass) {
     const LpBoundResult lp = lp_bound(p, rep.upper_bound * (1 + 1e-9) + 1e-9, {}, deadline);
     offer("lp_gsec", lp.bound);
   }
 
+  // Nothing left to prove when a bound already meets the tours (e.g. the round trip).
+  const bool closed = rep.lower_bound >= rep.upper_bound * (1 - 1e-9);
   bool bc_proven = false;
-  if (options.branch_and_cut && !deadline.should_stop() &&
+  if (options.branch_and_cut && !closed && !deadline.should_stop() &&
       deadline.remaining_seconds() >= 5.0 * pass) {
     BranchCutOptions bo;
     bo.time_limit =
         std::max(0.01, std::min(options.time_limit - elapsed(), deadline.remaining_seconds()));
+    const double bc_start = elapsed();
     const BranchCutResult bc = branch_and_cut(p, rep.tours, bo, deadline);
     offer("branch_and_cut", bc.lower_bound);
     rep.bc_nodes = bc.nodes;
@@ -74,6 +113,7 @@ BoundReport compute_bounds(const RoutingProblem& p, const BoundOptions& options,
       rep.evaluation = evaluate(p, rep.tours);
       rep.upper_bound = rep.evaluation.makespan;
       rep.upper_method = "branch_and_cut";
+      rep.upper_seconds = bc_start + std::max(0.0, bc.solution_seconds);
     }
   }
   // A lower bound can never usefully exceed a feasible value; clamp rounding residue.

@@ -16,8 +16,9 @@ namespace duet {
 struct BoundOptions {
   double time_limit = 60.0;  // seconds for everything; branch and cut gets what is left
   std::uint64_t seed = 1;
-  long heuristic_iterations = 4000;
-  int heuristic_runs = 4;  // run k seeded by derive_seed(seed, "run k"); the best is kept
+  long heuristic_iterations = 10000;
+  int heuristic_runs = 2;  // run k seeded by derive_seed(seed, "run k"); the best is kept
+  int threads = 1;         // heuristic runs at once (each deterministic by its seed)
   bool branch_and_cut = true;
 
   OptionTable table() {
@@ -26,6 +27,7 @@ struct BoundOptions {
         .integer("seed", seed, "heuristic seed")
         .integer("iterations", heuristic_iterations, "heuristic iterations per run", 0, 1e12)
         .integer("heuristic_runs", heuristic_runs, "heuristic runs (the best is kept)", 1, 1000)
+        .integer("threads", threads, "heuristic runs in parallel", 1, 256)
         .flag("branch_and_cut", branch_and_cut, "branch and cut after the LP bound");
   }
 };
@@ -47,6 +49,8 @@ struct BoundReport {
   SolveStatus status = SolveStatus::Feasible;  // Optimal when the gap is closed
   long bc_nodes = 0;
   double seconds = 0.0;
+  double upper_seconds = 0.0;  // when `tours` were found, from the call's start
+  double lower_seconds = 0.0;  // when `lower_bound` was proven (its method ended)
 };
 
 BoundReport compute_bounds(const RoutingProblem& p, const BoundOptions& options = {},

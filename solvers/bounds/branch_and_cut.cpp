@@ -165,7 +165,9 @@ BranchCutResult branch_and_cut(const RoutingProblem& p,
   model.setAllowableGap(1e-9);
   model.setAllowableFractionGap(0.0);
   model.setAllowablePercentageGap(0.0);
-  limit_cbc(model, halt);  // what is left of the limit (and of the caller's deadline, if sooner)
+  // What is left of the limit (and of the caller's deadline, if sooner); incumbents timed.
+  double found_at = -1.0;
+  limit_cbc(model, halt, [&] { found_at = seconds(); });
   if (r.solution) {
     const auto x = f.encode(*r.solution);
     model.setBestSolution(x.data(), f.num_cols(), x[0], false);
@@ -180,6 +182,7 @@ BranchCutResult branch_and_cut(const RoutingProblem& p,
         if (mk < r.upper_bound) {
           r.upper_bound = mk;
           r.solution = std::move(tours);
+          r.solution_seconds = found_at;
         }
       } catch (const std::invalid_argument&) {
         // not a valid solution: keep the previous one

@@ -28,6 +28,7 @@ struct BranchCutResult {
   SolveStatus status = SolveStatus::Feasible;  // Optimal, TimeLimit, Infeasible
   long nodes = 0;
   double seconds = 0.0;
+  double solution_seconds = -1.0;  // when CBC found its last incumbent (-1: none found)
 };
 
 // `initial` (e.g. the heuristic's tours) is passed to CBC as its first incumbent.

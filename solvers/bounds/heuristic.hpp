@@ -1,9 +1,12 @@
 #pragma once
-// Upper bounds for the routing relaxation: iterated local search. Construction by
-// min-max best insertion, local search with 2-opt and or-opt inside a tour and relocate /
-// exchange between vehicles, perturbation by ruin-and-recreate (random or related tasks),
-// threshold acceptance. Deterministic: the same seed and iteration count give the same
-// tours (a Termination that fires early is the only source of non-determinism).
+// Upper bounds for the routing relaxation: ruin and recreate under simulated annealing on
+// the makespan. Construction by min-max best insertion; each iteration removes strings of
+// consecutive tasks near a random task (half the time one of the longest tour's; SISR,
+// Christiaens and Vanden Berghe 2020), reinserts them by least makespan increase, then
+// improves the changed tours (2-opt, or-opt) and all tours together (relocate, exchange,
+// 2-opt* by the leximax of the vehicle times), all on nearest-neighbour candidate lists
+// (tour_moves.hpp). Deterministic: the same seed and iteration count give the same tours (a
+// Termination that fires early is the only source of non-determinism).
 #include <cstdint>
 
 #include "model/routing.hpp"
@@ -15,12 +18,14 @@ namespace duet {
 struct HeuristicOptions {
   std::uint64_t seed = 1;
   long iterations = 4000;  // ruin-and-recreate iterations after the first local optimum
+                           // (the annealing schedule spans them)
 };
 
 struct HeuristicResult {
   RoutingSolution solution;
   RoutingEvaluation evaluation;  // from duet::evaluate on `solution`, not the search's sums
   long iterations = 0;           // iterations actually done
+  double seconds_to_best = 0.0;  // when the returned tours were found, from the call's start
   SolveStatus status = SolveStatus::Feasible;  // TimeLimit if `stop` fired first
 };
 

@@ -8,8 +8,8 @@
 #include <optional>
 #include <vector>
 
-#include "solvers/core/coin_stop.hpp"
 #include "solvers/bounds/formulation.hpp"
+#include "solvers/core/coin_stop.hpp"
 
 namespace duet {
 

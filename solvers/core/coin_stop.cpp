@@ -28,12 +28,17 @@ class StopClp : public ClpEventHandler {
 
 class StopCbc : public CbcEventHandler {
  public:
-  explicit StopCbc(const Termination& condition) : stop_(condition) {}
-  CbcAction event(CbcEvent) override { return stop_.should_stop() ? stop : noAction; }
+  StopCbc(const Termination& condition, std::function<void()> on_solution)
+      : stop_(condition), on_solution_(std::move(on_solution)) {}
+  CbcAction event(CbcEvent e) override {
+    if ((e == solution || e == heuristicSolution) && on_solution_) on_solution_();
+    return stop_.should_stop() ? stop : noAction;
+  }
   CbcEventHandler* clone() const override { return new StopCbc(*this); }
 
  private:
   Termination stop_;
+  std::function<void()> on_solution_;
 };
 
 }  // namespace
@@ -57,8 +62,8 @@ void unlimit_clp(OsiClpSolverInterface& si) {
   clp->setMaximumWallSeconds(-1.0);
 }
 
-void limit_cbc(CbcModel& model, const Termination& stop) {
-  StopCbc handler(stop);
+void limit_cbc(CbcModel& model, const Termination& stop, std::function<void()> on_solution) {
+  StopCbc handler(stop, std::move(on_solution));
   model.passInEventHandler(&handler);  // CBC keeps a clone
   model.setUseElapsedTime(true);       // wall clock, like Termination
   const double left = stop.remaining_seconds();

@@ -5,6 +5,8 @@
 // wall-clock limit is set to the time the condition has left, as a second guard. A solve
 // stopped this way is not proven optimal; its duals still give a safe bound
 // (safe_dual_bound in formulation.hpp).
+#include <functional>
+
 #include "solvers/core/termination.hpp"
 
 class CbcModel;
@@ -23,7 +25,8 @@ void unlimit_clp(OsiClpSolverInterface& si);
 // CBC under a Termination: an event handler stops the branch and bound at its next event
 // (node, solution, ...) once the condition stops, and CBC's own wall-clock limit is set to the
 // time the condition has left. A search stopped this way proves nothing: report its status
-// from the condition, not from CBC's flags.
-void limit_cbc(CbcModel& model, const Termination& stop);
+// from the condition, not from CBC's flags. `on_solution`, if given, is called whenever CBC
+// finds a new incumbent (to time it).
+void limit_cbc(CbcModel& model, const Termination& stop, std::function<void()> on_solution = {});
 
 }  // namespace duet

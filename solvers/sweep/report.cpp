@@ -37,6 +37,8 @@ RunRow row_of(const json& r, const Sweep& sweep, const Job& job) {
   row.makespan = number(r, "makespan");
   row.lower_bound = number(r, "lower_bound");
   row.upper_bound = number(r, "upper_bound");
+  if (r.contains("counters") && r["counters"].is_object())
+    row.lower_seconds = number(r["counters"], "lower_seconds");
   for (const json& p : r["history"])
     row.history.emplace_back(p[0].get<double>(), p[1].get<double>());
   row.wall = number(r, "wall_seconds").value_or(0.0);
@@ -231,6 +233,18 @@ Report build_report(const std::string& dir, const Sweep& sweep, const ReportOpti
                        buf + ub->job + ": a bound that is no bound");
     }
   }
+  // Against the spec's best-known values (rounded to 0.01): a bound above one is a false proof.
+  for (const RunRow& row : rep.runs) {
+    const auto& bk = sweep.instances[static_cast<std::size_t>(row.job->instance)].best_known;
+    if (row.status == "error" || row.kind == RunKind::Layout || !bk || !row.lower_bound) continue;
+    if (*row.lower_bound > *bk + 0.005 + 1e-9 * std::max(1.0, *bk)) {
+      char buf[160];
+      std::snprintf(buf, sizeof buf, "its lower bound %.9g exceeds the best-known value %.9g",
+                    *row.lower_bound, *bk);
+      throw InputError(dir + "/records/" + row.job->id + ".json",
+                       std::string(buf) + " of " + row.instance + ": a bound that is no bound");
+    }
+  }
   // Per instance: the best bound and makespan of its solve and bound runs.
   for (std::size_t i = 0; i < sweep.instances.size(); ++i) {
     InstanceSummary s;
@@ -255,6 +269,7 @@ Report build_report(const std::string& dir, const Sweep& sweep, const ReportOpti
       ms.method = m.name;
       ms.kind = m.kind;
       std::vector<double> values, uppers, gaps, reach, walls, todays, reductions, lowers;
+      std::vector<double> upper_at, lower_at;
       std::vector<std::pair<std::string, int>> status_counts;
       for (const RunRow& row : rep.runs) {
         if (row.instance != is.name || row.method != m.name) continue;
@@ -274,6 +289,9 @@ Report build_report(const std::string& dir, const Sweep& sweep, const ReportOpti
         const std::optional<double> v = m.kind == RunKind::Bound ? row.lower_bound : row.makespan;
         if (v) values.push_back(*v);
         if (row.upper_bound) uppers.push_back(*row.upper_bound);
+        if (m.kind == RunKind::Bound && !row.history.empty())
+          upper_at.push_back(row.history.front().first);
+        if (m.kind == RunKind::Bound && row.lower_seconds) lower_at.push_back(*row.lower_seconds);
         if (m.kind == RunKind::Solve && row.makespan && is.best_lower && *is.best_lower > 0)
           gaps.push_back((*row.makespan - *is.best_lower) / *is.best_lower);
         if (m.kind == RunKind::Layout && row.makespan && row.lower_bound && *row.lower_bound > 0)
@@ -311,7 +329,11 @@ Report build_report(const std::string& dir, const Sweep& sweep, const ReportOpti
       if (!uppers.empty()) {
         ms.mean_upper = mean(uppers);
         ms.best_upper = *std::min_element(uppers.begin(), uppers.end());
+        ms.worst_upper = *std::max_element(uppers.begin(), uppers.end());
       }
+      if (!upper_at.empty()) ms.upper_at = mean(upper_at);
+      if (!lower_at.empty()) ms.lower_at = mean(lower_at);
+      ms.best_known = sweep.instances[i].best_known;
       if (!gaps.empty()) {
         ms.gap_mean = mean(gaps);
         ms.gap_best = *std::min_element(gaps.begin(), gaps.end());
@@ -399,13 +421,17 @@ std::string markdown_report(const Report& rep, const MarkdownParts& parts) {
     out +=
         "Bounds of the collision-free relaxation: the best proven lower bound and the best "
         "upper bound (verified tours) over the seeds; gap (UB - LB) / UB, as `duet bound` reports "
-        "it.\n\n"
-        "| instance | method | runs | LB | UB | gap | status | mean LB | wall |\n"
-        "| --- | --- | --- | --- | --- | --- | --- | --- | --- |\n";
+        "it; the mean LB and the worst UB over the seeds; when the final UB was found and the "
+        "final LB proven (means); the spec's best-known value, where it gives one.\n\n"
+        "| instance | method | runs | LB | UB | gap | status | mean LB | worst UB | UB found | "
+        "LB proven | best known | wall |\n"
+        "| --- | --- | --- | --- | --- | --- | --- | --- | --- | --- | --- | --- | --- |\n";
     for (const MethodSummary& m : rep.summary) {
       if (m.kind != RunKind::Bound) continue;
-      out += md_row({m.instance, m.method, std::to_string(m.runs), fmt(m.best), fmt(m.best_upper),
-                     pct(m.gap_best), m.statuses, fmt(m.mean), secs(m.mean_wall)});
+      out +=
+          md_row({m.instance, m.method, std::to_string(m.runs), fmt(m.best), fmt(m.best_upper),
+                  pct(m.gap_best), m.statuses, fmt(m.mean), fmt(m.worst_upper), secs(m.upper_at),
+                  secs(m.lower_at), m.best_known ? fmt(m.best_known, 2) : "-", secs(m.mean_wall)});
     }
   }
   bool any_layout = false;

@@ -27,6 +27,7 @@ struct RunRow {
   std::string error;
   std::optional<double> makespan, lower_bound, upper_bound;
   std::vector<std::pair<double, double>> history;  // (seconds since the command's start, value)
+  std::optional<double> lower_seconds;             // bound runs: when the lower bound was proven
   double wall = 0.0, cpu = 0.0, memory_mb = 0.0;
   std::string host, commit;
   // Layout runs: the makespan and bound above are the written cell's (fingerprint `cell`);
@@ -50,6 +51,9 @@ struct MethodSummary {  // one instance x method
   // Solves: makespans; bound runs: the lower bounds (mean, best = highest, worst = lowest).
   std::optional<double> mean, best, worst;
   std::optional<double> mean_upper, best_upper;  // bound runs: the relaxation's upper bounds
+  std::optional<double> worst_upper;
+  std::optional<double> upper_at, lower_at;  // bound runs: mean times the final UB / LB came
+  std::optional<double> best_known;          // the instance's, from the spec
   // Layout runs: today's mean makespan, and the written cell's reduction 1 - new / today.
   std::optional<double> today_mean, reduction_mean, reduction_best, reduction_worst;
   std::optional<double> lower_mean;  // layout runs: the written cells' proven bounds

@@ -162,13 +162,15 @@ void run_bound(const std::string& dir, const Sweep& sweep, const Job& job, const
   r["upper_bound"] = b.upper_bound;
   r["gap"] = b.gap;
   r["verified"] = verified;
-  r["history"] = json::array({json::array({bound_start + b.seconds, b.upper_bound})});
+  // The final tours, at the time they were found.
+  r["history"] = json::array({json::array({bound_start + b.upper_seconds, b.upper_bound})});
   json lbs = json::object();
   for (const auto& nb : b.lower_bounds) lbs[nb.method] = nb.value;
   r["counters"] = {{"lower_method", b.lower_method},
                    {"upper_method", b.upper_method},
                    {"lower_bounds", lbs},
-                   {"bc_nodes", b.bc_nodes}};
+                   {"bc_nodes", b.bc_nodes},
+                   {"lower_seconds", bound_start + b.lower_seconds}};
   r["phases"] = {{"bounds", b.seconds}};
   r["tours"] = b.tours.tours;
 }

@@ -166,7 +166,7 @@ struct Materialized {
 
 std::vector<Materialized> instances_of(const json& entry, const std::string& field,
                                        const std::string& base_dir) {
-  check_keys(entry, field, {"file", "generate", "tsplib", "vehicles", "name"});
+  check_keys(entry, field, {"file", "generate", "tsplib", "vehicles", "name", "best_known"});
   const int given = static_cast<int>(entry.contains("file")) +
                     static_cast<int>(entry.contains("generate")) +
                     static_cast<int>(entry.contains("tsplib"));
@@ -179,7 +179,8 @@ std::vector<Materialized> instances_of(const json& entry, const std::string& fie
     Materialized m;
     m.text = read_text_file(path);
     const Instance inst = Instance::from_json(parse_json_as<InstanceError>(m.text, path));
-    m.instance = {inst.name(), path, "", false, 2, inst.fingerprint(), inst.num_tasks()};
+    m.instance = {inst.name(),      path,        "", false, 2, inst.fingerprint(),
+                  inst.num_tasks(), std::nullopt};
     out.push_back(std::move(m));
   } else if (entry.contains("generate")) {
     const std::string call = string_field(entry["generate"], field + ".generate");
@@ -189,8 +190,8 @@ std::vector<Materialized> instances_of(const json& entry, const std::string& fie
       m.text = inst.to_json().dump(2) + "\n";
       // What the runs read is the written text: fingerprint that, not the generator's object.
       const Instance back = Instance::from_json(parse_json_as<InstanceError>(m.text, c));
-      m.instance = {back.name(),        "generate " + c, "", false, 2,
-                    back.fingerprint(), back.num_tasks()};
+      m.instance = {back.name(),        "generate " + c,  "",          false, 2,
+                    back.fingerprint(), back.num_tasks(), std::nullopt};
       out.push_back(std::move(m));
     }
   } else {
@@ -199,8 +200,10 @@ std::vector<Materialized> instances_of(const json& entry, const std::string& fie
     const TsplibInstance tsp = parse_tsplib(text, path);
     std::vector<std::uint64_t> fleet{2};
     if (entry.contains("vehicles")) {
-      if (!entry["vehicles"].is_number_unsigned() && !entry["vehicles"].is_string())
-        throw InputError(field + ".vehicles", "expected a number of vehicles or a range \"2..5\"");
+      if (!entry["vehicles"].is_number_unsigned() && !entry["vehicles"].is_string() &&
+          !entry["vehicles"].is_array())
+        throw InputError(field + ".vehicles",
+                         "expected a number of vehicles, a list or a range \"2..5\"");
       fleet = seeds_from_json(entry["vehicles"], field + ".vehicles");
     }
     for (std::uint64_t v : fleet) {
@@ -214,7 +217,8 @@ std::vector<Materialized> instances_of(const json& entry, const std::string& fie
                     true,
                     vehicles,
                     tsplib_fingerprint(text, vehicles),
-                    static_cast<int>(tsp.x.size()) - 1};
+                    static_cast<int>(tsp.x.size()) - 1,
+                    std::nullopt};
       out.push_back(std::move(m));
     }
   }
@@ -223,6 +227,32 @@ std::vector<Materialized> instances_of(const json& entry, const std::string& fie
       throw InputError(field + ".name", "names one instance, but the entry expands to " +
                                             std::to_string(out.size()));
     out[0].instance.name = string_field(entry["name"], field + ".name");
+  }
+  if (entry.contains("best_known")) {
+    // A number for one instance; for a TSPLIB fleet range, an object by fleet size.
+    const json& bk = entry["best_known"];
+    auto value = [&](const json& v, const std::string& f) {
+      if (!v.is_number() || !std::isfinite(v.get<double>()) || v.get<double>() < 0)
+        throw InputError(f, "expected a finite makespan >= 0");
+      return v.get<double>();
+    };
+    if (bk.is_object()) {
+      if (!entry.contains("tsplib"))
+        throw InputError(field + ".best_known", "an object applies to TSPLIB fleets only");
+      for (const auto& [key, v] : bk.items()) {
+        auto it = std::find_if(out.begin(), out.end(), [&](const Materialized& m) {
+          return std::to_string(m.instance.vehicles) == key;
+        });
+        if (it == out.end())
+          throw InputError(field + ".best_known." + printable(key, 20), "no such fleet size");
+        it->instance.best_known = value(v, field + ".best_known." + key);
+      }
+    } else {
+      if (out.size() != 1)
+        throw InputError(field + ".best_known",
+                         "a number for one instance; give an object by fleet size");
+      out[0].instance.best_known = value(bk, field + ".best_known");
+    }
   }
   return out;
 }
@@ -269,9 +299,11 @@ std::uint64_t definition_of(const SweepInstance& inst, const SweepMethod& m, con
 }
 
 json instance_json(const SweepInstance& i) {
-  return {{"name", i.name},     {"source", i.source},     {"file", i.file},
-          {"tsplib", i.tsplib}, {"vehicles", i.vehicles}, {"fingerprint", to_hex(i.fingerprint)},
-          {"tasks", i.tasks}};
+  return {
+      {"name", i.name},         {"source", i.source},
+      {"file", i.file},         {"tsplib", i.tsplib},
+      {"vehicles", i.vehicles}, {"fingerprint", to_hex(i.fingerprint)},
+      {"tasks", i.tasks},       {"best_known", i.best_known ? json(*i.best_known) : json(nullptr)}};
 }
 
 std::uint64_t from_hex(const std::string& s, const std::string& field) {
@@ -454,7 +486,10 @@ Sweep Sweep::from_json(const json& j) {
                        i.at("tsplib").get<bool>(),
                        i.at("vehicles").get<int>(),
                        from_hex(i.at("fingerprint").get<std::string>(), "fingerprint"),
-                       i.at("tasks").get<int>()};
+                       i.at("tasks").get<int>(),
+                       std::nullopt};
+      if (i.contains("best_known") && i["best_known"].is_number())
+        si.best_known = i["best_known"].get<double>();
       if (si.name != safe_name(si.name) || !names.insert(si.name).second ||
           si.file != "instances/" + si.name + (si.tsplib ? ".tsp" : ".json") || si.vehicles < 1)
         throw InputError("instances", "entry " + printable(si.name, 60) + " is inconsistent");

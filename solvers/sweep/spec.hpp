@@ -35,6 +35,9 @@ struct SweepInstance {
   int vehicles = 2;               // TSPLIB: identical vehicles (cells: the two arms)
   std::uint64_t fingerprint = 0;  // Instance::fingerprint() of cells; hash of the text for TSPLIB
   int tasks = 0;
+  // A published or best-known makespan, rounded to 0.01 (the report refuses a lower bound more
+  // than 0.005 above it); not part of the jobs' definitions.
+  std::optional<double> best_known;
 };
 
 struct SweepMethod {

@@ -13,6 +13,7 @@
 #include "solvers/bounds/bounds.hpp"
 #include "solvers/bounds/branch_and_cut.hpp"
 #include "solvers/bounds/heuristic.hpp"
+#include "solvers/bounds/lagrangian.hpp"
 #include "solvers/bounds/lower_bounds.hpp"
 
 using namespace duet;
@@ -21,8 +22,13 @@ namespace {
 
 const std::string kTsplib = std::string(DUET_SOURCE_DIR) + "/instances/tsplib/";
 
-// Optimal makespan by enumeration: Held-Karp per vehicle and subset, then every assignment.
-double enumerate_optimum(const RoutingProblem& p) {
+// Optimal makespan and optimal summed vehicle time by enumeration: Held-Karp per vehicle
+// and subset, then every assignment.
+struct Optima {
+  double makespan;
+  double sum;
+};
+Optima enumerate_optima(const RoutingProblem& p) {
   const int n = p.num_tasks(), K = p.num_vehicles();
   const int full = 1 << n;
   const double inf = std::numeric_limits<double>::infinity();
@@ -60,15 +66,19 @@ double enumerate_optimum(const RoutingProblem& p) {
       time[static_cast<std::size_t>(k)][static_cast<std::size_t>(mask)] = best + work;
     }
   }
-  double opt = inf;
+  double opt = inf, opt_sum = inf;
   std::vector<int> masks(static_cast<std::size_t>(K), 0);
   auto rec = [&](auto&& self, int t) -> void {
     if (t == n) {
-      double mk = 0.0;
-      for (int k = 0; k < K; ++k)
-        mk = std::max(mk, time[static_cast<std::size_t>(k)]
-                              [static_cast<std::size_t>(masks[static_cast<std::size_t>(k)])]);
+      double mk = 0.0, sum = 0.0;
+      for (int k = 0; k < K; ++k) {
+        const double tk = time[static_cast<std::size_t>(k)]
+                              [static_cast<std::size_t>(masks[static_cast<std::size_t>(k)])];
+        mk = std::max(mk, tk);
+        sum += tk;
+      }
       opt = std::min(opt, mk);
+      opt_sum = std::min(opt_sum, sum);
       return;
     }
     for (int k = 0; k < K; ++k) {
@@ -79,7 +89,10 @@ double enumerate_optimum(const RoutingProblem& p) {
     }
   };
   rec(rec, 0);
-  return opt;
+  return {opt, opt_sum};
+}
+double enumerate_optimum(const RoutingProblem& p) {
+  return enumerate_optima(p).makespan;
 }
 
 // Distinct symmetric non-metric matrices, random eligibility and work.
@@ -120,7 +133,8 @@ RoutingProblem random_identical(Rng& rng, int n, int K) {
 }
 
 void check_against_enumeration(const RoutingProblem& p) {
-  const double opt = enumerate_optimum(p);
+  const Optima optima = enumerate_optima(p);
+  const double opt = optima.makespan;
   const double tol = 1e-7 * std::max(1.0, opt);
   INFO("optimum " << opt << ", n " << p.num_tasks() << ", K " << p.num_vehicles());
   CHECK(round_trip_bound(p) <= opt + tol);
@@ -128,6 +142,16 @@ void check_against_enumeration(const RoutingProblem& p) {
   const HeuristicResult h = solve_heuristic(p, {.seed = 7, .iterations = 200});
   CHECK(h.evaluation.makespan >= opt - tol);
   CHECK(evaluate(p, h.solution).makespan == h.evaluation.makespan);
+  // The Lagrangian bound's two claims: on the summed travel (the min-sum optimum less the
+  // work) and on the makespan.
+  double work = 0.0;
+  for (int t = 0; t < p.num_tasks(); ++t) work += p.work(t);
+  double heuristic_sum = 0.0;
+  for (double t : h.evaluation.vehicle_times) heuristic_sum += t;
+  const LagrangianResult lag = lagrangian_bound(p, heuristic_sum);
+  CHECK(lag.sum_bound + work <= optima.sum + tol);
+  CHECK(lag.bound <= opt + tol);
+  CHECK(lag.sum_bound > 0.0);
   const LpBoundResult lp = lp_bound(p, h.evaluation.makespan * (1 + 1e-9) + 1e-9);
   CHECK(lp.status == SolveStatus::Optimal);
   CHECK(lp.bound <= opt + tol);
@@ -163,6 +187,14 @@ TEST_CASE("identical vehicles: symmetry breaking keeps the optimum", "[bounds]")
     const int K = 2 + rep % 2;
     const int n = 3 + rep % 6;  // 3..8 tasks
     check_against_enumeration(random_identical(rng, n, K));
+  }
+}
+
+TEST_CASE("four vehicles: every bound against enumeration", "[bounds]") {
+  Rng rng(404);
+  for (int rep = 0; rep < 8; ++rep) {
+    const int n = 3 + rep % 4;  // 3..6 tasks
+    check_against_enumeration(rep % 2 ? random_identical(rng, n, 4) : random_general(rng, n, 4));
   }
 }
 
@@ -219,6 +251,55 @@ TEST_CASE("eil51: branch and cut bound stays below the published optimum", "[bou
   CHECK(r.lower_bound <= r.upper_bound);
   CHECK(evaluate(p, r.tours).makespan == r.upper_bound);
   CHECK(r.lower_bound >= 0.97 * r.upper_bound);
+}
+
+TEST_CASE("mTSPLib: no bound above a best-known value", "[bounds]") {
+  // Best-known min-max values (exact Euclidean, depot node 1): a lower bound above one would
+  // be a false proof. Where the value is a proven optimum (eil51, berlin52 and eil76 with 2
+  // vehicles in the literature; eil51 and berlin52 with 3 by duet's branch and cut; berlin52
+  // with 5, attained by the round trip bound), no feasible value may lie below it either.
+  struct Row {
+    const char* file;
+    int m;
+    double best;
+    bool proven;
+  };
+  const Row rows[] = {{"eil51", 2, 222.73, true},     {"eil51", 3, 159.57, true},
+                      {"eil51", 5, 118.13, false},    {"berlin52", 2, 4110.21, true},
+                      {"berlin52", 3, 3069.59, true}, {"berlin52", 5, 2440.92, true},
+                      {"eil76", 2, 280.85, true},     {"eil76", 3, 195.72, false},
+                      {"eil76", 5, 142.88, false},    {"rat99", 2, 665.99, false},
+                      {"rat99", 3, 517.72, false},    {"rat99", 5, 450.27, false}};
+  for (const Row& row : rows) {
+    INFO(row.file << " m=" << row.m);
+    const RoutingProblem p = routing_from_tsplib(read_tsplib(kTsplib + row.file + ".tsp"), row.m);
+    BoundOptions o;
+    o.time_limit = 1.5;
+    o.heuristic_iterations = 300;
+    o.heuristic_runs = 1;
+    const BoundReport r = compute_bounds(p, o);
+    for (const NamedBound& b : r.lower_bounds) {
+      INFO(b.method);
+      CHECK(b.value <= row.best + 0.005);
+    }
+    CHECK(evaluate(p, r.tours).makespan == r.upper_bound);
+    if (row.proven) CHECK(r.upper_bound >= row.best - 0.005);
+  }
+}
+
+TEST_CASE("bound: the heuristic's tours do not depend on the number of threads", "[bounds]") {
+  Rng rng(77);
+  const RoutingProblem p = random_general(rng, 14, 3);
+  BoundOptions o;
+  o.time_limit = 1e6;  // the iteration counts end the runs, not the clock
+  o.heuristic_iterations = 200;
+  o.heuristic_runs = 4;
+  o.branch_and_cut = false;
+  const BoundReport one = compute_bounds(p, o);
+  o.threads = 3;
+  const BoundReport three = compute_bounds(p, o);
+  CHECK(one.upper_bound == three.upper_bound);
+  CHECK(one.tours.tours == three.tours.tours);
 }
 
 TEST_CASE("heuristic is deterministic per seed", "[bounds]") {
