@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <chrono>
+#include <exception>
 #include <optional>
 #include <string>
 #include <thread>
@@ -31,6 +32,12 @@ BoundReport compute_bounds(const RoutingProblem& p, const BoundOptions& options,
   // time; the best makespan wins, ties to the lower run, so the result does not depend on
   // the number of threads.
   const Termination heuristic_stop = Termination::after_seconds(0.4 * budget) || stop;
+  // The round trip bound first (one O(K n^2) pass): the heuristic stops if it meets it.
+  const auto round_trip_start = Clock::now();
+  const double round_trip = round_trip_bound(p);
+  // The LP's formulation makes a few such passes, its first allocations not interruptible, so
+  // without about five passes' time left it could only overrun the limit.
+  const double pass = std::chrono::duration<double>(Clock::now() - round_trip_start).count();
   const int runs = std::max(1, options.heuristic_runs);
   std::vector<std::optional<HeuristicResult>> results(static_cast<std::size_t>(runs));
   std::vector<double> found_at(static_cast<std::size_t>(runs), 0.0);
@@ -39,6 +46,7 @@ BoundReport compute_bounds(const RoutingProblem& p, const BoundOptions& options,
     HeuristicOptions ho;
     ho.seed = derive_seed(options.seed, "run " + std::to_string(run));
     ho.iterations = options.heuristic_iterations;
+    ho.target = round_trip;
     const double run_start = elapsed();
     results[static_cast<std::size_t>(run)] = solve_heuristic(p, ho, heuristic_stop);
     found_at[static_cast<std::size_t>(run)] =
@@ -48,12 +56,20 @@ BoundReport compute_bounds(const RoutingProblem& p, const BoundOptions& options,
   if (threads == 1) {
     for (int run = 0; run < runs; ++run) run_one(run);
   } else {
+    // An exception in a thread (out of memory, say) is passed on, as the serial path would.
+    std::vector<std::exception_ptr> errors(static_cast<std::size_t>(threads));
     std::vector<std::thread> pool;
     for (int t = 0; t < threads; ++t)
       pool.emplace_back([&, t] {
-        for (int run = t; run < runs; run += threads) run_one(run);
+        try {
+          for (int run = t; run < runs; run += threads) run_one(run);
+        } catch (...) {
+          errors[static_cast<std::size_t>(t)] = std::current_exception();
+        }
       });
     for (auto& th : pool) th.join();
+    for (const auto& e : errors)
+      if (e) std::rethrow_exception(e);
   }
   bool have = false;
   for (std::size_t run = 0; run < results.size(); ++run) {
@@ -75,11 +91,8 @@ BoundReport compute_bounds(const RoutingProblem& p, const BoundOptions& options,
       rep.lower_seconds = elapsed();
     }
   };
-  const auto round_trip_start = Clock::now();
-  offer("round_trip", round_trip_bound(p));
-  // One O(K n^2) pass: the LP's formulation makes a few of them, its first allocations not
-  // interruptible, so without about five passes' time left it could only overrun the limit.
-  const double pass = std::chrono::duration<double>(Clock::now() - round_trip_start).count();
+  offer("round_trip", round_trip);
+  rep.lower_seconds = pass;  // the first bound offered, proven before the heuristic ran
   if (!deadline.should_stop()) offer("dedicated_tasks", dedicated_tasks_bound(p, deadline));
   // The Lagrangian bound costs O(n^2) per iteration and no LP: at most 15 % of the budget.
   if (!deadline.should_stop()) {

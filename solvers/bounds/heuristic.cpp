@@ -254,7 +254,9 @@ HeuristicResult solve_heuristic(const RoutingProblem& p, const HeuristicOptions&
   HeuristicResult result;
   result.seconds_to_best = elapsed();
   long it = 0;
-  for (; it < options.iterations; ++it) {
+  // A makespan at a proven lower bound cannot be improved on.
+  auto at_target = [&] { return best.makespan() <= options.target * (1 + 1e-12); };
+  for (; it < options.iterations && !at_target(); ++it) {
     if (search.stopped()) break;
     const double frac = static_cast<double>(it) / static_cast<double>(options.iterations);
     const double temperature = t0 * std::pow(t1 / t0, frac);

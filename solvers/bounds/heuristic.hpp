@@ -19,6 +19,7 @@ struct HeuristicOptions {
   std::uint64_t seed = 1;
   long iterations = 4000;  // ruin-and-recreate iterations after the first local optimum
                            // (the annealing schedule spans them)
+  double target = 0.0;     // stop once the makespan is at most this (a proven lower bound)
 };
 
 struct HeuristicResult {

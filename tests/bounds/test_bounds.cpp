@@ -2,11 +2,14 @@
 #include <catch2/catch.hpp>
 
 #include <algorithm>
+#include <chrono>
 #include <cmath>
 #include <limits>
 #include <string>
 #include <vector>
 
+#include "model/generators.hpp"
+#include "model/relaxation.hpp"
 #include "model/rng.hpp"
 #include "model/routing.hpp"
 #include "model/tsplib.hpp"
@@ -300,6 +303,25 @@ TEST_CASE("bound: the heuristic's tours do not depend on the number of threads",
   const BoundReport three = compute_bounds(p, o);
   CHECK(one.upper_bound == three.upper_bound);
   CHECK(one.tours.tours == three.tours.tours);
+}
+
+TEST_CASE("bound: time limits honoured on a 1 000-task cell's relaxation", "[bounds]") {
+  const RoutingProblem p = relaxation_of(random_cell(1000, 1, 0.3));
+  for (const double limit : {0.5, 3.0}) {
+    INFO("limit " << limit);
+    BoundOptions o;
+    o.time_limit = limit;
+    o.threads = 2;
+    const auto start = std::chrono::steady_clock::now();
+    const BoundReport r = compute_bounds(p, o);
+    const double wall =
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    CHECK(wall <= limit + 0.5);
+    CHECK(r.status == SolveStatus::TimeLimit);
+    CHECK(evaluate(p, r.tours).makespan == r.upper_bound);  // a valid plan, however early
+    CHECK(r.lower_bound > 0.0);
+    CHECK(r.lower_bound <= r.upper_bound);
+  }
 }
 
 TEST_CASE("heuristic is deterministic per seed", "[bounds]") {

@@ -154,6 +154,24 @@ TEST_CASE("sweep spec errors name the field", "[sweep][fast]") {
   s = small_spec();
   s["methods"] = json::array();
   CHECK(err(s) == "methods: expected a non-empty array");
+  s = small_spec();
+  s["instances"][0]["best_known"] = {{"2", 1.0}};
+  CHECK(err(s) == "instances[0].best_known: an object applies to TSPLIB fleets only");
+  s = small_spec();
+  s["instances"][1]["best_known"] = 3.0;  // four generated instances
+  CHECK(err(s).rfind("instances[1].best_known: a number for one instance", 0) == 0);
+  s = small_spec();
+  s["instances"][0]["best_known"] = "fast";
+  CHECK(err(s) == "instances[0].best_known: expected a finite makespan >= 0");
+  s = small_spec();
+  s["instances"] = {{{"tsplib", source_path("instances/tsplib/eil51.tsp")},
+                     {"vehicles", json::array({2u, 3u})},
+                     {"best_known", {{"4", 100.0}}}}};
+  CHECK(err(s) == "instances[0].best_known.4: no such fleet size");
+  s["instances"][0]["best_known"] = {{"3", 159.57}};
+  const sw::Sweep fleet = sw::expand_spec(s, "");
+  CHECK(!fleet.instances[0].best_known);
+  CHECK(fleet.instances[1].best_known == 159.57);
   // A TSPLIB file gets the bound methods only.
   s = small_spec();
   s["instances"] = {{{"tsplib", source_path("instances/tsplib/eil51.tsp")}, {"vehicles", "2..3"}}};
@@ -295,6 +313,15 @@ TEST_CASE("sweep report: plans verified again, a bound above a makespan refused"
   CHECK(refused.find("found by job tiny.ga.") != std::string::npos);
   std::ofstream(sw::record_path(d, lp)) << lp_text;
   std::ofstream(sw::record_path(d, lp1)) << lp1_text;
+
+  // A best-known value (rounded to 0.01) below a proven bound by more than 0.005: refused too.
+  sw::Sweep with_reference = s;
+  const double lb = *rep.instances[0].best_lower;
+  with_reference.instances[0].best_known = lb - 0.004;  // within the rounding: accepted
+  CHECK(sw::build_report(d, with_reference).summary.front().best_known == lb - 0.004);
+  with_reference.instances[0].best_known = lb - 0.01;
+  const std::string below = input_error([&] { (void)sw::build_report(d, with_reference); });
+  CHECK(below.find("exceeds the best-known value") != std::string::npos);
 
   // A plan changed after its run: the verifier rejects it.
   const sw::Job& ga = s.job("tiny.ga.s1.t20");
