@@ -161,6 +161,9 @@ BranchCutResult branch_and_cut(const RoutingProblem& p,
   model.passInPriorities(priority.data(), false);
 
   if (options.number_strong >= 0) model.setNumberStrong(options.number_strong);
+  // Strong branching's LPs are not interruptible (CBC checks its clock between nodes): at most
+  // 100 dual iterations per candidate keeps a node's round short on large formulations.
+  model.solver()->setIntParam(OsiMaxNumIterationHotStart, 100);
   model.setCutoffIncrement(kCutoffIncrement);
   model.setAllowableGap(1e-9);
   model.setAllowableFractionGap(0.0);
