@@ -13,6 +13,7 @@ packages=(
   clang libclang-rt-14-dev    # the fuzz targets (scripts/fuzz.sh): clang++ and libFuzzer, ASan, UBSan
   parallel                    # duet sweep local: GNU parallel runs the jobs (one machine or over ssh)
   slurm-wlm munge             # duet sweep slurm: sbatch arrays; the tests' one-node cluster (scripts/slurm_local.sh)
+  python3                     # scripts/check_mtsplib.py (and its test), scripts/bench_relation.sh
 )
 missing=()
 for p in "${packages[@]}"; do

@@ -93,8 +93,7 @@ BoundReport compute_bounds(const RoutingProblem& p, const BoundOptions& options,
   };
   offer("round_trip", round_trip);
   rep.lower_seconds = pass;  // the first bound offered, proven before the heuristic ran
-  if (!deadline.should_stop()) offer("dedicated_tasks", dedicated_tasks_bound(p, deadline));
-  // The Lagrangian bound costs O(n^2) per iteration and no LP: at most 15 % of the budget.
+  // The Lagrangian bound costs O(n^2) per iteration and no LP: at most 15 % of what is left.
   if (!deadline.should_stop()) {
     double sum_upper = 0.0;
     for (double t : rep.evaluation.vehicle_times) sum_upper += t;
@@ -102,6 +101,12 @@ BoundReport compute_bounds(const RoutingProblem& p, const BoundOptions& options,
         Termination::after_seconds(0.15 * deadline.remaining_seconds()) || deadline;
     offer("lagrangian", lagrangian_bound(p, sum_upper, {}, lagrangian_stop).bound);
   }
+  // The dedicated tasks' LPs: at most a quarter of what is left (on a 1 000-task cell they took
+  // all of a 30 s budget before the Lagrangian bound had its turn).
+  if (!deadline.should_stop())
+    offer("dedicated_tasks",
+          dedicated_tasks_bound(
+              p, Termination::after_seconds(0.25 * deadline.remaining_seconds()) || deadline));
   if (rep.lower_bound < rep.upper_bound * (1 - 1e-9) && !deadline.should_stop() &&
       deadline.remaining_seconds() >= 5.0 * pass) {
     const LpBoundResult lp = lp_bound(p, rep.upper_bound * (1 + 1e-9) + 1e-9, {}, deadline);

@@ -199,3 +199,41 @@ TEST_CASE("sweep runners: paths with spaces, a stop passed on, a refused submiss
   const std::string script = read_text(d + "/slurm.sbatch");
   CHECK(script.find("sweep run '" + d + "' --index") != std::string::npos);
 }
+
+TEST_CASE("sweep: TSPLIB bound records re-checked without duet (scripts/check_mtsplib.py)",
+          "[sweep]") {
+  const std::string dir = duet::test::temp_dir("sweep-mtsplib");
+  const json spec = {{"name", "tsp"},
+                     {"instances",
+                      {{{"tsplib", source_path("instances/tsplib/eil51.tsp")},
+                        {"vehicles", json::array({2u, 7u})}}}},
+                     {"methods", {{{"name", "bound"}, {"bound", json::object()}}}},
+                     {"seeds", 1u},
+                     {"time_limits", {3}}};
+  std::ofstream(dir + "/spec.json") << spec.dump();
+  REQUIRE(run_duet("sweep plan " + dir + "/spec.json --out " + dir + "/d").exit_code == 0);
+  REQUIRE(run_duet("sweep local " + dir + "/d --sequential").exit_code == 0);
+  auto check = [&] {
+    const std::string out = dir + "/check.txt";
+    const int code = std::system(
+        ("python3 " + source_path("scripts/check_mtsplib.py") + " " + dir + "/d >" + out + " 2>&1")
+            .c_str());
+    return std::make_pair(WEXITSTATUS(code), read_text(out));
+  };
+  const auto [ok, text] = check();
+  INFO(text);
+  CHECK(ok == 0);
+  // eil51 with 7 vehicles: the farthest city's round trip is the optimum, re-checked.
+  CHECK(text.find(
+            "| eil51-m7.bound.s1.t3 | 112.071406 | 112.071406 | round trip: re-checked | ok |") !=
+        std::string::npos);
+  // A record whose upper bound is not its tours' makespan.
+  const std::string path = dir + "/d/records/eil51-m2.bound.s1.t3.json";
+  json r = json::parse(read_text(path));
+  r["upper_bound"] = r["upper_bound"].get<double>() * 0.999;
+  std::ofstream(path) << r.dump();
+  const auto [bad, bad_text] = check();
+  CHECK(bad == 1);
+  CHECK(bad_text.find("| eil51-m2.bound.s1.t3 |") != std::string::npos);
+  CHECK(bad_text.find("MISMATCH") != std::string::npos);
+}
