@@ -66,6 +66,7 @@ RoutingProblem::RoutingProblem(std::vector<VehicleData> vehicles, std::vector<do
 }
 
 double vehicle_time(const RoutingProblem& p, int k, const std::vector<int>& tour) {
+  if (tour.empty()) return 0.0;  // an unused vehicle; the diagonal travel(k, 0, 0) is not data
   double t = 0.0;
   int at = 0;
   for (int task : tour) {

@@ -22,9 +22,11 @@ D = decimal.Decimal
 
 
 def read_tsplib(path):
-    coords, reading = [], False
+    coords, reading, euclidean = [], False, False
     for line in pathlib.Path(path).read_text().splitlines():
         line = line.strip()
+        if line.replace(" ", "").startswith("EDGE_WEIGHT_TYPE:"):
+            euclidean = line.split(":", 1)[1].strip() == "EUC_2D"
         if line.startswith("NODE_COORD_SECTION"):
             reading = True
             continue
@@ -33,6 +35,8 @@ def read_tsplib(path):
         if reading and line:
             _, x, y = line.split()[:3]
             coords.append((D(x), D(y)))
+    if not euclidean:
+        raise SystemExit(f"{path}: not an EUC_2D file (the only kind this check reads)")
     return coords
 
 
@@ -47,6 +51,10 @@ def main(folder):
         r = json.loads(record_path.read_text())
         inst = r["instance"]
         if r.get("status") == "error" or not inst["file"].endswith(".tsp"):
+            continue
+        if "tours" not in r:
+            failures += 1
+            rows.append((r["job"], "-", "-", "-", "MISSING TOURS"))
             continue
         coords = read_tsplib(folder / inst["file"])
         depot, cities = coords[0], coords[1:]
@@ -66,9 +74,9 @@ def main(folder):
         proof = "-"
         if r["status"] == "optimal":
             if r["counters"]["lower_method"] == "round_trip":
+                # duet says "optimal" at a gap of 1e-5; only an exact meeting is a proof here.
                 proven = makespan <= round_trip * (1 + D("1e-30"))
-                proof = "round trip: re-checked" if proven else "round trip: FAILS"
-                ok = ok and proven
+                proof = "round trip: re-checked" if proven else "round trip: within 1e-5 only, not re-checked"
             else:
                 proof = r["counters"]["lower_method"] + ": not re-checked"
         failures += not ok

@@ -30,7 +30,7 @@ BoundReport compute_bounds(const RoutingProblem& p, const BoundOptions& options,
   // Upper bound. Each heuristic run stops by its iteration count (deterministic); a guard at
   // 40 % of the budget keeps them from eating branch and cut's time. Runs go `threads` at a
   // time; the best makespan wins, ties to the lower run, so the result does not depend on
-  // the number of threads.
+  // the number of threads (unless the guard fires: then which runs started depends on timing).
   const Termination heuristic_stop = Termination::after_seconds(0.4 * budget) || stop;
   // The round trip bound first (one O(K n^2) pass): the heuristic stops if it meets it.
   const auto round_trip_start = Clock::now();
@@ -59,14 +59,19 @@ BoundReport compute_bounds(const RoutingProblem& p, const BoundOptions& options,
     // An exception in a thread (out of memory, say) is passed on, as the serial path would.
     std::vector<std::exception_ptr> errors(static_cast<std::size_t>(threads));
     std::vector<std::thread> pool;
-    for (int t = 0; t < threads; ++t)
-      pool.emplace_back([&, t] {
-        try {
-          for (int run = t; run < runs; run += threads) run_one(run);
-        } catch (...) {
-          errors[static_cast<std::size_t>(t)] = std::current_exception();
-        }
-      });
+    try {
+      for (int t = 0; t < threads; ++t)
+        pool.emplace_back([&, t] {
+          try {
+            for (int run = t; run < runs; run += threads) run_one(run);
+          } catch (...) {
+            errors[static_cast<std::size_t>(t)] = std::current_exception();
+          }
+        });
+    } catch (...) {  // a thread could not be started: the others finish first
+      for (auto& th : pool) th.join();
+      throw;
+    }
     for (auto& th : pool) th.join();
     for (const auto& e : errors)
       if (e) std::rethrow_exception(e);

@@ -29,12 +29,14 @@ class Lagrangian {
     for (int k = 0; k < K_; ++k)
       for (int a = 0; a < n_; ++a) {
         if (!p.eligible(k, a)) continue;
-        depot_[static_cast<std::size_t>(a)] =
-            std::min(depot_[static_cast<std::size_t>(a)], p.travel(k, 0, a + 1));
+        // Both directions: the model allows a matrix asymmetric up to its tolerance, and a
+        // tour may drive an edge either way.
+        depot_[static_cast<std::size_t>(a)] = std::min(
+            {depot_[static_cast<std::size_t>(a)], p.travel(k, 0, a + 1), p.travel(k, a + 1, 0)});
         for (int b = a + 1; b < n_; ++b) {
           if (!p.eligible(k, b)) continue;
           double& c = cost_[static_cast<std::size_t>(a) * n + static_cast<std::size_t>(b)];
-          c = std::min(c, p.travel(k, a + 1, b + 1));
+          c = std::min({c, p.travel(k, a + 1, b + 1), p.travel(k, b + 1, a + 1)});
           cost_[static_cast<std::size_t>(b) * n + static_cast<std::size_t>(a)] = c;
         }
       }
@@ -171,7 +173,8 @@ LagrangianResult lagrangian_bound(const RoutingProblem& p, double sum_upper,
   }
   if (best == -kInf) return result;
   result.sum_bound = std::max(0.0, best);
-  result.bound = (result.sum_bound + work) / static_cast<double>(K);
+  // The work's sum and the division round too: a relative hair off, as the round trip bound.
+  result.bound = (result.sum_bound + work) / static_cast<double>(K) * (1.0 - 1e-12);
   return result;
 }
 

@@ -488,8 +488,13 @@ Sweep Sweep::from_json(const json& j) {
                        from_hex(i.at("fingerprint").get<std::string>(), "fingerprint"),
                        i.at("tasks").get<int>(),
                        std::nullopt};
-      if (i.contains("best_known") && i["best_known"].is_number())
-        si.best_known = i["best_known"].get<double>();
+      if (i.contains("best_known") && !i["best_known"].is_null()) {
+        const json& bk = i["best_known"];
+        if (!bk.is_number() || !std::isfinite(bk.get<double>()) || bk.get<double>() < 0)
+          throw InputError("instances", "entry " + printable(si.name, 60) +
+                                            ": best_known is not a finite makespan >= 0");
+        si.best_known = bk.get<double>();
+      }
       if (si.name != safe_name(si.name) || !names.insert(si.name).second ||
           si.file != "instances/" + si.name + (si.tsplib ? ".tsp" : ".json") || si.vehicles < 1)
         throw InputError("instances", "entry " + printable(si.name, 60) + " is inconsistent");
