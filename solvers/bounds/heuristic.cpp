@@ -70,7 +70,7 @@ class Search {
     std::vector<int> order(static_cast<std::size_t>(n_));
     std::iota(order.begin(), order.end(), 0);
     rng.shuffle(order.begin(), order.end());
-    recreate(s, order, rng, 0.0, nullptr);
+    recreate(s, order, rng, 0.0);
     for (int k = 0; k < K_; ++k) improve_route(s, k);
     return s;
   }
@@ -78,10 +78,8 @@ class Search {
   // Inserts each task at the (vehicle, position) of least makespan increase; ties go to the
   // shorter detour (the makespan does not change when a tour other than the longest grows). Blinks
   // skip positions at random. Once the stop fires, a task goes to the end of the eligible vehicle
-  // with the least time (O(K)), so the tours stay valid. Marks the tours it changes in `touched`
-  // (if given).
-  void recreate(State& s, const std::vector<int>& tasks, Rng& rng, double blink,
-                std::vector<char>* touched) {
+  // with the least time (O(K)), so the tours stay valid.
+  void recreate(State& s, const std::vector<int>& tasks, Rng& rng, double blink) {
     for (int t : tasks) {
       if (stopped()) {
         int bk = -1;
@@ -91,7 +89,6 @@ class Search {
             bk = k;
         s.routes[static_cast<std::size_t>(bk)].push_back(t);
         retime(s, bk);
-        if (touched) (*touched)[static_cast<std::size_t>(bk)] = 1;
         continue;
       }
       // The largest and second-largest times: the makespan without vehicle k in O(1).
@@ -130,7 +127,6 @@ class Search {
       auto& r = s.routes[static_cast<std::size_t>(bk)];
       r.insert(r.begin() + bpos, t);
       retime(s, bk);
-      if (touched) (*touched)[static_cast<std::size_t>(bk)] = 1;
     }
   }
 
@@ -266,11 +262,10 @@ HeuristicResult solve_heuristic(const RoutingProblem& p, const HeuristicOptions&
     std::fill(touched.begin(), touched.end(), 0);
     std::vector<int> removed = search.ruin(candidate, rng, touched);
     search.order_for_recreate(removed, rng);
-    search.recreate(candidate, removed, rng, kBlink, &touched);
-    for (int k = 0; k < K; ++k)
-      if (touched[static_cast<std::size_t>(k)]) search.improve_route(candidate, k);
-    // The moves between tours on every candidate: three times the cost of an iteration, but
-    // better per second on mTSPLib and on paper102's relaxation than more iterations.
+    search.recreate(candidate, removed, rng, kBlink);
+    // The tour moves on every tour, then the moves between tours (polish starts with the
+    // former): three times the cost of an iteration without them, but better per second on
+    // mTSPLib and on paper102's relaxation than more iterations.
     search.polish(candidate);
     // Accept below the current cost plus a random threshold (simulated annealing).
     const double threshold = -temperature * std::log(std::max(rng.uniform(), 1e-300));
