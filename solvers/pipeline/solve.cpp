@@ -217,6 +217,24 @@ class Solver {
 
   void memetic() {
     ga_start(opt_.plans, opt_.ga_share);
+    // The GA's best plan, timed exactly and verified at once: the plan a run stopped before
+    // the search gets, and the history's first point. On a 1 000-task cell the bound and the
+    // start tours take a minute before the search times anything.
+    std::optional<PlanFile> first;
+    if (within(limit_ - elapsed()).remaining_seconds() > 2.0 * res_.ga->longest_alignment) {
+      const Plan plan = plan_of(inst_, res_.ga->best[0]);
+      const TimedEventSchedule t = ExactPlanTimer(inst_, rel_).schedule(plan);
+      if (t.status == SolveStatus::Optimal) {
+        nlohmann::json meta = meta_;
+        meta["ga_rank"] = 1;
+        meta["ga_makespan"] = res_.ga->makespans[0];
+        first = verified_plan(inst_, rel_, plan,
+                              schedule_from_starts(inst_, plan, t.start_a, t.start_b),
+                              "exact-async", meta);
+        res_.history.emplace_back(elapsed(), first->schedule.makespan);
+      }
+      phase("ga_timing");
+    }
     MemeticStageOptions so;
     so.seed = opt_.seed;
     so.bound.time_limit = std::max(0.1, std::min(opt_.bound_time, opt_.bound_share * limit_));
@@ -235,7 +253,14 @@ class Solver {
       // Stopped before the search could time a start plan: the GA's best, as it is.
       if (e.status() != SolveStatus::TimeLimit && e.status() != SolveStatus::Interrupted) throw;
       mark_ = elapsed();
-      sync_fallback(within(limit_ - elapsed()));
+      if (!first) {
+        sync_fallback(within(limit_ - elapsed()));
+        return;
+      }
+      cut_short(within(limit_ - elapsed()));
+      res_.file = std::move(*first);
+      res_.file.meta["status"] = meta_["status"];
+      res_.seconds_to_best = res_.history.front().first;
       return;
     }
     MemeticStage& stage = *run;
@@ -243,14 +268,26 @@ class Solver {
     mark_ = elapsed();
     const MemeticResult& r = stage.result;
     res_.status = r.status;
-    res_.history = r.history;
-    res_.seconds_to_best = r.seconds_to_best;
+    // The search's clock starts with its own phase; the history counts from the solve's start.
+    const double offset = std::chrono::duration<double>(stage.search_start - ctl_.start).count();
+    for (const auto& [t, v] : r.history)
+      if (res_.history.empty() || v < res_.history.back().second)
+        res_.history.emplace_back(offset + t, v);
+    res_.seconds_to_best = res_.history.empty() ? 0.0 : res_.history.back().first;
     if (stage.bound && stage.bound->lower_bound > 0) res_.lower_bound = stage.bound->lower_bound;
     meta_["status"] = to_string(r.status);
     meta_["children"] = r.generations;
     meta_["timings"] = r.evaluations;
-    finish(r.best, schedule_from_starts(inst_, r.best, stage.timing.start_a, stage.timing.start_b),
-           "exact-async");
+    if (first && first->schedule.makespan < r.makespan) {
+      // The search was cut before it timed the GA's plans (it times the relaxation's first).
+      res_.file = std::move(*first);
+      res_.file.meta["status"] = meta_["status"];
+      phase("verify");
+    } else {
+      finish(r.best,
+             schedule_from_starts(inst_, r.best, stage.timing.start_a, stage.timing.start_b),
+             "exact-async");
+    }
     if (ctl_.progress)
       *ctl_.progress << "memetic: " << r.generations << " children, " << r.evaluations
                      << " exact timings (" << r.skipped << " moves pruned by the bound) in "

@@ -82,7 +82,7 @@ struct SolveControl {
 };
 
 struct PhaseTime {
-  std::string phase;  // "ga", "bound", "relaxation_starts", "timing", "search", "verify"
+  std::string phase;  // "ga", "ga_timing", "bound", "relaxation_starts", "timing", "search", ...
   double seconds = 0.0;
 };
 
@@ -93,7 +93,9 @@ struct SolveResult {
   [[nodiscard]] double makespan() const { return file.schedule.makespan; }
   std::optional<double> lower_bound;  // proven, where computed (memetic on closed tours)
   [[nodiscard]] std::optional<double> gap() const;
-  std::vector<std::pair<double, double>> history;  // (seconds, makespan) improvements
+  // (seconds from the solve's start, makespan): each verified improvement (memetic: the GA's
+  // best plan timed exactly, then the search's).
+  std::vector<std::pair<double, double>> history;
   double seconds_to_best = 0.0;
   std::vector<PhaseTime> phases;
   // The GA start (methods that run it).

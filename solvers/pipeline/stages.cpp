@@ -110,6 +110,7 @@ MemeticStage run_memetic_stage(const Instance& instance, const ConflictRelation&
   MemeticOptions mo = options.memetic;
   mo.seed = derive_seed(options.seed, kSearchSeed);
   mo.lower_bound = lb;
+  out.search_start = Clock::now();
   out.result = run_memetic(timer, start.plans, mo, search_stop(), progress);
   out.timing = timer.schedule(out.result.best);
   phase("search");

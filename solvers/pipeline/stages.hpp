@@ -2,6 +2,7 @@
 // The stages that solve() and reproduce() compose, each written once: the GA start, the
 // best-of-N timings of the GA's plans, the memetic search's start plans and lower bound,
 // and the verified plan file.
+#include <chrono>
 #include <functional>
 #include <optional>
 #include <string>
@@ -77,6 +78,7 @@ struct MemeticStage {
   MemeticResult result;
   TimedEventSchedule timing;  // of result.best
   std::vector<PhaseTime> phases;
+  std::chrono::steady_clock::time_point search_start;  // result.history counts from here
 };
 MemeticStage run_memetic_stage(const Instance& instance, const ConflictRelation& relation,
                                const std::vector<SyncPlan>& ga_plans,

@@ -269,7 +269,7 @@ Report build_report(const std::string& dir, const Sweep& sweep, const ReportOpti
       ms.method = m.name;
       ms.kind = m.kind;
       std::vector<double> values, uppers, gaps, reach, walls, todays, reductions, lowers;
-      std::vector<double> upper_at, lower_at;
+      std::vector<double> upper_at, lower_at, first_at;
       std::vector<std::pair<std::string, int>> status_counts;
       for (const RunRow& row : rep.runs) {
         if (row.instance != is.name || row.method != m.name) continue;
@@ -292,6 +292,8 @@ Report build_report(const std::string& dir, const Sweep& sweep, const ReportOpti
         if (m.kind == RunKind::Bound && !row.history.empty())
           upper_at.push_back(row.history.front().first);
         if (m.kind == RunKind::Bound && row.lower_seconds) lower_at.push_back(*row.lower_seconds);
+        if (m.kind == RunKind::Solve && !row.history.empty())
+          first_at.push_back(row.history.front().first);
         if (m.kind == RunKind::Solve && row.makespan && is.best_lower && *is.best_lower > 0)
           gaps.push_back((*row.makespan - *is.best_lower) / *is.best_lower);
         if (m.kind == RunKind::Layout && row.makespan && row.lower_bound && *row.lower_bound > 0)
@@ -332,6 +334,7 @@ Report build_report(const std::string& dir, const Sweep& sweep, const ReportOpti
         ms.worst_upper = *std::max_element(uppers.begin(), uppers.end());
       }
       if (!upper_at.empty()) ms.upper_at = mean(upper_at);
+      if (!first_at.empty()) ms.first_at = mean(first_at);
       if (!lower_at.empty()) ms.lower_at = mean(lower_at);
       ms.best_known = sweep.instances[i].best_known;
       if (!gaps.empty()) {
@@ -397,10 +400,11 @@ std::string markdown_report(const Report& rep, const MarkdownParts& parts) {
     blank_line();
     out +=
         "Per method: runs (interrupted, failed), makespans over the seeds, gap to the "
-        "instance's LB (mean, range), the mean time from the command's start to within 1 % of "
-        "the best makespan any run found (runs that got there), mean wall time.\n\n"
-        "| instance | method | runs | mean | best | worst | gap (range) | to within 1 % | "
-        "wall |\n| --- | --- | --- | --- | --- | --- | --- | --- | --- |\n";
+        "instance's LB (mean, range), the mean times from the command's start to the first "
+        "verified plan and to within 1 % of the best makespan any run found (runs that got "
+        "there), mean wall time.\n\n"
+        "| instance | method | runs | mean | best | worst | gap (range) | first plan | "
+        "to within 1 % | wall |\n| --- | --- | --- | --- | --- | --- | --- | --- | --- | --- |\n";
     for (const MethodSummary& m : rep.summary) {
       if (m.kind != RunKind::Solve) continue;
       const std::string runs_text = runs_cell(m);
@@ -413,7 +417,7 @@ std::string markdown_report(const Report& rep, const MarkdownParts& parts) {
             .append(std::to_string(m.runs - m.errors))
             .append(")");
       out += md_row({m.instance, m.method, runs_text, fmt(m.mean), fmt(m.best), fmt(m.worst), gap,
-                     reach, secs(m.mean_wall)});
+                     secs(m.first_at), reach, secs(m.mean_wall)});
     }
   }
   if (any_bound && parts.bounds) {

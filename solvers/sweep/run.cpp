@@ -106,15 +106,9 @@ void run_solve(const std::string& dir, const Sweep& sweep, const Job& job, const
   r["gap"] = s["gap"];
   r["phases"] = s["phases"];
   r["timing"] = s["timing"];
-  // The record's history counts from the command's start: the search's own clock starts with
-  // its phase, after the phases before it (measured back to back).
-  double offset = solve_start;
-  for (const PhaseTime& p : result.phases) {
-    if (p.phase == "search") break;
-    offset += p.seconds;
-  }
+  // The record's history counts from the command's start, the solve's from its own.
   json history = json::array();
-  for (const auto& [t, v] : result.history) history.push_back(json::array({offset + t, v}));
+  for (const auto& [t, v] : result.history) history.push_back(json::array({solve_start + t, v}));
   if (history.empty())
     history.push_back(json::array({solve_start + result.seconds, result.makespan()}));
   r["history"] = history;

@@ -5,6 +5,7 @@
 
 #include <chrono>
 #include <cmath>
+#include <sstream>
 
 #include "model/errors.hpp"
 #include "model/generators.hpp"
@@ -13,6 +14,7 @@
 #include "model/verify.hpp"
 #include "solvers/pipeline/reproduce.hpp"
 #include "solvers/pipeline/solve.hpp"
+#include "solvers/search/plan_timer.hpp"
 
 using namespace duet;
 
@@ -140,6 +142,62 @@ TEST_CASE("solve: an interrupt stops the search and is reported as interrupted",
   CHECK(r.status == SolveStatus::Interrupted);
   CHECK(r.file.meta["status"] == "interrupted");
   CHECK(verify_schedule(c.instance, c.relation, r.file.plan, r.file.schedule).ok());
+}
+
+TEST_CASE("solve: memetic times the GA's best plan first; its history counts from the start",
+          "[pipeline]") {
+  const Cell& c = cell();
+  const SolveResult r = solve(c.instance, c.relation, quick(Method::Memetic), no_progress());
+  REQUIRE(r.ga);
+  REQUIRE_FALSE(r.history.empty());
+  // The first point: the GA's best plan, timed exactly (never above its synchronized makespan),
+  // as soon as the GA ended.
+  const Plan ga_best = plan_of(c.instance, r.ga->best[0]);
+  ExactPlanTimer timer(c.instance, c.relation);
+  CHECK(r.history.front().second == timer.makespan(ga_best));
+  CHECK(r.history.front().second <= r.ga->makespans[0] + 1e-9);
+  double before_bound = 0.0;  // load, ga, ga_timing
+  for (const PhaseTime& p : r.phases) {
+    if (p.phase == "bound") break;
+    before_bound += p.seconds;
+  }
+  CHECK(r.history.front().first <= before_bound + 1e-6);
+  for (std::size_t k = 1; k < r.history.size(); ++k) {
+    CHECK(r.history[k].first >= r.history[k - 1].first);
+    CHECK(r.history[k].second < r.history[k - 1].second);
+  }
+  CHECK(r.history.back().first <= r.seconds);
+  CHECK(r.history.back().second == Approx(r.makespan()).epsilon(1e-12));
+  CHECK(r.seconds_to_best == r.history.back().first);
+}
+
+TEST_CASE("solve: memetic stopped right after the GA returns the GA's best, timed exactly",
+          "[pipeline]") {
+  const Cell& c = cell();
+  SolveOptions o = quick(Method::Memetic);
+  o.children = SolveOptions{}.children;
+  o.time_limit = 60.0;
+  // The interrupt comes with the GA's progress line: the bound, the start tours and the search
+  // never run.
+  std::ostringstream progress;
+  SolveControl ctl;
+  ctl.progress = &progress;
+  ctl.stop = Termination([&progress] {
+    return progress.str().find("sync-ga:") != std::string::npos ? StopReason::Interrupted
+                                                                : StopReason::None;
+  });
+  const SolveResult r = solve(c.instance, c.relation, o, ctl);
+  CHECK(r.status == SolveStatus::Interrupted);
+  CHECK(r.file.meta["status"] == "interrupted");
+  CHECK(r.file.timing == "exact-async");
+  CHECK_FALSE(r.search);
+  REQUIRE(r.ga);
+  ExactPlanTimer timer(c.instance, c.relation);
+  CHECK(r.file.plan == plan_of(c.instance, r.ga->best[0]));
+  CHECK(r.makespan() == Approx(timer.makespan(r.file.plan)).epsilon(1e-12));
+  CHECK(verify_schedule(c.instance, c.relation, r.file.plan, r.file.schedule).ok());
+  REQUIRE(r.history.size() == 1);
+  CHECK(r.history[0].second == r.makespan());
 }
 
 TEST_CASE("solve: options are validated with errors naming the option", "[pipeline]") {
