@@ -7,6 +7,7 @@
 #include <OsiClpSolverInterface.hpp>
 
 #include <algorithm>
+#include <chrono>
 #include <cmath>
 
 namespace duet {
@@ -26,19 +27,38 @@ class StopClp : public ClpEventHandler {
   Termination stop_;
 };
 
+constexpr double kNodeGrowth = 3.0;
+
 class StopCbc : public CbcEventHandler {
  public:
   StopCbc(const Termination& condition, std::function<void()> on_solution)
       : stop_(condition), on_solution_(std::move(on_solution)) {}
   CbcAction event(CbcEvent e) override {
     if ((e == solution || e == heuristicSolution) && on_solution_) on_solution_();
-    return stop_.should_stop() ? stop : noAction;
+    if (stop_.should_stop()) return stop;
+    if (e == node) {
+      // A node's LP resolves and cut rounds cannot be interrupted (stopping CLP inside CBC
+      // would let it prune a node on a partial LP), and on a large formulation nodes grow as
+      // cuts pile up (rat99, 5 vehicles: 4, 15, 28, then 63 s): stop when the time left would
+      // not cover kNodeGrowth times the longest node so far.
+      const auto now = std::chrono::steady_clock::now();
+      if (seen_node_)
+        longest_node_ =
+            std::max(longest_node_, std::chrono::duration<double>(now - last_node_).count());
+      seen_node_ = true;
+      last_node_ = now;
+      if (stop_.remaining_seconds() < kNodeGrowth * longest_node_) return stop;
+    }
+    return noAction;
   }
   CbcEventHandler* clone() const override { return new StopCbc(*this); }
 
  private:
   Termination stop_;
   std::function<void()> on_solution_;
+  bool seen_node_ = false;
+  std::chrono::steady_clock::time_point last_node_;
+  double longest_node_ = 0.0;  // seconds between two node events
 };
 
 }  // namespace
