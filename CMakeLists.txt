@@ -60,6 +60,7 @@ add_subdirectory(model)
 add_subdirectory(solvers)
 add_subdirectory(bench)
 add_subdirectory(app)
+add_subdirectory(scripts/recheck)  # mtsp_glpk: the independent GLPK re-check of B&C optima
 
 include(CTest)
 if(BUILD_TESTING)

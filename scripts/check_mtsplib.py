@@ -8,13 +8,19 @@ the record says "optimal" because the round trip bound met the tours (lower_meth
 round_trip), the claim is proven here independently: the farthest city's round trip,
 2 max_i d(1, i), is a lower bound on any plan (the tour through that city is a closed walk
 through it), so tours of that makespan are optimal. Other optimality proofs (branch and cut)
-are listed as not re-checked.
+are listed as not re-checked, unless --glpk names the independent GLPK re-check
+(scripts/recheck/mtsp_glpk, also written without duet's code): then each such claim is
+handed to it with the tours' makespan, and it must prove that no plan is shorter than
+makespan (1 - 1e-5), duet's own tolerance for "optimal".
 
-Usage: scripts/check_mtsplib.py SWEEP_DIR   (exit 1 on any mismatch)
+Usage: scripts/check_mtsplib.py SWEEP_DIR [--glpk MTSP_GLPK [--glpk-time S]]
+  (exit 1 on any mismatch or a claim GLPK does not prove)
 """
+import argparse
 import decimal
 import json
 import pathlib
+import subprocess
 import sys
 
 decimal.getcontext().prec = 50
@@ -44,7 +50,20 @@ def dist(a, b):
     return ((a[0] - b[0]) ** 2 + (a[1] - b[1]) ** 2).sqrt()
 
 
-def main(folder):
+def glpk_recheck(tool, tsp, vehicles, makespan, seconds):
+    """mtsp_glpk's verdict on 'no plan below makespan (1 - 1e-5)', and its JSON line."""
+    claim = f"{makespan:.12f}"
+    p = subprocess.run([tool, str(tsp), str(vehicles), claim, "--time-limit", str(seconds)],
+                       capture_output=True, text=True)
+    try:
+        out = json.loads(p.stdout)
+    except json.JSONDecodeError:
+        return False, f"mtsp_glpk failed ({p.returncode}): {p.stderr.strip()[:200]}"
+    proven = p.returncode == 0 and out.get("result") == "proven"
+    return proven, f"{out.get('result')} in {out.get('seconds', 0):.1f} s, {out.get('nodes')} nodes"
+
+
+def main(folder, glpk=None, glpk_time=1200):
     folder = pathlib.Path(folder)
     failures, rows = 0, []
     for record_path in sorted((folder / "records").glob("*.json")):
@@ -77,6 +96,13 @@ def main(folder):
                 # duet says "optimal" at a gap of 1e-5; only an exact meeting is a proof here.
                 proven = makespan <= round_trip * (1 + D("1e-30"))
                 proof = "round trip: re-checked" if proven else "round trip: within 1e-5 only, not re-checked"
+            elif glpk:
+                proven, verdict = glpk_recheck(glpk, folder / inst["file"], inst["vehicles"],
+                                               makespan, glpk_time)
+                proof = r["counters"]["lower_method"] + ": GLPK " + verdict
+                if not proven:
+                    proof += " NOT RE-CHECKED"
+                    failures += 1
             else:
                 proof = r["counters"]["lower_method"] + ": not re-checked"
         failures += not ok
@@ -89,6 +115,9 @@ def main(folder):
 
 
 if __name__ == "__main__":
-    if len(sys.argv) != 2:
-        sys.exit(__doc__)
-    sys.exit(main(sys.argv[1]))
+    parser = argparse.ArgumentParser(usage=__doc__)
+    parser.add_argument("folder")
+    parser.add_argument("--glpk", help="the mtsp_glpk binary: re-check branch-and-cut optima")
+    parser.add_argument("--glpk-time", type=float, default=1200, help="seconds per re-check")
+    args = parser.parse_args()
+    sys.exit(main(args.folder, args.glpk, args.glpk_time))

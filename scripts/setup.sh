@@ -14,6 +14,7 @@ packages=(
   parallel                    # duet sweep local: GNU parallel runs the jobs (one machine or over ssh)
   slurm-wlm munge             # duet sweep slurm: sbatch arrays; the tests' one-node cluster (scripts/slurm_local.sh)
   python3                     # scripts/check_mtsplib.py (and its test), scripts/bench_relation.sh
+  libglpk-dev                 # scripts/recheck/mtsp_glpk: GLPK re-checks branch-and-cut optima
 )
 missing=()
 for p in "${packages[@]}"; do

@@ -19,6 +19,10 @@ target_link_libraries(duet_tests PRIVATE duet_model duet_plot duet_timing duet_p
 target_compile_definitions(duet_tests PRIVATE
   DUET_SOURCE_DIR="${DUET_ROOT}" DUET_BINARY="$<TARGET_FILE:duet>")
 add_dependencies(duet_tests duet)
+if(TARGET mtsp_glpk)  # the independent re-check (scripts/recheck), where GLPK is installed
+  target_compile_definitions(duet_tests PRIVATE DUET_MTSP_GLPK="$<TARGET_FILE:mtsp_glpk>")
+  add_dependencies(duet_tests mtsp_glpk)
+endif()
 
 if(DUET_SANITIZE)
   # The sanitizer build (build-asan) runs only the tests tagged [fast]: the parsers, timing on
@@ -34,6 +38,10 @@ else()
   foreach(tag model timing paper bounds search pipeline layout sweep app slurm)
     add_test(NAME ${tag} COMMAND duet_tests "[${tag}]")
   endforeach()
+  if(TARGET mtsp_glpk)  # GLPK re-check against a Python enumeration, eil51, bad input
+    add_test(NAME recheck COMMAND python3 ${DUET_ROOT}/scripts/recheck/test_mtsp_glpk.py
+                                  $<TARGET_FILE:mtsp_glpk> ${DUET_ROOT})
+  endif()
 endif()
 
 if(DUET_FUZZ)

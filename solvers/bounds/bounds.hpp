@@ -16,7 +16,9 @@ namespace duet {
 struct BoundOptions {
   double time_limit = 60.0;  // seconds for everything; branch and cut gets what is left
   std::uint64_t seed = 1;
-  long heuristic_iterations = 10000;
+  // 20 000: at 10 000 the heuristic alone left eil76 with 2 vehicles, seed 2, at 281.596
+  // (0.26 % above the optimum), and a 30 s run then counted on branch and cut to find it.
+  long heuristic_iterations = 20000;
   int heuristic_runs = 2;  // run k seeded by derive_seed(seed, "run k"); the best is kept
   int threads = 1;         // heuristic runs at once (each deterministic by its seed)
   bool branch_and_cut = true;

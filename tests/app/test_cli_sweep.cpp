@@ -237,3 +237,45 @@ TEST_CASE("sweep: TSPLIB bound records re-checked without duet (scripts/check_mt
   CHECK(bad_text.find("| eil51-m2.bound.s1.t3 |") != std::string::npos);
   CHECK(bad_text.find("MISMATCH") != std::string::npos);
 }
+
+#ifdef DUET_MTSP_GLPK
+TEST_CASE("sweep: a branch-and-cut optimum re-checked by GLPK (check_mtsplib.py --glpk)",
+          "[sweep]") {
+  const std::string dir = duet::test::temp_dir("sweep-glpk");
+  const json spec = {
+      {"name", "tsp"},
+      {"instances", {{{"tsplib", source_path("instances/tsplib/eil51.tsp")}, {"vehicles", 2}}}},
+      {"methods", {{{"name", "bound"}, {"bound", json::object()}}}},
+      {"seeds", 1u},
+      {"time_limits", {60}}};
+  std::ofstream(dir + "/spec.json") << spec.dump();
+  REQUIRE(run_duet("sweep plan " + dir + "/spec.json --out " + dir + "/d").exit_code == 0);
+  REQUIRE(run_duet("sweep local " + dir + "/d --sequential").exit_code == 0);
+  const std::string path = dir + "/d/records/eil51-m2.bound.s1.t60.json";
+  json r = json::parse(read_text(path));
+  REQUIRE(r["status"] == "optimal");  // proven by branch and cut (222.73) within 60 s
+  REQUIRE(r["counters"]["lower_method"] == "branch_and_cut");
+  auto check = [&] {
+    const std::string out = dir + "/check.txt";
+    const int code = std::system(("python3 " + source_path("scripts/check_mtsplib.py") + " " + dir +
+                                  "/d --glpk " + DUET_MTSP_GLPK + " >" + out + " 2>&1")
+                                     .c_str());
+    return std::make_pair(WEXITSTATUS(code), read_text(out));
+  };
+  const auto [ok, text] = check();
+  INFO(text);
+  CHECK(ok == 0);
+  CHECK(text.find("branch_and_cut: GLPK proven") != std::string::npos);
+  // Longer tours (every tour's first two cities swapped), the record still calling them
+  // optimal: the tours check and GLPK both object (GLPK finds a plan below their makespan).
+  json tours = r["tours"];
+  for (auto& tour : tours)
+    if (tour.size() >= 2) std::swap(tour[0], tour[1]);
+  r["tours"] = tours;
+  std::ofstream(path) << r.dump();
+  const auto [bad, bad_text] = check();
+  CHECK(bad == 1);
+  CHECK(bad_text.find("MISMATCH") != std::string::npos);
+  CHECK(bad_text.find("NOT RE-CHECKED") != std::string::npos);
+}
+#endif
