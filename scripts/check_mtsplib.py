@@ -60,7 +60,10 @@ def glpk_recheck(tool, tsp, vehicles, makespan, seconds):
     except json.JSONDecodeError:
         return False, f"mtsp_glpk failed ({p.returncode}): {p.stderr.strip()[:200]}"
     proven = p.returncode == 0 and out.get("result") == "proven"
-    return proven, f"{out.get('result')} in {out.get('seconds', 0):.1f} s, {out.get('nodes')} nodes"
+    verdict = f"{out.get('result')} in {out.get('seconds', 0):.1f} s, {out.get('nodes')} nodes"
+    if out.get("result") == "refuted":
+        verdict += f", REFUTED by a plan of makespan {out.get('makespan')}"
+    return proven, verdict
 
 
 def main(folder, glpk=None, glpk_time=1200):

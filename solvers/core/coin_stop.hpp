@@ -25,8 +25,9 @@ void unlimit_clp(OsiClpSolverInterface& si);
 // CBC under a Termination: an event handler stops the branch and bound at its next event
 // (node, solution, ...) once the condition stops, or at a node once the time left is shorter
 // than three times the longest node so far, and CBC's own wall-clock limit is set to the time the
-// condition has left. A search stopped this way proves nothing: report its status
-// from the condition, not from CBC's flags. `on_solution`, if given, is called whenever CBC
+// condition has left. A search stopped this way proves nothing (CBC's status is "stopped",
+// never proven), and it may stop while the condition has not yet fired: report its status from
+// the condition, with TimeLimit as the fallback. `on_solution`, if given, is called whenever CBC
 // finds a new incumbent (to time it).
 void limit_cbc(CbcModel& model, const Termination& stop, std::function<void()> on_solution = {});
 

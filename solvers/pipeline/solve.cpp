@@ -220,21 +220,28 @@ class Solver {
     // The GA's best plan, timed exactly and verified at once: the plan a run stopped before
     // the search gets, and the history's first point. On a 1 000-task cell the bound and the
     // start tours take a minute before the search times anything.
+    // It runs even after a signal (one exact timing: seconds at most on the largest cells),
+    // so that the plan written then is timed exactly.
     std::optional<PlanFile> first;
     if (within(limit_ - elapsed()).remaining_seconds() > 2.0 * res_.ga->longest_alignment) {
       const Plan plan = plan_of(inst_, res_.ga->best[0]);
       const TimedEventSchedule t = ExactPlanTimer(inst_, rel_).schedule(plan);
       if (t.status == SolveStatus::Optimal) {
-        nlohmann::json meta = meta_;
-        meta["ga_rank"] = 1;
-        meta["ga_makespan"] = res_.ga->makespans[0];
         first = verified_plan(inst_, rel_, plan,
                               schedule_from_starts(inst_, plan, t.start_a, t.start_b),
-                              "exact-async", meta);
+                              "exact-async", {});
         res_.history.emplace_back(elapsed(), first->schedule.makespan);
       }
       phase("ga_timing");
     }
+    // The plan file of `first`, with the meta block as it stands when it is returned.
+    const auto return_first = [&] {
+      res_.file = std::move(*first);
+      res_.file.meta = meta_;
+      res_.file.meta["ga_rank"] = 1;
+      res_.file.meta["ga_makespan"] = res_.ga->makespans[0];
+    };
+    const double eps = opt_.memetic.cost_epsilon;
     MemeticStageOptions so;
     so.seed = opt_.seed;
     so.bound.time_limit = std::max(0.1, std::min(opt_.bound_time, opt_.bound_share * limit_));
@@ -258,8 +265,7 @@ class Solver {
         return;
       }
       cut_short(within(limit_ - elapsed()));
-      res_.file = std::move(*first);
-      res_.file.meta["status"] = meta_["status"];
+      return_first();
       res_.seconds_to_best = res_.history.front().first;
       return;
     }
@@ -271,17 +277,16 @@ class Solver {
     // The search's clock starts with its own phase; the history counts from the solve's start.
     const double offset = std::chrono::duration<double>(stage.search_start - ctl_.start).count();
     for (const auto& [t, v] : r.history)
-      if (res_.history.empty() || v < res_.history.back().second)
+      if (res_.history.empty() || v < res_.history.back().second - eps)
         res_.history.emplace_back(offset + t, v);
     res_.seconds_to_best = res_.history.empty() ? 0.0 : res_.history.back().first;
     if (stage.bound && stage.bound->lower_bound > 0) res_.lower_bound = stage.bound->lower_bound;
     meta_["status"] = to_string(r.status);
     meta_["children"] = r.generations;
     meta_["timings"] = r.evaluations;
-    if (first && first->schedule.makespan < r.makespan) {
+    if (first && first->schedule.makespan < r.makespan - eps) {
       // The search was cut before it timed the GA's plans (it times the relaxation's first).
-      res_.file = std::move(*first);
-      res_.file.meta["status"] = meta_["status"];
+      return_first();
       phase("verify");
     } else {
       finish(r.best,

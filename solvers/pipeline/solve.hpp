@@ -93,8 +93,8 @@ struct SolveResult {
   [[nodiscard]] double makespan() const { return file.schedule.makespan; }
   std::optional<double> lower_bound;  // proven, where computed (memetic on closed tours)
   [[nodiscard]] std::optional<double> gap() const;
-  // (seconds from the solve's start, makespan): each verified improvement (memetic: the GA's
-  // best plan timed exactly, then the search's).
+  // (seconds since SolveControl::start, makespan): each verified improvement (memetic: the
+  // GA's best plan timed exactly, then the search's).
   std::vector<std::pair<double, double>> history;
   double seconds_to_best = 0.0;
   std::vector<PhaseTime> phases;

@@ -92,7 +92,6 @@ void run_solve(const std::string& dir, const Sweep& sweep, const Job& job, const
   control.stop = stop;
   control.start = start;
   control.progress = flags.progress;
-  const double solve_start = std::chrono::duration<double>(Clock::now() - start).count();
   const SolveResult result = solve(instance, *loaded.relation, setup.solve, control);
   // The pipeline verified its plan; the record's flag is the verifier's word, asked again here.
   const VerifyReport check =
@@ -106,11 +105,10 @@ void run_solve(const std::string& dir, const Sweep& sweep, const Job& job, const
   r["gap"] = s["gap"];
   r["phases"] = s["phases"];
   r["timing"] = s["timing"];
-  // The record's history counts from the command's start, the solve's from its own.
+  // The solve's clock is the job's (control.start): its history counts from the command's start.
   json history = json::array();
-  for (const auto& [t, v] : result.history) history.push_back(json::array({solve_start + t, v}));
-  if (history.empty())
-    history.push_back(json::array({solve_start + result.seconds, result.makespan()}));
+  for (const auto& [t, v] : result.history) history.push_back(json::array({t, v}));
+  if (history.empty()) history.push_back(json::array({result.seconds, result.makespan()}));
   r["history"] = history;
   json counters = json::object();
   for (const char* key : {"ga", "search", "plans", "ga_best"})

@@ -246,7 +246,7 @@ TEST_CASE("eil51: branch and cut bound stays below the published optimum", "[bou
   const RoutingProblem p = routing_from_tsplib(read_tsplib(kTsplib + "eil51.tsp"), 2);
   BoundOptions o;
   o.time_limit = 25;
-  o.heuristic_iterations = 10000;  // about 2 s; fewer leave branch and cut to find 222.73 itself
+  o.heuristic_iterations = 10000;  // one run, about 1 s: branch and cut gets the rest
   o.heuristic_runs = 1;
   const BoundReport r = compute_bounds(p, o);
   CHECK(r.lower_bound <= 222.73 + 0.005);

@@ -154,7 +154,7 @@ TEST_CASE("solve: memetic times the GA's best plan first; its history counts fro
   // as soon as the GA ended.
   const Plan ga_best = plan_of(c.instance, r.ga->best[0]);
   ExactPlanTimer timer(c.instance, c.relation);
-  CHECK(r.history.front().second == timer.makespan(ga_best));
+  CHECK(r.history.front().second == Approx(timer.makespan(ga_best)).epsilon(1e-12));
   CHECK(r.history.front().second <= r.ga->makespans[0] + 1e-9);
   double before_bound = 0.0;  // load, ga, ga_timing
   for (const PhaseTime& p : r.phases) {
