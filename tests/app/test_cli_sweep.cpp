@@ -200,26 +200,36 @@ TEST_CASE("sweep runners: paths with spaces, a stop passed on, a refused submiss
   CHECK(script.find("sweep run '" + d + "' --index") != std::string::npos);
 }
 
-TEST_CASE("sweep: TSPLIB bound records re-checked without duet (scripts/check_mtsplib.py)",
-          "[sweep]") {
-  const std::string dir = duet::test::temp_dir("sweep-mtsplib");
-  const json spec = {{"name", "tsp"},
-                     {"instances",
-                      {{{"tsplib", source_path("instances/tsplib/eil51.tsp")},
-                        {"vehicles", json::array({2u, 7u})}}}},
-                     {"methods", {{{"name", "bound"}, {"bound", json::object()}}}},
-                     {"seeds", 1u},
-                     {"time_limits", {3}}};
+namespace {
+// A sweep of `duet bound` on eil51 with the given fleet sizes and limit, run in dir/d.
+void eil51_bound_sweep(const std::string& dir, const json& vehicles, int seconds) {
+  const json spec = {
+      {"name", "tsp"},
+      {"instances",
+       {{{"tsplib", source_path("instances/tsplib/eil51.tsp")}, {"vehicles", vehicles}}}},
+      {"methods", {{{"name", "bound"}, {"bound", json::object()}}}},
+      {"seeds", 1u},
+      {"time_limits", {seconds}}};
   std::ofstream(dir + "/spec.json") << spec.dump();
   REQUIRE(run_duet("sweep plan " + dir + "/spec.json --out " + dir + "/d").exit_code == 0);
   REQUIRE(run_duet("sweep local " + dir + "/d --sequential").exit_code == 0);
-  auto check = [&] {
-    const std::string out = dir + "/check.txt";
-    const int code = std::system(
-        ("python3 " + source_path("scripts/check_mtsplib.py") + " " + dir + "/d >" + out + " 2>&1")
-            .c_str());
-    return std::make_pair(WEXITSTATUS(code), read_text(out));
-  };
+}
+
+// scripts/check_mtsplib.py on dir/d (with `flags`): its exit code and output.
+std::pair<int, std::string> check_mtsplib(const std::string& dir, const std::string& flags = "") {
+  const std::string out = dir + "/check.txt";
+  const int code = std::system(("python3 " + source_path("scripts/check_mtsplib.py") + " " + dir +
+                                "/d" + flags + " >" + out + " 2>&1")
+                                   .c_str());
+  return {WEXITSTATUS(code), read_text(out)};
+}
+}  // namespace
+
+TEST_CASE("sweep: TSPLIB bound records re-checked without duet (scripts/check_mtsplib.py)",
+          "[sweep]") {
+  const std::string dir = duet::test::temp_dir("sweep-mtsplib");
+  eil51_bound_sweep(dir, json::array({2u, 7u}), 3);
+  auto check = [&] { return check_mtsplib(dir); };
   const auto [ok, text] = check();
   INFO(text);
   CHECK(ok == 0);
@@ -242,26 +252,12 @@ TEST_CASE("sweep: TSPLIB bound records re-checked without duet (scripts/check_mt
 TEST_CASE("sweep: a branch-and-cut optimum re-checked by GLPK (check_mtsplib.py --glpk)",
           "[sweep]") {
   const std::string dir = duet::test::temp_dir("sweep-glpk");
-  const json spec = {
-      {"name", "tsp"},
-      {"instances", {{{"tsplib", source_path("instances/tsplib/eil51.tsp")}, {"vehicles", 2}}}},
-      {"methods", {{{"name", "bound"}, {"bound", json::object()}}}},
-      {"seeds", 1u},
-      {"time_limits", {60}}};
-  std::ofstream(dir + "/spec.json") << spec.dump();
-  REQUIRE(run_duet("sweep plan " + dir + "/spec.json --out " + dir + "/d").exit_code == 0);
-  REQUIRE(run_duet("sweep local " + dir + "/d --sequential").exit_code == 0);
+  eil51_bound_sweep(dir, 2, 60);
   const std::string path = dir + "/d/records/eil51-m2.bound.s1.t60.json";
   json r = json::parse(read_text(path));
   REQUIRE(r["status"] == "optimal");  // proven by branch and cut (222.73) within 60 s
   REQUIRE(r["counters"]["lower_method"] == "branch_and_cut");
-  auto check = [&] {
-    const std::string out = dir + "/check.txt";
-    const int code = std::system(("python3 " + source_path("scripts/check_mtsplib.py") + " " + dir +
-                                  "/d --glpk " + DUET_MTSP_GLPK + " >" + out + " 2>&1")
-                                     .c_str());
-    return std::make_pair(WEXITSTATUS(code), read_text(out));
-  };
+  auto check = [&] { return check_mtsplib(dir, std::string(" --glpk ") + DUET_MTSP_GLPK); };
   const auto [ok, text] = check();
   INFO(text);
   CHECK(ok == 0);
