@@ -54,9 +54,10 @@ void run(const BoundFlags& f) {
   std::optional<TsplibInstance> tsp;
   std::optional<RoutingProblem> problem;
   std::string name;
-  int vehicles = kArms;
+  int vehicles = 0;
   if (!f.instance.empty()) {
     cell = Instance::load(f.instance);
+    vehicles = cell->num_arms();
     problem = relaxation_of(*cell);
     name = cell->name();
   } else {

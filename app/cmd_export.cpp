@@ -9,7 +9,7 @@ namespace {
 
 nlohmann::json export_instance(const Instance& instance) {
   nlohmann::json arms;
-  for (int a = 0; a < kArms; ++a) {
+  for (int a = 0; a < instance.num_arms(); ++a) {
     const ArmNodes& nodes = instance.nodes(a);
     nlohmann::json names = nlohmann::json::array(), joints = nlohmann::json::array(),
                    matrix = nlohmann::json::array();
@@ -20,15 +20,15 @@ nlohmann::json export_instance(const Instance& instance) {
       for (int v = 0; v < nodes.size(); ++v) row.push_back(nodes.travel_time(u, v).value());
       matrix.push_back(row);
     }
-    arms[std::string(1, arm_name(a))] = {
+    arms[instance.arm_name(a)] = {
         {"nodes", names}, {"joints_rad", joints}, {"travel_time_s", matrix}};
   }
   nlohmann::json tasks = nlohmann::json::array();
   for (int t = 0; t < instance.num_tasks(); ++t) {
     const Task& task = instance.tasks()[t];
     nlohmann::json served = nlohmann::json::array();
-    for (int a = 0; a < kArms; ++a)
-      if (instance.serves(a, t)) served.push_back(std::string(1, arm_name(a)));
+    for (int a = 0; a < instance.num_arms(); ++a)
+      if (instance.serves(a, t)) served.push_back(instance.arm_name(a));
     tasks.push_back({{"id", task.id},
                      {"x", task.point.x()},
                      {"y", task.point.y()},

@@ -1,4 +1,5 @@
-// duet info INSTANCE: reach, travel-time statistics, conflict densities, build time.
+// duet info INSTANCE: reach per arm, travel-time statistics, conflict densities per pair of arms,
+// build time.
 #include <algorithm>
 #include <chrono>
 #include <cstdio>
@@ -35,37 +36,7 @@ nlohmann::json travel_stats(const ArmNodes& nodes) {
   return {{"min", lo}, {"mean", sum / static_cast<double>(count)}, {"max", hi}};
 }
 
-void run(const InfoFlags& f) {
-  const auto t0 = std::chrono::steady_clock::now();
-  const Instance instance = Instance::load(f.instance);
-  const double load_s =
-      std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-  const LoadedRelation loaded = load_relation(instance, f.relation);
-  const ConflictRelation& rel = *loaded.relation;
-  const auto t1 = std::chrono::steady_clock::now();
-  const auto densities = conflict_densities(instance, rel, f.samples, 1);
-  const double density_s =
-      std::chrono::duration<double>(std::chrono::steady_clock::now() - t1).count();
-
-  int reach_a = 0, reach_b = 0, both = 0;
-  for (int t = 0; t < instance.num_tasks(); ++t) {
-    const bool a = instance.serves(0, t);
-    const bool b = instance.serves(1, t);
-    reach_a += a;
-    reach_b += b;
-    both += a && b;
-  }
-  nlohmann::json j;
-  j["instance"] = instance.name();
-  j["fingerprint"] = to_hex(instance.fingerprint());
-  j["tasks"] = instance.num_tasks();
-  j["served_by"] = {{"A", reach_a},
-                    {"B", reach_b},
-                    {"both", both},
-                    {"A_only", reach_a - both},
-                    {"B_only", reach_b - both}};
-  j["travel_time_s"] = {{"A", travel_stats(instance.nodes(0))},
-                        {"B", travel_stats(instance.nodes(1))}};
+nlohmann::json densities_json(const std::array<PairDensity, 4>& densities) {
   nlohmann::json dens;
   for (std::size_t k = 0; k < 4; ++k) {
     const auto& d = densities[k];
@@ -73,35 +44,10 @@ void run(const InfoFlags& f) {
                                       {"conflicts", d.conflicts}, {"density", d.density()},
                                       {"exact", d.exact},         {"std_error", d.std_error()}};
   }
-  j["conflicts"] = dens;
-  j["relation"] = {{"mode", rel.dense() ? "dense" : "on-demand"},
-                   {"states", {{"A", rel.states(0)}, {"B", rel.states(1)}}},
-                   {"tolerance_mm", rel.tolerance()},
-                   {"cache", to_string(loaded.cache)},
-                   {"cache_file", loaded.cache_file},
-                   {"build_seconds", rel.build_seconds()},
-                   {"pair_tests", rel.pair_tests()},
-                   {"density_seconds", density_s}};
-  j["load_seconds"] = load_s;
-  if (f.json) {
-    print_json(j);
-    return;
-  }
-  std::printf("instance %s (%s): %d tasks\n", instance.name().c_str(),
-              to_hex(instance.fingerprint()).c_str(), instance.num_tasks());
-  std::printf("served by A: %d, by B: %d, by both: %d (A only %d, B only %d)\n", reach_a, reach_b,
-              both, reach_a - both, reach_b - both);
-  for (int a = 0; a < kArms; ++a) {
-    const auto& s = j["travel_time_s"][std::string(1, arm_name(a))];
-    std::printf("travel time %c: min %.3f s, mean %.3f s, max %.3f s over %d nodes\n", arm_name(a),
-                s["min"].get<double>(), s["mean"].get<double>(), s["max"].get<double>(),
-                instance.nodes(a).size());
-  }
-  std::printf("conflict relation: %s, %u x %u states, tolerance %.3g mm, cache %s, %.3f s\n",
-              rel.dense() ? "dense" : "on demand", rel.states(0), rel.states(1), rel.tolerance(),
-              to_string(loaded.cache), rel.build_seconds());
-  if (!loaded.cache_problem.empty())
-    std::printf("  (cache file rejected: %s)\n", loaded.cache_problem.c_str());
+  return dens;
+}
+
+void print_densities(const std::array<PairDensity, 4>& densities) {
   for (std::size_t k = 0; k < 4; ++k) {
     const auto& d = densities[k];
     if (d.exact)
@@ -112,6 +58,119 @@ void run(const InfoFlags& f) {
                   to_string(kPairTypes[k]), static_cast<unsigned long long>(d.pairs),
                   100.0 * d.density(), 100.0 * d.std_error(),
                   static_cast<unsigned long long>(d.tested));
+  }
+}
+
+nlohmann::json relation_json(const ConflictRelation& rel, const PairLoad& load, double density_s) {
+  return {{"mode", rel.never()   ? "disjoint"
+                   : rel.dense() ? "dense"
+                                 : "on-demand"},
+          {"states", {{"A", rel.states(0)}, {"B", rel.states(1)}}},
+          {"tolerance_mm", rel.tolerance()},
+          {"cache", to_string(load.cache)},
+          {"cache_file", load.cache_file},
+          {"build_seconds", rel.build_seconds()},
+          {"pair_tests", rel.pair_tests()},
+          {"density_seconds", density_s}};
+}
+
+void run(const InfoFlags& f) {
+  const auto t0 = std::chrono::steady_clock::now();
+  const Instance instance = Instance::load(f.instance);
+  const double load_s =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  const LoadedCell loaded = load_cell(instance, f.relation);
+  const CellConflicts& cell = *loaded.conflicts;
+  const int arms = instance.num_arms();
+  struct PairInfo {
+    std::array<PairDensity, 4> densities;
+    double seconds = 0.0;
+  };
+  std::vector<PairInfo> pairs;
+  for (const ArmPair p : cell.pairs()) {
+    const auto t1 = std::chrono::steady_clock::now();
+    PairInfo info{conflict_densities(instance, cell.pair(p.first, p.second), f.samples, 1)};
+    info.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t1).count();
+    pairs.push_back(info);
+  }
+
+  std::vector<int> reach(static_cast<std::size_t>(arms), 0), only(reach.size(), 0);
+  int shared = 0;
+  for (int t = 0; t < instance.num_tasks(); ++t) {
+    int by = 0, last = -1;
+    for (int a = 0; a < arms; ++a)
+      if (instance.serves(a, t)) ++reach[a], ++by, last = a;
+    if (by == 1) ++only[last];
+    shared += by > 1;
+  }
+  nlohmann::json j;
+  j["instance"] = instance.name();
+  j["fingerprint"] = to_hex(instance.fingerprint());
+  j["tasks"] = instance.num_tasks();
+  j["arms"] = arms;
+  nlohmann::json served, travel;
+  for (int a = 0; a < arms; ++a) {
+    served[instance.arm_name(a)] = reach[a];
+    travel[instance.arm_name(a)] = travel_stats(instance.nodes(a));
+  }
+  // Two arms: "both"; more: tasks two or more arms may serve.
+  served[arms == 2 ? "both" : "shared"] = shared;
+  for (int a = 0; a < arms; ++a) served[instance.arm_name(a) + "_only"] = only[a];
+  j["served_by"] = served;
+  j["travel_time_s"] = travel;
+  if (arms == 2) {  // the one pair at the top level, as two-arm tools read it
+    j["conflicts"] = densities_json(pairs[0].densities);
+    j["relation"] = relation_json(cell.two_arm(), loaded.pairs[0], pairs[0].seconds);
+  } else {
+    nlohmann::json list = nlohmann::json::array();
+    for (std::size_t k = 0; k < pairs.size(); ++k) {
+      const ArmPair p = loaded.pairs[k].arms;
+      list.push_back({{"arms", {instance.arm_name(p.first), instance.arm_name(p.second)}},
+                      {"can_meet", loaded.pairs[k].can_meet},
+                      {"conflicts", densities_json(pairs[k].densities)},
+                      {"relation", relation_json(cell.pair(p.first, p.second), loaded.pairs[k],
+                                                 pairs[k].seconds)}});
+    }
+    j["pairs"] = list;
+  }
+  j["load_seconds"] = load_s;
+  if (f.json) {
+    print_json(j);
+    return;
+  }
+  std::printf("instance %s (%s): %d tasks\n", instance.name().c_str(),
+              to_hex(instance.fingerprint()).c_str(), instance.num_tasks());
+  if (arms == 2) {
+    std::printf("served by A: %d, by B: %d, by both: %d (A only %d, B only %d)\n", reach[0],
+                reach[1], shared, only[0], only[1]);
+  } else {
+    std::printf("%d arms; served by", arms);
+    for (int a = 0; a < arms; ++a)
+      std::printf("%s %s: %d (only %d)", a ? "," : "", instance.arm_name(a).c_str(), reach[a],
+                  only[a]);
+    std::printf("; by two or more: %d\n", shared);
+  }
+  for (int a = 0; a < arms; ++a) {
+    const auto& s = j["travel_time_s"][instance.arm_name(a)];
+    std::printf("travel time %s: min %.3f s, mean %.3f s, max %.3f s over %d nodes\n",
+                instance.arm_name(a).c_str(), s["min"].get<double>(), s["mean"].get<double>(),
+                s["max"].get<double>(), instance.nodes(a).size());
+  }
+  for (std::size_t k = 0; k < pairs.size(); ++k) {
+    const ArmPair p = loaded.pairs[k].arms;
+    const ConflictRelation& rel = cell.pair(p.first, p.second);
+    const std::string who =
+        arms == 2 ? "" : " " + instance.arm_name(p.first) + "-" + instance.arm_name(p.second);
+    if (rel.never()) {
+      std::printf("conflict relation%s: the arms cannot meet (no pair tested)\n", who.c_str());
+      continue;
+    }
+    std::printf("conflict relation%s: %s, %u x %u states, tolerance %.3g mm, cache %s, %.3f s\n",
+                who.c_str(), rel.dense() ? "dense" : "on demand", rel.states(0), rel.states(1),
+                rel.tolerance(), to_string(loaded.pairs[k].cache), rel.build_seconds());
+    if (!loaded.pairs[k].cache_problem.empty())
+      std::printf("  (cache file rejected: %s)\n", loaded.pairs[k].cache_problem.c_str());
+    print_densities(pairs[k].densities);
   }
 }
 

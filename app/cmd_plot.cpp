@@ -1,6 +1,7 @@
 // duet plot INSTANCE PLAN --out FILE.svg: standalone SVG figures of a plan file: the cell
 // with the tool paths, the Gantt chart of the schedule, or the coordination diagram of the
 // plan's timed-event problem with the schedule's path.
+#include <algorithm>
 #include <memory>
 #include <stdexcept>
 #include <string>
@@ -19,30 +20,34 @@ struct PlotFlags {
   std::string plan;
   std::string out;
   std::string kind = "all";
+  std::string arms = "A,B";
   RelationOptions relation;
 };
 
-// The plan file's schedule as start times of the plan's operation chains; the schedule
-// must list the chains' operations in order.
-TimedEventSchedule timed_schedule(const Instance& instance, const PlanFile& file,
+// The plan file's schedule of the pair's two arms as start times of their operation chains;
+// the schedule must list the chains' operations in order.
+TimedEventSchedule timed_schedule(const Instance& instance, const PlanFile& file, ArmPair pair,
                                   const std::string& path) {
   TimedEventSchedule s;
   s.status = SolveStatus::Feasible;
-  s.makespan = file.schedule.makespan;
-  for (int a = 0; a < kArms; ++a) {
+  s.makespan = 0.0;  // the pair's own end
+  for (const int a : {pair.first, pair.second}) {
     const auto chain = operation_chain(instance, a, file.plan.tasks[a]);
     const auto& ops = file.schedule.ops[a];
     if (ops.size() != chain.size())
-      throw PlanError(path + ": schedule." + std::string(1, arm_name(a)) + " has " +
+      throw PlanError(path + ": schedule." + instance.arm_name(a) + " has " +
                       std::to_string(ops.size()) + " operations, the sequence's chain " +
                       std::to_string(chain.size()));
     for (std::size_t k = 0; k < ops.size(); ++k) {
       if (ops[k].kind != chain[k].kind || ops[k].from != chain[k].from || ops[k].to != chain[k].to)
-        throw PlanError(path + ": schedule." + std::string(1, arm_name(a)) + "[" +
-                        std::to_string(k) + "]: not the operation the sequence implies");
-      (a == 0 ? s.start_a : s.start_b).push_back(ops[k].start);
+        throw PlanError(path + ": schedule." + instance.arm_name(a) + "[" + std::to_string(k) +
+                        "]: not the operation the sequence implies");
+      (a == pair.first ? s.start_a : s.start_b).push_back(ops[k].start);
+      s.makespan = std::max(s.makespan, ops[k].end);
     }
   }
+  // Two arms: the plan's makespan, as the file gives it.
+  if (instance.num_arms() == 2) s.makespan = file.schedule.makespan;
   return s;
 }
 
@@ -56,10 +61,19 @@ void run(const PlotFlags& f) {
   } else if (f.kind == "gantt") {
     svg = plot::gantt_figure(instance, file.schedule);
   } else if (f.kind == "coordination") {
-    const TimedEventSchedule schedule = timed_schedule(instance, file, f.plan);
-    const LoadedRelation loaded = load_relation(instance, f.relation);
+    // The pair in index order: x is the arm that comes first in the instance.
+    const auto [x, y] = parse_arm_pair(instance, f.arms, "--arms");
+    const ArmPair pair{std::min(x, y), std::max(x, y)};
+    const TimedEventSchedule schedule = timed_schedule(instance, file, pair, f.plan);
+    validate_options(f.relation);
+    CacheOptions cache;
+    if (!f.relation.no_cache) cache.directory = f.relation.cache_dir;
+    const LoadedRelation loaded =
+        load_or_build_relation(instance, pair, f.relation.conflict, cache);
     const TimedEventProblem problem = timed_event_problem(instance, *loaded.relation, file.plan);
-    svg = plot::coordination_figure(problem, &schedule);
+    svg = plot::coordination_figure(
+        problem, &schedule,
+        {instance.arm_name(pair.first), instance.arm_name(pair.second), pair.first, pair.second});
   } else {
     svg = plot::stack_figures(
         {plot::cell_svg(instance, &file.plan), plot::gantt_svg(instance, file.schedule)});
@@ -78,6 +92,10 @@ const CommandRegistrar reg{
                       "cell (reach and tool paths), gantt, coordination (diagram of the "
                       "plan's timed-event problem), all (cell above gantt)")
           ->check(CLI::IsMember({"cell", "gantt", "coordination", "all"}))
+          ->capture_default_str();
+      sub->add_option("--arms", f->arms,
+                      "coordination: the two arms of the diagram, by name (X,Y; drawn in the "
+                      "instance's order)")
           ->capture_default_str();
       add_options(sub, f->relation.table());
       sub->callback([f] { run(*f); });

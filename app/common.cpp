@@ -2,6 +2,8 @@
 
 #include <iostream>
 
+#include "model/printable.hpp"
+
 namespace duet::app {
 
 void add_options(CLI::App* sub, OptionTable table) {
@@ -39,6 +41,25 @@ void log_settings(const std::vector<std::string>& non_defaults) {
   for (std::size_t k = 0; k < non_defaults.size(); ++k)
     std::cerr << (k ? ", " : " ") << non_defaults[k];
   std::cerr << "\n";
+}
+
+std::pair<int, int> parse_arm_pair(const Instance& instance, const std::string& text,
+                                   const std::string& flag) {
+  const auto comma = text.find(',');
+  if (comma == std::string::npos || text.find(',', comma + 1) != std::string::npos)
+    throw UsageError(flag, "expected two arm names X,Y");
+  std::string names;
+  for (int a = 0; a < instance.num_arms(); ++a) names += (a ? ", " : "") + instance.arm_name(a);
+  auto arm = [&](const std::string& name) {
+    const int a = instance.arm_index(name);
+    if (a < 0)
+      throw UsageError(flag,
+                       "no arm named '" + printable(name, 40) + "' (the cell has " + names + ")");
+    return a;
+  };
+  const int x = arm(text.substr(0, comma)), y = arm(text.substr(comma + 1));
+  if (x == y) throw UsageError(flag, "name two different arms");
+  return {x, y};
 }
 
 }  // namespace duet::app

@@ -3,10 +3,12 @@
 #include <CLI/CLI.hpp>
 #include <nlohmann/json.hpp>
 #include <string>
+#include <utility>
 
 #include "model/conflict_cache.hpp"
 #include "model/errors.hpp"
 #include "model/files.hpp"
+#include "model/instance.hpp"
 #include "model/options.hpp"
 
 namespace duet::app {
@@ -18,6 +20,11 @@ void add_options(CLI::App* sub, OptionTable table);
 
 // Prints JSON to stdout (pretty, newline-terminated); never throws on invalid UTF-8.
 void print_json(const nlohmann::json& j);
+
+// Two distinct arms of the instance named "X,Y" (a flag's value, e.g. --arms A,C): their
+// indices in the order given. Throws UsageError(flag, ...) naming the problem.
+std::pair<int, int> parse_arm_pair(const Instance& instance, const std::string& text,
+                                   const std::string& flag);
 
 // The non-default settings of the given tables, one line on stderr ("settings: ...").
 void log_settings(const std::vector<std::string>& non_defaults);

@@ -63,7 +63,7 @@ TimedEventProblem random_cell_like_problem(Rng& rng, int ops_per_arm, double thr
 }
 
 Plan random_plan(const Instance& instance, Rng& rng) {
-  Plan p;
+  Plan p(2);
   for (int task = 0; task < instance.num_tasks(); ++task) {
     const bool a = instance.nodes(0).node_of_task[static_cast<std::size_t>(task)] >= 0;
     const bool b = instance.nodes(1).node_of_task[static_cast<std::size_t>(task)] >= 0;

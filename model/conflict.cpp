@@ -1,6 +1,7 @@
 #include "model/conflict.hpp"
 #include "model/errors.hpp"
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <stdexcept>
@@ -162,38 +163,119 @@ bool sweeps_conflict(const ArmModel& arm_a, const StateSweep& a, const ArmModel&
   return false;
 }
 
-ConflictRelation::Layout ConflictRelation::layout(const Instance& instance,
+bool shadows_can_meet(const Instance& instance, ArmPair pair, const ConflictOptions& options) {
+  // Each arm's configurations over its whole plan lie in the box of its node configurations
+  // (every state is a straight joint-space path between two nodes). On a sub-box of half-widths
+  // (h1, h2) around c, every axis point of link 1 stays within L1 h1 of its place at c and every
+  // point of link 2 within L1 h1 + L2 (h1 + h2) (the speed bounds of make_sweep).
+  struct Side {
+    const ArmModel* arm;
+    double c1, c2, h1, h2;
+  };
+  auto side_of = [&](int a) {
+    const auto& cfg = instance.nodes(a).config;
+    double lo1 = cfg[0].q1, hi1 = lo1, lo2 = cfg[0].q2, hi2 = lo2;
+    for (const Config& q : cfg) {
+      lo1 = std::min(lo1, q.q1), hi1 = std::max(hi1, q.q1);
+      lo2 = std::min(lo2, q.q2), hi2 = std::max(hi2, q.q2);
+    }
+    return Side{&instance.arm(a), (lo1 + hi1) / 2, (lo2 + hi2) / 2, (hi1 - lo1) / 2,
+                (hi2 - lo2) / 2};
+  };
+  auto slack = [](const Side& s) {
+    const double v1 = s.arm->link1.value() * s.h1;
+    return std::array<double, 3>{0.0, v1, v1 + s.arm->link2.value() * (s.h1 + s.h2)};
+  };
+  const double margin = instance.safety_margin().value();
+  const double tolerance = options.tolerance_mm;
+  std::vector<std::pair<Side, Side>> stack{{side_of(pair.first), side_of(pair.second)}};
+  // Far beyond what separated arms need (a few hundred boxes); past it, "may meet" is the safe
+  // answer.
+  for (int visited = 0; !stack.empty(); ++visited) {
+    if (visited > 200000) return true;
+    const auto [a, b] = stack.back();
+    stack.pop_back();
+    const auto sa = shapes(*a.arm, {a.c1, a.c2}, margin);
+    const auto sb = shapes(*b.arm, {b.c1, b.c2}, margin);
+    const auto va = slack(a);
+    const auto vb = slack(b);
+    bool open = false;
+    for (unsigned k = 0; k < 3; ++k)
+      for (unsigned l = 0; l < 3; ++l) {
+        if (!(kAllPairs >> (3 * k + l) & 1u)) continue;
+        const double gap = clearance(sa[k], sb[l]);
+        if (gap > va[k] + vb[l] + tolerance + kRoundoff) continue;  // apart on these boxes
+        if (gap <= 0.0 || va[k] + vb[l] <= tolerance) return true;
+        open = true;
+      }
+    if (!open) continue;
+    // Halve the half-width that contributes the most slack.
+    const double w[4] = {
+        (a.arm->link1.value() + a.arm->link2.value()) * a.h1, a.arm->link2.value() * a.h2,
+        (b.arm->link1.value() + b.arm->link2.value()) * b.h1, b.arm->link2.value() * b.h2};
+    const int d = static_cast<int>(std::max_element(w, w + 4) - w);
+    Side x = d < 2 ? a : b;
+    double& c = d % 2 == 0 ? x.c1 : x.c2;
+    double& h = d % 2 == 0 ? x.h1 : x.h2;
+    h /= 2;
+    c -= h;
+    Side y = x;
+    (d % 2 == 0 ? y.c1 : y.c2) += 2 * h;
+    if (d < 2)
+      stack.push_back({x, b}), stack.push_back({y, b});
+    else
+      stack.push_back({a, x}), stack.push_back({a, y});
+  }
+  return false;
+}
+
+ConflictRelation::Layout ConflictRelation::layout(const Instance& instance, ArmPair pair,
                                                   const ConflictOptions& options) {
   if (!(options.tolerance_mm > 0.0) || !std::isfinite(options.tolerance_mm))
     throw UsageError("--tolerance", "must be a finite number > 0 mm");
+  if (!(0 <= pair.first && pair.first < pair.second && pair.second < instance.num_arms()))
+    throw std::invalid_argument("conflict relation: not a pair of the cell's arms");
   Layout l;
-  for (int arm = 0; arm < kArms; ++arm) l.states[arm] = state_count(instance.nodes(arm).size());
+  l.states[0] = state_count(instance.nodes(pair.first).size());
+  l.states[1] = state_count(instance.nodes(pair.second).size());
   l.dense = static_cast<std::uint64_t>(l.states[0]) * l.states[1] <= options.dense_limit;
   l.row_words = (l.states[1] + 63) / 64;
   return l;
 }
 
-ConflictRelation::ConflictRelation(const Instance& instance, const ConflictOptions& options,
-                                   const Layout& layout)
+ConflictRelation::ConflictRelation(const Instance& instance, ArmPair pair,
+                                   const ConflictOptions& options, const Layout& layout)
     : instance_(&instance),
+      pair_(pair),
+      arm_{pair.first, pair.second},
       options_(options),
       count_(layout.states),
       dense_(layout.dense),
       row_words_(layout.row_words) {
   if (!dense_) {
     const auto start = std::chrono::steady_clock::now();
-    for (int arm = 0; arm < kArms; ++arm) lazy_sweeps_[arm].resize(count_[arm]);
+    for (int side = 0; side < 2; ++side) lazy_sweeps_[side].resize(count_[side]);
     build_seconds_ =
         std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   }
 }
 
-const StateSweep& ConflictRelation::sweep_on_demand(int arm, ArmState s) const {
+std::unique_ptr<ConflictRelation> ConflictRelation::disjoint(const Instance& instance, ArmPair pair,
+                                                             const ConflictOptions& options) {
+  Layout l = layout(instance, pair, options);
+  l.dense = false;
+  std::unique_ptr<ConflictRelation> rel(new ConflictRelation(instance, pair, options, l));
+  rel->never_ = true;
+  for (auto& sweeps : rel->lazy_sweeps_) sweeps.clear();  // never made
+  return rel;
+}
+
+const StateSweep& ConflictRelation::sweep_on_demand(int side, ArmState s) const {
   std::lock_guard lock(sweep_mutex_);
-  auto& slot = lazy_sweeps_[arm][state_index(s)];
+  auto& slot = lazy_sweeps_[side][state_index(s)];
   if (!slot) {
-    const auto& nodes = instance_->nodes(arm);
-    slot = std::make_unique<StateSweep>(make_sweep(instance_->arm(arm), nodes.config[s.u],
+    const auto& nodes = instance_->nodes(arm_[side]);
+    slot = std::make_unique<StateSweep>(make_sweep(instance_->arm(arm_[side]), nodes.config[s.u],
                                                    nodes.config[s.v],
                                                    instance_->safety_margin().value(), 0));
   }
@@ -202,13 +284,13 @@ const StateSweep& ConflictRelation::sweep_on_demand(int arm, ArmState s) const {
 
 bool ConflictRelation::compute(ArmState a, ArmState b) const {
   tests_.fetch_add(1, std::memory_order_relaxed);
-  return sweeps_conflict(instance_->arm(0), sweep_on_demand(0, a), instance_->arm(1),
+  return sweeps_conflict(instance_->arm(arm_[0]), sweep_on_demand(0, a), instance_->arm(arm_[1]),
                          sweep_on_demand(1, b), instance_->safety_margin().value(),
                          options_.tolerance_mm);
 }
 
 bool ConflictRelation::conflict_unmemoized(ArmState a, ArmState b) const {
-  if (dense_) return conflict(a, b);
+  if (dense_ || never_) return conflict(a, b);
   // The monotone rule of conflict(): a move conflicts whenever one of its end poses does.
   return (!a.is_pose() && !b.is_pose() &&
           (conflict_unmemoized({a.u, a.u}, b) || conflict_unmemoized({a.v, a.v}, b) ||
@@ -218,31 +300,32 @@ bool ConflictRelation::conflict_unmemoized(ArmState a, ArmState b) const {
 
 void ConflictRelation::make_sweeps(int table_depth) {
   const double margin = instance_->safety_margin().value();
-  for (int arm = 0; arm < kArms; ++arm) {
-    const auto& nodes = instance_->nodes(arm);
-    auto& sweeps = sweeps_[arm];
-    sweeps.resize(count_[arm]);
+  for (int side = 0; side < 2; ++side) {
+    const auto& nodes = instance_->nodes(arm_[side]);
+    auto& sweeps = sweeps_[side];
+    sweeps.resize(count_[side]);
     for (const ArmState st : all_states(nodes.size()))
-      sweeps[state_index(st)] = make_sweep(instance_->arm(arm), nodes.config[st.u],
+      sweeps[state_index(st)] = make_sweep(instance_->arm(arm_[side]), nodes.config[st.u],
                                            nodes.config[st.v], margin, table_depth);
   }
 }
 
-ConflictRelation::ConflictRelation(const Instance& instance, const ConflictOptions& options)
-    : ConflictRelation(instance, options, layout(instance, options)) {
+ConflictRelation::ConflictRelation(const Instance& instance, ArmPair pair,
+                                   const ConflictOptions& options)
+    : ConflictRelation(instance, pair, options, layout(instance, pair, options)) {
   if (dense_) build_dense();
 }
 
 std::unique_ptr<ConflictRelation> ConflictRelation::from_cached_bits(
-    const Instance& instance, const ConflictOptions& options, std::vector<std::uint64_t> bits,
-    double load_seconds) {
-  const Layout l = layout(instance, options);
+    const Instance& instance, ArmPair pair, const ConflictOptions& options,
+    std::vector<std::uint64_t> bits, double load_seconds) {
+  const Layout l = layout(instance, pair, options);
   if (!l.dense)
     throw std::invalid_argument("conflict relation: stored bits for a relation computed on demand");
   if (bits.size() != l.words())
     throw std::invalid_argument("conflict relation: " + std::to_string(bits.size()) +
                                 " stored words, expected " + std::to_string(l.words()));
-  std::unique_ptr<ConflictRelation> rel(new ConflictRelation(instance, options, l));
+  std::unique_ptr<ConflictRelation> rel(new ConflictRelation(instance, pair, options, l));
   rel->bits_ = std::move(bits);
   rel->build_seconds_ = load_seconds;
   return rel;
@@ -250,8 +333,8 @@ std::unique_ptr<ConflictRelation> ConflictRelation::from_cached_bits(
 
 bool ConflictRelation::compute(std::uint32_t ia, std::uint32_t ib) const {
   tests_.fetch_add(1, std::memory_order_relaxed);
-  return sweeps_conflict(instance_->arm(0), sweeps_[0][ia], instance_->arm(1), sweeps_[1][ib],
-                         instance_->safety_margin().value(), options_.tolerance_mm);
+  return sweeps_conflict(instance_->arm(arm_[0]), sweeps_[0][ia], instance_->arm(arm_[1]),
+                         sweeps_[1][ib], instance_->safety_margin().value(), options_.tolerance_mm);
 }
 
 void ConflictRelation::build_dense() {
@@ -266,8 +349,8 @@ void ConflictRelation::build_dense() {
   auto get = [&](std::uint32_t ia, std::uint32_t ib) {
     return bits_[ia * row_words_ + ib / 64] >> (ib % 64) & 1ULL;
   };
-  const int na = instance_->nodes(0).size();
-  const int nb = instance_->nodes(1).size();
+  const int na = instance_->nodes(arm_[0]).size();
+  const int nb = instance_->nodes(arm_[1]).size();
   const int threads = options_.threads > 0
                           ? options_.threads
                           : static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
@@ -336,6 +419,7 @@ bool ConflictRelation::conflict(ArmState a, ArmState b) const {
   const std::uint32_t ia = state_index(a);
   const std::uint32_t ib = state_index(b);
   if (dense_) return bits_[ia * row_words_ + ib / 64] >> (ib % 64) & 1ULL;
+  if (never_) return false;
   const std::size_t w = ib / 64;
   const std::uint64_t bit = 1ULL << (ib % 64);
   {
@@ -356,11 +440,11 @@ bool ConflictRelation::conflict(ArmState a, ArmState b) const {
   return c;
 }
 
-std::uint64_t ConflictRelation::cache_key(const Instance& instance,
+std::uint64_t ConflictRelation::cache_key(const Instance& instance, ArmPair pair,
                                           const ConflictOptions& options) {
   Hasher h;
   h.u64(kAlgorithmVersion).f64(options.tolerance_mm).f64(instance.safety_margin().value());
-  for (int a = 0; a < kArms; ++a) {
+  for (const int a : {pair.first, pair.second}) {
     const ArmModel& arm = instance.arm(a);
     h.f64(arm.base.x()).f64(arm.base.y()).f64(arm.link1.value()).f64(arm.link2.value());
     for (const double r : radii(arm)) h.f64(r);

@@ -1,8 +1,9 @@
 #pragma once
-// The shadow-space conflict relation (model.md section 3) between the states of arm A and
-// the states of arm B. A state is a pose (standing at node u) or a move between nodes u
-// and v; a move's shadow is the union of the arm's shapes along the straight joint-space
-// path, the same in both directions, so states are unordered node pairs.
+// The shadow-space conflict relation (model.md section 3) between the states of two arms of a
+// cell, the pair's first arm ("side A", the lower index) and its second ("side B"); a K-arm
+// cell has one per pair (model/cell_conflicts.hpp). A state is a pose (standing at node u) or a
+// move between nodes u and v; a move's shadow is the union of the arm's shapes along the straight
+// joint-space path, the same in both directions, so states are unordered node pairs.
 //
 // Guarantee (the "proven cover"): `conflict(a, b)` is true whenever the true shadows
 // intersect, and false whenever they are more than `tolerance` apart. Between those the
@@ -26,6 +27,13 @@
 #include "model/instance.hpp"
 
 namespace duet {
+
+// Two arms of a cell, first < second: the sides A and B of their relation.
+struct ArmPair {
+  int first = 0;
+  int second = 1;
+  friend bool operator==(ArmPair, ArmPair) = default;
+};
 
 struct ConflictOptions {
   double tolerance_mm = 1.0;  // reported conflicts are at most this far apart
@@ -84,31 +92,55 @@ bool sweeps_conflict(const ArmModel& arm_a, const StateSweep& a, const ArmModel&
                      const StateSweep& b, double margin, double tolerance,
                      ConflictWitness* witness = nullptr);
 
+// Whether any shape of arm `pair.first` can ever come within the tolerance of any shape of
+// arm `pair.second`, over every configuration of their joint-space paths (each lies in the box
+// spanned by the arm's node configurations). False is a proof that no two states of the pair
+// conflict: a branch and bound over the two boxes discards box pairs whose centre shapes are
+// farther apart than the radii, the margin and the boxes' speed bounds (as the pair test does).
+bool shadows_can_meet(const Instance& instance, ArmPair pair, const ConflictOptions& options);
+
 // Immutable once made: built by the constructor or, for the disk cache, made from stored bits
 // by from_cached_bits (only the on-demand memo changes later, behind a mutex).
 class ConflictRelation {
  public:
-  // Builds the relation: dense (every pair precomputed in parallel) when the pair count
-  // is at most options.dense_limit, otherwise on demand (memoized). Throws
-  // std::invalid_argument unless the tolerance is a finite number > 0.
-  ConflictRelation(const Instance& instance, const ConflictOptions& options);
+  // Builds the relation of the pair (of A and B in a two-arm cell): dense (every pair of states
+  // precomputed in parallel) when the pair count is at most options.dense_limit, otherwise on
+  // demand (memoized). Throws UsageError unless the tolerance is a finite number > 0.
+  ConflictRelation(const Instance& instance, ArmPair pair, const ConflictOptions& options);
+  ConflictRelation(const Instance& instance, const ConflictOptions& options)
+      : ConflictRelation(instance, ArmPair{0, 1}, options) {}
 
-  // The sizes the relation of `instance` has under `options`, without testing a pair: dense or
-  // on demand, states per arm, words per row of dense bits. Throws as the constructor does.
+  // The relation of a pair whose shadows never meet (shadows_can_meet() false): every answer is
+  // false, no pair of states is tested, nothing is stored.
+  [[nodiscard]] static std::unique_ptr<ConflictRelation> disjoint(const Instance& instance,
+                                                                  ArmPair pair,
+                                                                  const ConflictOptions& options);
+
+  // The sizes the relation of the pair has under `options`, without testing a pair of states:
+  // dense or on demand, states per side, words per row of dense bits. Throws as the constructor.
   struct Layout {
     bool dense = true;
-    std::array<std::uint32_t, kArms> states{};
+    std::array<std::uint32_t, 2> states{};  // sides A and B
     std::size_t row_words = 0;
     [[nodiscard]] std::size_t words() const { return row_words * states[0]; }  // dense bits
   };
-  [[nodiscard]] static Layout layout(const Instance& instance, const ConflictOptions& options);
+  [[nodiscard]] static Layout layout(const Instance& instance, ArmPair pair,
+                                     const ConflictOptions& options);
+  [[nodiscard]] static Layout layout(const Instance& instance, const ConflictOptions& options) {
+    return layout(instance, ArmPair{0, 1}, options);
+  }
 
   // The dense relation from bits stored earlier (the disk cache, which checks them against
   // cache_key): `load_seconds` becomes build_seconds(). Throws std::invalid_argument unless the
   // layout is dense and `bits` has layout().words() words.
   [[nodiscard]] static std::unique_ptr<ConflictRelation> from_cached_bits(
+      const Instance& instance, ArmPair pair, const ConflictOptions& options,
+      std::vector<std::uint64_t> bits, double load_seconds);
+  [[nodiscard]] static std::unique_ptr<ConflictRelation> from_cached_bits(
       const Instance& instance, const ConflictOptions& options, std::vector<std::uint64_t> bits,
-      double load_seconds);
+      double load_seconds) {
+    return from_cached_bits(instance, ArmPair{0, 1}, options, std::move(bits), load_seconds);
+  }
 
   [[nodiscard]] bool conflict(ArmState a, ArmState b) const;
   // The same answer as conflict(), without the on-demand memo: for one-off look-ups spread over
@@ -123,17 +155,27 @@ class ConflictRelation {
     return (row[ib / 64] >> (ib % 64) & 1ULL) != 0;
   }
   [[nodiscard]] bool dense() const { return dense_; }
-  [[nodiscard]] std::uint32_t states(int arm) const { return count_[arm]; }
+  // Made by disjoint(): the two arms can never touch.
+  [[nodiscard]] bool never() const { return never_; }
+  [[nodiscard]] ArmPair arms() const { return pair_; }
+  // States of side 0 (A, the pair's first arm) or 1 (B, its second).
+  [[nodiscard]] std::uint32_t states(int side) const { return count_[side]; }
   [[nodiscard]] double tolerance() const { return options_.tolerance_mm; }
   // Seconds spent on the sweeps and, when dense, the full relation (or the cache load).
   [[nodiscard]] double build_seconds() const { return build_seconds_; }
   // Pair tests run so far (build plus on-demand), for statistics.
   [[nodiscard]] std::uint64_t pair_tests() const { return tests_.load(); }
 
-  // Key of everything the relation depends on (geometry, node configurations, margin,
-  // tolerance, algorithm version), for the disk cache.
-  [[nodiscard]] static std::uint64_t cache_key(const Instance& instance,
+  // Key of everything the relation depends on (the pair's two arms: geometry, node
+  // configurations; margin, tolerance, algorithm version), for the disk cache: a pair's key
+  // does not change when another arm of the cell does. For A and B of a two-arm cell it is the
+  // key earlier versions used.
+  [[nodiscard]] static std::uint64_t cache_key(const Instance& instance, ArmPair pair,
                                                const ConflictOptions& options);
+  [[nodiscard]] static std::uint64_t cache_key(const Instance& instance,
+                                               const ConflictOptions& options) {
+    return cache_key(instance, ArmPair{0, 1}, options);
+  }
 
   // Raw dense bits (row per A state, `row_words()` words a row) for the cache.
   [[nodiscard]] const std::vector<std::uint64_t>& bits() const { return bits_; }
@@ -141,22 +183,26 @@ class ConflictRelation {
 
  private:
   // Sizes, and the sweeps when on demand; the dense bits are left to the caller.
-  ConflictRelation(const Instance& instance, const ConflictOptions& options, const Layout& layout);
+  ConflictRelation(const Instance& instance, ArmPair pair, const ConflictOptions& options,
+                   const Layout& layout);
   void build_dense();
   bool compute(std::uint32_t ia, std::uint32_t ib) const;  // dense build: sweeps_ made
   bool compute(ArmState a, ArmState b) const;              // on demand: sweeps made on use
-  const StateSweep& sweep_on_demand(int arm, ArmState s) const;
+  const StateSweep& sweep_on_demand(int side, ArmState s) const;
   void make_sweeps(int table_depth);
 
   const Instance* instance_;
+  ArmPair pair_;
+  std::array<int, 2> arm_{};  // the instance's arm of each side
   ConflictOptions options_;
-  std::array<std::uint32_t, kArms> count_{};
-  std::array<std::vector<StateSweep>, kArms> sweeps_;  // during the dense build only
+  std::array<std::uint32_t, 2> count_{};
+  std::array<std::vector<StateSweep>, 2> sweeps_;  // during the dense build only
   // On demand, a state's sweep is made at its first pair test: a 3 000-task cell has millions
   // of states, and making every sweep up front took longer than a search's whole time limit.
   mutable std::mutex sweep_mutex_;
-  mutable std::array<std::vector<std::unique_ptr<StateSweep>>, kArms> lazy_sweeps_;
+  mutable std::array<std::vector<std::unique_ptr<StateSweep>>, 2> lazy_sweeps_;
   bool dense_ = true;
+  bool never_ = false;
   std::size_t row_words_ = 0;
   std::vector<std::uint64_t> bits_;
   double build_seconds_ = 0.0;

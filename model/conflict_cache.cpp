@@ -107,31 +107,74 @@ const char* to_string(CacheOutcome c) {
   return "disabled";
 }
 
-LoadedRelation load_or_build_relation(const Instance& instance, const ConflictOptions& options,
-                                      const CacheOptions& cache) {
+LoadedRelation load_or_build_relation(const Instance& instance, ArmPair pair,
+                                      const ConflictOptions& options, const CacheOptions& cache) {
   LoadedRelation out;
   const auto start = std::chrono::steady_clock::now();
-  const ConflictRelation::Layout layout = ConflictRelation::layout(instance, options);
+  const ConflictRelation::Layout layout = ConflictRelation::layout(instance, pair, options);
   if (!layout.dense || cache.directory.empty()) {
-    out.relation = std::make_unique<ConflictRelation>(instance, options);
+    out.relation = std::make_unique<ConflictRelation>(instance, pair, options);
     return out;
   }
-  const std::uint64_t key = ConflictRelation::cache_key(instance, options);
+  const std::uint64_t key = ConflictRelation::cache_key(instance, pair, options);
   out.cache_file = relation_cache_file(cache.directory, key);
   std::vector<std::uint64_t> bits;
   const std::string problem = read_cache(out.cache_file, layout, key, bits);
   if (problem.empty()) {
     out.relation = ConflictRelation::from_cached_bits(
-        instance, options, std::move(bits),
+        instance, pair, options, std::move(bits),
         std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count());
     out.cache = CacheOutcome::Hit;
     return out;
   }
   out.cache = problem == "missing" ? CacheOutcome::Miss : CacheOutcome::Rebuilt;
   if (problem != "missing") out.cache_problem = problem;
-  out.relation = std::make_unique<ConflictRelation>(instance, options);
+  out.relation = std::make_unique<ConflictRelation>(instance, pair, options);
   write_cache(out.cache_file, *out.relation, key);
   return out;
+}
+
+CacheOutcome LoadedCell::cache() const {
+  CacheOutcome c = CacheOutcome::Disabled;
+  for (const PairLoad& p : pairs) {
+    if (p.cache == CacheOutcome::Rebuilt || p.cache == CacheOutcome::Miss)
+      c = c == CacheOutcome::Rebuilt ? c : p.cache;
+    else if (p.cache == CacheOutcome::Hit && c == CacheOutcome::Disabled)
+      c = CacheOutcome::Hit;
+  }
+  return c;
+}
+
+LoadedCell load_or_build_cell(const Instance& instance, const ConflictOptions& options,
+                              const CacheOptions& cache) {
+  LoadedCell out;
+  std::vector<std::unique_ptr<ConflictRelation>> relations;
+  for (const ArmPair pair : pairs_of(instance.num_arms())) {
+    PairLoad load;
+    load.arms = pair;
+    // A two-arm cell always has its one relation built (as before K arms); in a larger cell
+    // a pair that cannot meet costs nothing.
+    load.can_meet = instance.num_arms() == 2 || shadows_can_meet(instance, pair, options);
+    if (load.can_meet) {
+      LoadedRelation r = load_or_build_relation(instance, pair, options, cache);
+      load.cache = r.cache;
+      load.cache_file = r.cache_file;
+      load.cache_problem = r.cache_problem;
+      relations.push_back(std::move(r.relation));
+    } else {
+      relations.push_back(ConflictRelation::disjoint(instance, pair, options));
+    }
+    out.pairs.push_back(std::move(load));
+  }
+  out.conflicts = std::make_unique<CellConflicts>(instance, std::move(relations));
+  return out;
+}
+
+LoadedCell load_cell(const Instance& instance, const RelationOptions& options) {
+  validate_options(options);
+  CacheOptions cache;
+  if (!options.no_cache) cache.directory = options.cache_dir;
+  return load_or_build_cell(instance, options.conflict, cache);
 }
 
 LoadedRelation load_relation(const Instance& instance, const RelationOptions& options) {

@@ -8,6 +8,7 @@
 #include <optional>
 #include <string>
 
+#include "model/cell_conflicts.hpp"
 #include "model/conflict.hpp"
 #include "model/options.hpp"
 
@@ -43,10 +44,34 @@ struct LoadedRelation {
   std::string cache_problem;  // why a present cache file was rejected
 };
 
-// Loads the dense relation from the cache or builds (and stores) it. On-demand relations
-// (too large to precompute) are never cached.
-LoadedRelation load_or_build_relation(const Instance& instance, const ConflictOptions& options,
-                                      const CacheOptions& cache);
+// Loads the dense relation of a pair from the cache or builds (and stores) it. On-demand
+// relations (too large to precompute) are never cached.
+LoadedRelation load_or_build_relation(const Instance& instance, ArmPair pair,
+                                      const ConflictOptions& options, const CacheOptions& cache);
+inline LoadedRelation load_or_build_relation(const Instance& instance,
+                                             const ConflictOptions& options,
+                                             const CacheOptions& cache) {
+  return load_or_build_relation(instance, ArmPair{0, 1}, options, cache);
+}
+
+// Every pair's relation of a cell: each pair whose arms can meet from its own cache file (keyed
+// by that pair alone), the others disjoint.
+struct PairLoad {
+  ArmPair arms;
+  bool can_meet = true;
+  CacheOutcome cache = CacheOutcome::Disabled;
+  std::string cache_file;
+  std::string cache_problem;
+};
+struct LoadedCell {
+  std::unique_ptr<CellConflicts> conflicts;
+  std::vector<PairLoad> pairs;  // in pair_index order
+  // One word for a log line: "hit" when every cached pair hit, "miss"/"rebuilt" when any
+  // missed or was rebuilt, "disabled" without a cache.
+  [[nodiscard]] CacheOutcome cache() const;
+};
+LoadedCell load_or_build_cell(const Instance& instance, const ConflictOptions& options,
+                              const CacheOptions& cache);
 
 // How a command obtains its relation: the conflict options and where the cache lives.
 struct RelationOptions {
@@ -68,7 +93,9 @@ struct RelationOptions {
   }
 };
 
-// load_or_build_relation with the cache folder unless `no_cache`.
+// load_or_build_relation (A and B) with the cache folder unless `no_cache`.
 LoadedRelation load_relation(const Instance& instance, const RelationOptions& options);
+// load_or_build_cell with the cache folder unless `no_cache`.
+LoadedCell load_cell(const Instance& instance, const RelationOptions& options);
 
 }  // namespace duet

@@ -42,8 +42,8 @@ ArmState random_state(Rng& rng, int nodes, bool pose) {
 std::array<PairDensity, 4> conflict_densities(const Instance& instance,
                                               const ConflictRelation& relation,
                                               std::uint64_t samples_per_type, std::uint64_t seed) {
-  const int na = instance.nodes(0).size();
-  const int nb = instance.nodes(1).size();
+  const int na = instance.nodes(relation.arms().first).size();
+  const int nb = instance.nodes(relation.arms().second).size();
   const auto poses = [](int n) { return static_cast<std::uint64_t>(n); };
   const auto moves = [](int n) { return static_cast<std::uint64_t>(n) * (n - 1) / 2; };
   std::array<PairDensity, 4> out;
@@ -51,6 +51,10 @@ std::array<PairDensity, 4> conflict_densities(const Instance& instance,
   out[1].pairs = poses(na) * moves(nb);
   out[2].pairs = moves(na) * poses(nb);
   out[3].pairs = moves(na) * moves(nb);
+  if (relation.never()) {  // arms that cannot meet: no pair conflicts, known without a test
+    for (auto& d : out) d.tested = d.pairs, d.exact = true;
+    return out;
+  }
   if (relation.dense()) {
     const auto a_states = all_states(na);
     const auto b_states = all_states(nb);

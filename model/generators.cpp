@@ -3,6 +3,7 @@
 #include "model/errors.hpp"
 #include "model/limits.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <stdexcept>
 #include <string>
@@ -11,9 +12,9 @@
 
 namespace duet {
 
-std::array<ArmModel, kArms> paper102_arms() {
-  std::array<ArmModel, kArms> arms;
-  for (int a = 0; a < kArms; ++a) {
+std::vector<ArmModel> paper102_arms() {
+  std::vector<ArmModel> arms(2);
+  for (int a = 0; a < 2; ++a) {
     ArmModel& m = arms[a];
     m.base = {a == 0 ? -300.0 : 300.0, 0.0};
     m.link1 = Millimetres(400.0);
@@ -35,9 +36,103 @@ std::array<ArmModel, kArms> paper102_arms() {
 }
 
 namespace {
-std::array<std::optional<Vec2>, kArms> paper102_home_points() {
-  return {Vec2(-650.0, 100.0), Vec2(650.0, 100.0)};
+
+// An arm with its home at tool point `home`; throws if out of reach (a generator bug).
+CellArm with_home(std::string name, ArmModel m, Vec2 home) {
+  const auto q = inverse(m, home);
+  if (!q) throw std::logic_error("generator: home of arm " + name + " out of reach");
+  m.home = *q;
+  return {std::move(name), m, home};
 }
+
+std::vector<CellArm> paper102_cell_arms() {
+  const auto models = paper102_arms();
+  return {{"A", models[0], Vec2(-650.0, 100.0)}, {"B", models[1], Vec2(650.0, 100.0)}};
+}
+
+void check_counts(int arms, int count, double restricted, int min_arms, int max_arms) {
+  if (arms < min_arms || arms > max_arms)
+    throw UsageError("--arms", "must be in [" + std::to_string(min_arms) + ", " +
+                                   std::to_string(max_arms) + "]");
+  if (count < 1) throw UsageError("--tasks", "must be >= 1");
+  if (count > limits::kMaxTasks)
+    throw UsageError("--tasks", "must be at most " + std::to_string(limits::kMaxTasks) +
+                                    " (the instance limit)");
+  if (!(restricted >= 0.0 && restricted <= 1.0))
+    throw UsageError("--restricted", "must be in [0, 1]");
+}
+
+// Draws `count` task points uniformly from [x0, x1] x [y0, y1] (rounded to 0.1 mm, so that
+// the file shows what was drawn), keeping a point only when some arm may serve it: `may(a, p)`
+// says whether arm a is eligible, and an eligible arm serves p when it reaches p with a pose
+// that clears every other arm's base disc (such a pose could never be taken). Then
+// `restricted` of the tasks (random_cell: of all tasks; shared_only: of those with two or more
+// arms) are given to one of their arms, chosen at random.
+template <class May>
+std::vector<Task> draw_tasks(const std::vector<CellArm>& arms, int count, std::uint64_t seed,
+                             double restricted, double x0, double x1, double y0, double y1,
+                             const May& may, bool shared_only) {
+  Rng rng(seed);
+  std::vector<Task> tasks;
+  std::vector<std::vector<int>> reach;
+  while (static_cast<int>(tasks.size()) < count) {
+    const Vec2 p(std::round(rng.uniform(x0, x1) * 10.0) / 10.0,
+                 std::round(rng.uniform(y0, y1) * 10.0) / 10.0);
+    std::vector<int> reaches;
+    bool clear = true;
+    for (std::size_t a = 0; a < arms.size(); ++a) {
+      if (!may(static_cast<int>(a), p)) continue;
+      const auto q = inverse(arms[a].model, p);
+      if (!q) continue;
+      reaches.push_back(static_cast<int>(a));
+      const auto mine = shapes(arms[a].model, *q, 0.0);
+      for (std::size_t b = 0; b < arms.size(); ++b) {
+        if (b == a) continue;
+        const ArmModel& o = arms[b].model;
+        const Capsule other_base{o.base, o.base, o.base_radius.value()};
+        for (const auto& c : mine) clear = clear && clearance(c, other_base) > 0.0;
+      }
+    }
+    if (reaches.empty() || !clear) continue;
+    Task t;
+    t.id = static_cast<int>(tasks.size());
+    t.point = p;
+    // The eligible arms (an eligible arm that does not reach the point serves nothing there).
+    t.allowed = ArmSet::none();
+    for (std::size_t a = 0; a < arms.size(); ++a)
+      if (may(static_cast<int>(a), p)) t.allowed.set(static_cast<int>(a));
+    tasks.push_back(t);
+    reach.push_back(std::move(reaches));
+  }
+  std::vector<int> pool;
+  for (int i = 0; i < count; ++i)
+    if (!shared_only || reach[i].size() > 1) pool.push_back(i);
+  const auto restricted_count =
+      static_cast<int>(std::lround(restricted * static_cast<double>(pool.size())));
+  rng.shuffle(pool.begin(), pool.end());
+  for (int k = 0; k < restricted_count; ++k) {
+    const auto& r = reach[pool[k]];
+    const int arm = r.size() > 1 ? r[rng.index(static_cast<int>(r.size()))] : r[0];
+    tasks[pool[k]].allowed = ArmSet::only(arm);
+  }
+  return tasks;
+}
+
+std::string cell_name(std::string stem, int count, std::uint64_t seed, double restricted) {
+  stem += std::to_string(count) + "-s" + std::to_string(seed);
+  if (restricted > 0.0) stem += "-r" + std::to_string(restricted).substr(0, 4);
+  return stem;
+}
+
+// paper102's arm A turned by `turn` radians about its base and moved to `base`.
+ArmModel turned_a(Vec2 base, double turn) {
+  ArmModel m = paper102_arms()[0];
+  m.base = base;
+  const double deg = to_degrees(Radians(turn));
+  m.limits[0] = {degrees(0.0 + deg), degrees(240.0 + deg)};
+  return m;
+}
+
 }  // namespace
 
 Instance paper102() {
@@ -49,55 +144,73 @@ Instance paper102() {
       t.point = {-640.0 + 80.0 * i, 250.0 + 80.0 * j};
       tasks.push_back(t);
     }
-  return {"paper102",       paper102_arms(),  paper102_home_points(),
-          std::move(tasks), Millimetres(0.0), true};
+  return {"paper102", paper102_cell_arms(), std::move(tasks), Millimetres(0.0), true};
 }
 
 Instance random_cell(int count, std::uint64_t seed, double restricted) {
-  if (count < 1) throw UsageError("--tasks", "must be >= 1");
-  if (count > limits::kMaxTasks)
-    throw UsageError("--tasks", "must be at most " + std::to_string(limits::kMaxTasks) +
-                                    " (the instance limit)");
-  if (!(restricted >= 0.0 && restricted <= 1.0))
-    throw UsageError("--restricted", "must be in [0, 1]");
-  const auto arms = paper102_arms();
-  Rng rng(seed);
-  std::vector<Task> tasks;
-  std::vector<std::array<bool, kArms>> reach;
-  while (static_cast<int>(tasks.size()) < count) {
-    // Rounded to 0.1 mm so that the file shows what the generator drew.
-    const Vec2 p(std::round(rng.uniform(-1050.0, 1050.0) * 10.0) / 10.0,
-                 std::round(rng.uniform(150.0, 750.0) * 10.0) / 10.0);
-    std::array<bool, kArms> reaches{false, false};
-    bool clear = true;
-    for (int a = 0; a < kArms; ++a) {
-      const auto q = inverse(arms[a], p);
-      if (!q) continue;
-      reaches[a] = true;
-      const auto mine = shapes(arms[a], *q, 0.0);
-      const Capsule other_base{arms[1 - a].base, arms[1 - a].base, arms[1 - a].base_radius.value()};
-      for (const auto& c : mine) clear = clear && clearance(c, other_base) > 0.0;
+  check_counts(2, count, restricted, 2, 2);
+  const auto arms = paper102_cell_arms();
+  auto tasks = draw_tasks(
+      arms, count, seed, restricted, -1050.0, 1050.0, 150.0, 750.0,
+      [](int, const Vec2&) { return true; }, false);
+  // Two arms: every task is open to both unless restricted (the file lists no "arms").
+  return {cell_name("random", count, seed, restricted), arms, std::move(tasks), Millimetres(0.0),
+          true};
+}
+
+Instance line_cell(int count_arms, int count, std::uint64_t seed, double restricted) {
+  check_counts(count_arms, count, restricted, 2, kMaxArms);
+  const auto paper = paper102_arms();
+  std::vector<CellArm> arms;
+  const double first = -300.0 * (count_arms - 1);
+  for (int k = 0; k < count_arms; ++k) {
+    const Vec2 base(first + 600.0 * k, 0.0);
+    if (k == 0 || k == count_arms - 1) {
+      ArmModel m = paper[k == 0 ? 0 : 1];
+      m.base = base;
+      arms.push_back(
+          with_home(default_arm_name(k), m, base + Vec2(k == 0 ? -350.0 : 350.0, 100.0)));
+    } else {
+      ArmModel m = paper[0];
+      m.base = base;
+      m.limits[0] = {degrees(-60.0), degrees(240.0)};
+      arms.push_back(with_home(default_arm_name(k), m, base + Vec2(0.0, -400.0)));
     }
-    if (!(reaches[0] || reaches[1]) || !clear) continue;
-    Task t;
-    t.id = static_cast<int>(tasks.size());
-    t.point = p;
-    tasks.push_back(t);
-    reach.push_back(reaches);
   }
-  const auto restricted_count = static_cast<int>(std::lround(restricted * count));
-  std::vector<int> order(static_cast<std::size_t>(count));
-  for (int i = 0; i < count; ++i) order[i] = i;
-  rng.shuffle(order.begin(), order.end());
-  for (int k = 0; k < restricted_count; ++k) {
-    Task& t = tasks[order[k]];
-    const auto& r = reach[order[k]];
-    const int arm = r[0] && r[1] ? rng.index(2) : (r[0] ? 0 : 1);
-    t.allowed = {arm == 0, arm == 1};
+  const double last = -first;
+  auto tasks = draw_tasks(
+      arms, count, seed, restricted, first - 340.0, last + 340.0, 250.0, 650.0,
+      [&](int a, const Vec2& p) { return std::abs(p.x() - arms[a].model.base.x()) <= 450.0; },
+      true);
+  return {cell_name("line" + std::to_string(count_arms) + "-", count, seed, restricted),
+          std::move(arms), std::move(tasks), Millimetres(0.0), true};
+}
+
+Instance table_cell(int count_arms, int count, std::uint64_t seed, double restricted) {
+  check_counts(count_arms, count, restricted, 4, 4);
+  std::vector<CellArm> arms;
+  for (int k = 0; k < 4; ++k) {
+    // Arm k sits on side k (counterclockwise from the bottom) and faces the centre.
+    const double facing = kPi / 2.0 + k * kPi / 2.0;
+    const Vec2 out(std::cos(facing), std::sin(facing));  // towards the centre
+    const Vec2 base = -650.0 * out;
+    const double turn = facing - kPi / 2.0;
+    // paper102's A home, (-350, 100) from its base when facing +y, turned alike.
+    const Vec2 home = base + Vec2(-350.0 * std::cos(turn) - 100.0 * std::sin(turn),
+                                  -350.0 * std::sin(turn) + 100.0 * std::cos(turn));
+    arms.push_back(
+        with_home(default_arm_name(k), turned_a(base, turn),
+                  Vec2(std::round(home.x() * 10.0) / 10.0, std::round(home.y() * 10.0) / 10.0)));
   }
-  std::string name = "random" + std::to_string(count) + "-s" + std::to_string(seed);
-  if (restricted > 0.0) name += "-r" + std::to_string(restricted).substr(0, 4);
-  return {name, arms, paper102_home_points(), std::move(tasks), Millimetres(0.0), true};
+  // An arm may serve a task no more than 150 mm farther from its base than the nearest base.
+  auto near = [&](int a, const Vec2& p) {
+    double nearest = 1e300;
+    for (const CellArm& arm : arms) nearest = std::min(nearest, (p - arm.model.base).norm());
+    return (p - arms[a].model.base).norm() <= nearest + 150.0;
+  };
+  auto tasks = draw_tasks(arms, count, seed, restricted, -450.0, 450.0, -450.0, 450.0, near, true);
+  return {cell_name("table4-", count, seed, restricted), std::move(arms), std::move(tasks),
+          Millimetres(0.0), true};
 }
 
 }  // namespace duet

@@ -1,14 +1,16 @@
 #pragma once
-// Instance generators: the default paper102 cell (model.md section 6) and random cells
-// of the same arms for scaling studies.
+// Instance generators: the default paper102 cell (model.md section 6), random cells of the
+// same arms for scaling studies, and cells of K arms of the same geometry: in a row along a
+// board (`line`) or around a square table (`table`).
 #include <cstdint>
+#include <vector>
 
 #include "model/instance.hpp"
 
 namespace duet {
 
 // The two arms of paper102 (bases, links, radii, limits, dynamics, homes).
-std::array<ArmModel, kArms> paper102_arms();
+std::vector<ArmModel> paper102_arms();
 
 // model.md section 6, exactly.
 Instance paper102();
@@ -20,5 +22,25 @@ Instance paper102();
 // of the tasks, chosen at random, are given to one arm only, chosen at random among the
 // arms that reach it.
 Instance random_cell(int tasks, std::uint64_t seed, double restricted);
+
+// `arms` (2..kMaxArms) arms of paper102's geometry in a row, bases 600 mm apart on y = 0 (as
+// paper102's), named A, B, ...: the first is paper102's A and the last paper102's B (moved
+// along x); the arms between are A's kind (elbow negative, q1 in [-60, 240] deg) with their
+// home behind the base (tool at base + (0, -400) mm). `tasks` points are drawn uniformly from
+// the board in front, 250 <= y <= 650 mm and from 340 mm left of the first base to 340 mm
+// right of the last. A task may be served by each arm within 450 mm in x of it that reaches
+// it (and whose pose clears the other bases): next to a base only that arm, between two
+// neighbours both (their shared middle region, 300 mm wide); never two arms apart. Then
+// `restricted` (a fraction in [0, 1]) of the shared tasks, at random, go to one of the two.
+Instance line_cell(int arms, int tasks, std::uint64_t seed, double restricted);
+
+// Four arms of paper102's geometry around a square table of side 900 mm centred at the
+// origin, each base 650 mm from the centre facing it, in the middle of a side (A at the
+// bottom, then counterclockwise); each arm is paper102's A turned about its base (home at its
+// left, elbow negative). Tasks drawn uniformly from the table; an arm may serve a task it
+// reaches (clearing the other bases) no more than 150 mm farther from its base than the
+// nearest base is: each arm has its own side, neighbours share the bands between, and all
+// four the middle. Then `restricted` of the shared tasks go to one of their arms at random.
+Instance table_cell(int arms, int tasks, std::uint64_t seed, double restricted);
 
 }  // namespace duet

@@ -1,10 +1,13 @@
 #include "model/instance.hpp"
 
+#include <algorithm>
+#include <cctype>
 #include <cmath>
 #include <cstdint>
 #include <cstdio>
 #include <cstdlib>
 #include <fstream>
+#include <functional>
 #include <set>
 #include <sstream>
 
@@ -147,7 +150,9 @@ ArmModel parse_arm(const json& j, const std::string& path, std::optional<Vec2>& 
   return arm;
 }
 
-Task parse_task(const json& j, const std::string& path) {
+// `arm_of` maps an arm's name to its index, or -1.
+Task parse_task(const json& j, const std::string& path,
+                const std::function<int(const std::string&)>& arm_of) {
   check_keys(j, path, {"id", "x", "y", "work", "arms"});
   Task t;
   const auto& id = member(j, path, "id");
@@ -168,15 +173,12 @@ Task parse_task(const json& j, const std::string& path) {
   if (j.contains("arms")) {
     const auto& arms = j.at("arms");
     if (!arms.is_array() || arms.empty())
-      fail(path + ".arms", "expected a non-empty list of \"A\"/\"B\"");
-    t.allowed = {false, false};
+      fail(path + ".arms", "expected a non-empty list of arm names");
+    t.allowed = ArmSet::none();
     for (const auto& a : arms) {
-      if (a == "A")
-        t.allowed[0] = true;
-      else if (a == "B")
-        t.allowed[1] = true;
-      else
-        fail(path + ".arms", "unknown arm " + printable(a.dump(), 40));
+      const int k = a.is_string() ? arm_of(a.get<std::string>()) : -1;
+      if (k < 0) fail(path + ".arms", "unknown arm " + printable(a.dump(), 40));
+      t.allowed.set(k);
     }
   }
   return t;
@@ -246,15 +248,32 @@ json arm_json(const ArmModel& arm, const std::optional<Vec2>& home_point) {
 
 }  // namespace
 
-Instance::Instance(std::string name, std::array<ArmModel, kArms> arms,
-                   std::array<std::optional<Vec2>, kArms> home_points, std::vector<Task> tasks,
+std::string default_arm_name(int arm) {
+  return std::string(1, static_cast<char>('A' + arm));
+}
+
+Instance::Instance(std::string name, std::vector<CellArm> arms, std::vector<Task> tasks,
                    Millimetres margin, bool return_home)
     : name_(std::move(name)),
-      arms_(arms),
-      home_points_(home_points),
+      arms_(std::move(arms)),
       tasks_(std::move(tasks)),
       margin_(margin),
       return_home_(return_home) {
+  const int k = num_arms();
+  if (k < 2 || k > kMaxArms)
+    fail("arms",
+         "a cell has 2 to " + std::to_string(kMaxArms) + " arms (got " + std::to_string(k) + ")");
+  for (int a = 0; a < k; ++a) {
+    const std::string& n = arm_name(a);
+    // Names appear in flags (--arms A,C), fields ("arms.A.home") and figure labels.
+    const bool plain = !n.empty() && n.size() <= 32 && std::all_of(n.begin(), n.end(), [](char c) {
+      return std::isalnum(static_cast<unsigned char>(c)) || c == '_' || c == '-';
+    });
+    if (!plain)
+      fail("arms." + printable(n, 40), "an arm's name is 1 to 32 letters, digits, '_' or '-'");
+    if (a > 0 && !(arm_name(a - 1) < n))
+      fail("arms." + n, "arms must be given in the order of their names, each name once");
+  }
   if (!(margin_.value() >= 0.0 && margin_.value() <= limits::kMaxLength))
     fail("safety_margin", "must be in [0, " + limits::text(limits::kMaxLength) + "] mm");
   if (tasks_.empty()) fail("tasks", "no tasks");
@@ -262,28 +281,45 @@ Instance::Instance(std::string name, std::array<ArmModel, kArms> arms,
     fail("tasks", std::to_string(tasks_.size()) + " tasks, more than the limit of " +
                       std::to_string(limits::kMaxTasks));
   std::set<int> ids;
-  for (std::size_t t = 0; t < tasks_.size(); ++t)
+  for (std::size_t t = 0; t < tasks_.size(); ++t) {
     if (!ids.insert(tasks_[t].id).second)
       fail("tasks[" + std::to_string(t) + "].id",
            "duplicate task id " + std::to_string(tasks_[t].id));
-  for (int a = 0; a < kArms; ++a) {
-    if (!within_limits(arms_[a], arms_[a].home))
-      fail(std::string("arms.") + arm_name(a) + ".home", "outside the joint limits");
-    nodes_[a] = build_nodes(arms_[a], a, tasks_);
+    for (int a = k; a < 32; ++a) tasks_[t].allowed.set(a, false);  // only arms that exist
   }
-  for (std::size_t t = 0; t < tasks_.size(); ++t)
-    if (!serves(0, static_cast<int>(t)) && !serves(1, static_cast<int>(t))) {
+  nodes_.resize(static_cast<std::size_t>(k));
+  for (int a = 0; a < k; ++a) {
+    if (!within_limits(arm(a), arm(a).home))
+      fail("arms." + arm_name(a) + ".home", "outside the joint limits");
+    nodes_[static_cast<std::size_t>(a)] = build_nodes(arm(a), a, tasks_);
+  }
+  for (std::size_t t = 0; t < tasks_.size(); ++t) {
+    bool served = false;
+    for (int a = 0; a < k && !served; ++a) served = serves(a, static_cast<int>(t));
+    if (!served) {
       std::ostringstream os;
       os << "task id " << tasks_[t].id << " at (" << tasks_[t].point.x() << ", "
          << tasks_[t].point.y() << ") is reached by no allowed arm";
       fail("tasks[" + std::to_string(t) + "]", os.str());
     }
-  const auto ha = shapes(arms_[0], arms_[0].home, margin_.value());
-  const auto hb = shapes(arms_[1], arms_[1].home, margin_.value());
-  for (const auto& ca : ha)
-    for (const auto& cb : hb)
-      if (clearance(ca, cb) <= 0.0) fail("arms.B.home", "collides with arm A's home");
+  }
+  // Every arm rests at home while the others work: no two homes may touch.
+  for (int b = 1; b < k; ++b)
+    for (int a = 0; a < b; ++a) {
+      const auto ha = shapes(arm(a), arm(a).home, margin_.value());
+      const auto hb = shapes(arm(b), arm(b).home, margin_.value());
+      for (const auto& ca : ha)
+        for (const auto& cb : hb)
+          if (clearance(ca, cb) <= 0.0)
+            fail("arms." + arm_name(b) + ".home", "collides with arm " + arm_name(a) + "'s home");
+    }
   fingerprint_ = Hasher().str(to_json().dump()).digest();
+}
+
+int Instance::arm_index(const std::string& name) const {
+  for (int a = 0; a < num_arms(); ++a)
+    if (arm_name(a) == name) return a;
+  return -1;
 }
 
 Instance Instance::from_json(const json& j) {
@@ -298,13 +334,23 @@ Instance Instance::from_json(const json& j) {
       fail("name", "contains a control character (got \"" + printable(name, 60) + "\")");
   }
   const auto& arms = member(j, "", "arms");
-  check_keys(arms, "arms", {"A", "B"});
-  std::array<ArmModel, kArms> models;
-  std::array<std::optional<Vec2>, kArms> home_points;
-  for (int a = 0; a < kArms; ++a) {
-    const std::string key(1, arm_name(a));
-    models[a] = parse_arm(member(arms, "arms", key.c_str()), "arms." + key, home_points[a]);
+  if (!arms.is_object()) fail("arms", "expected an object of arms by name");
+  std::vector<CellArm> cell;
+  for (const auto& [key, value] : arms.items()) {  // sorted by name
+    if (cell.size() == static_cast<std::size_t>(kMaxArms))
+      fail("arms", "more than " + std::to_string(kMaxArms) + " arms");
+    CellArm arm;
+    arm.name = key;
+    const std::string shown = key.empty() ? "\"\"" : printable(key, 40);
+    arm.model = parse_arm(value, "arms." + shown, arm.home_point);
+    cell.push_back(std::move(arm));
   }
+  if (cell.size() < 2) fail("arms", "a cell has at least 2 arms");
+  const auto arm_of = [&](const std::string& n) {
+    for (std::size_t a = 0; a < cell.size(); ++a)
+      if (cell[a].name == n) return static_cast<int>(a);
+    return -1;
+  };
   Millimetres margin{0.0};
   if (j.contains("safety_margin"))
     margin = Millimetres(
@@ -321,8 +367,8 @@ Instance Instance::from_json(const json& j) {
                       std::to_string(limits::kMaxTasks));
   std::vector<Task> parsed;
   for (std::size_t t = 0; t < tasks.size(); ++t)
-    parsed.push_back(parse_task(tasks[t], "tasks[" + std::to_string(t) + "]"));
-  return {std::move(name), models, home_points, std::move(parsed), margin, return_home};
+    parsed.push_back(parse_task(tasks[t], "tasks[" + std::to_string(t) + "]", arm_of));
+  return {std::move(name), std::move(cell), std::move(parsed), margin, return_home};
 }
 
 Instance Instance::from_text(const std::string& text) {
@@ -346,15 +392,17 @@ json Instance::to_json() const {
   for (const auto& t : tasks_) {
     json jt = {{"id", t.id}, {"x", t.point.x()}, {"y", t.point.y()}};
     if (t.work.value() != 0.0) jt["work"] = t.work.value();
-    if (!(t.allowed[0] && t.allowed[1])) jt["arms"] = {t.allowed[0] ? "A" : "B"};
+    if (!t.allowed.covers(num_arms())) {
+      json names = json::array();
+      for (int a = 0; a < num_arms(); ++a)
+        if (t.allowed[a]) names.push_back(arm_name(a));
+      jt["arms"] = names;
+    }
     tasks.push_back(jt);
   }
-  json j = {
-      {"name", name_},
-      {"arms",
-       {{"A", arm_json(arms_[0], home_points_[0])}, {"B", arm_json(arms_[1], home_points_[1])}}},
-      {"return_home", return_home_},
-      {"tasks", tasks}};
+  json arms = json::object();
+  for (const CellArm& a : arms_) arms[a.name] = arm_json(a.model, a.home_point);
+  json j = {{"name", name_}, {"arms", arms}, {"return_home", return_home_}, {"tasks", tasks}};
   if (margin_.value() != 0.0) j["safety_margin"] = margin_.value();
   return j;
 }
@@ -392,8 +440,7 @@ int Instance::node_of_name(int arm, const json& name, const std::string& field) 
   const int t = task_index(static_cast<int>(id));
   if (t < 0) throw InputError(field, "no task with id " + std::to_string(id));
   if (!serves(arm, t))
-    throw InputError(
-        field, std::string("arm ") + arm_name(arm) + " cannot serve task id " + std::to_string(id));
+    throw InputError(field, "arm " + arm_name(arm) + " cannot serve task id " + std::to_string(id));
   return nodes_[arm].node_of_task[static_cast<std::size_t>(t)];
 }
 

@@ -1,7 +1,8 @@
 #pragma once
-// The cell instance (model.md sections 1, 6): two arms and their tasks. Immutable and
+// The cell instance (model.md sections 1, 6): K >= 2 named arms and their tasks. Immutable and
 // validated on construction; the derived per-arm data (IK of every node, travel-time
-// matrix) is computed once here so that no algorithm recomputes or mutates it.
+// matrix) is computed once here so that no algorithm recomputes or mutates it. Arms are
+// numbered 0..K-1 in the order of their names (a JSON object's keys, sorted): "A", "B", ...
 #include <array>
 #include <cstdint>
 #include <nlohmann/json.hpp>
@@ -15,17 +16,50 @@
 
 namespace duet {
 
-inline constexpr int kArms = 2;
-constexpr char arm_name(int a) {
-  return a == 0 ? 'A' : 'B';
-}
+// At most this many arms in a cell (ArmSet is a 32-bit mask; the relations grow as K^2).
+inline constexpr int kMaxArms = 16;
+
+// A set of arm indices 0..kMaxArms-1.
+class ArmSet {
+ public:
+  constexpr ArmSet() = default;
+  static constexpr ArmSet all() { return ArmSet(~std::uint32_t{0}); }
+  static constexpr ArmSet none() { return ArmSet(0); }
+  static constexpr ArmSet only(int a) { return ArmSet(std::uint32_t{1} << a); }
+  [[nodiscard]] constexpr bool operator[](int a) const { return (bits_ >> a & 1u) != 0; }
+  constexpr void set(int a, bool on = true) {
+    bits_ = on ? bits_ | std::uint32_t{1} << a : bits_ & ~(std::uint32_t{1} << a);
+  }
+  // Whether every one of the first `arms` arms is in the set.
+  [[nodiscard]] constexpr bool covers(int arms) const {
+    const std::uint32_t want = arms >= 32 ? ~std::uint32_t{0} : (std::uint32_t{1} << arms) - 1;
+    return (bits_ & want) == want;
+  }
+  [[nodiscard]] constexpr std::uint32_t bits() const { return bits_; }
+  friend constexpr bool operator==(ArmSet, ArmSet) = default;
+
+ private:
+  constexpr explicit ArmSet(std::uint32_t bits) : bits_(bits) {}
+  std::uint32_t bits_ = ~std::uint32_t{0};
+};
 
 struct Task {
   int id = 0;
   Vec2 point{0.0, 0.0};
   Seconds work{0.0};
-  std::array<bool, kArms> allowed{true, true};  // which arms may serve it
+  ArmSet allowed = ArmSet::all();  // which arms may serve it
 };
+
+// One arm as a file gives it: its name, its model, and its home as given (a tool point, or
+// none when given in joint angles, kept for to_json).
+struct CellArm {
+  std::string name;
+  ArmModel model;
+  std::optional<Vec2> home_point;
+};
+
+// The names a generator gives arms when none are chosen: "A", "B", ..., "P".
+std::string default_arm_name(int arm);
 
 // An arm's view of the instance: node 0 is home, nodes 1.. are the tasks this arm may
 // serve (allowed and reachable), in ascending task order.
@@ -52,10 +86,21 @@ class Instance {
   [[nodiscard]] nlohmann::json to_json() const;
 
   [[nodiscard]] const std::string& name() const { return name_; }
-  [[nodiscard]] const ArmModel& arm(int a) const { return arms_[a]; }
+  [[nodiscard]] int num_arms() const { return static_cast<int>(arms_.size()); }
+  [[nodiscard]] const ArmModel& arm(int a) const {
+    return arms_[static_cast<std::size_t>(a)].model;
+  }
+  // The arm's name in files and messages ("A", "B", ...).
+  [[nodiscard]] const std::string& arm_name(int a) const {
+    return arms_[static_cast<std::size_t>(a)].name;
+  }
+  // The arm with this name, or -1.
+  [[nodiscard]] int arm_index(const std::string& name) const;
   // The home as the file gave it: a tool point, or none when given in joint angles.
-  [[nodiscard]] const std::optional<Vec2>& home_point(int a) const { return home_points_[a]; }
-  [[nodiscard]] const ArmNodes& nodes(int a) const { return nodes_[a]; }
+  [[nodiscard]] const std::optional<Vec2>& home_point(int a) const {
+    return arms_[static_cast<std::size_t>(a)].home_point;
+  }
+  [[nodiscard]] const ArmNodes& nodes(int a) const { return nodes_[static_cast<std::size_t>(a)]; }
   [[nodiscard]] const std::vector<Task>& tasks() const { return tasks_; }
   [[nodiscard]] int num_tasks() const { return static_cast<int>(tasks_.size()); }
   [[nodiscard]] Millimetres safety_margin() const { return margin_; }
@@ -79,20 +124,18 @@ class Instance {
   // Stable hash of the whole instance (its canonical JSON), for plans and caches.
   [[nodiscard]] std::uint64_t fingerprint() const { return fingerprint_; }
 
-  // Builds from already-parsed parts (validates like from_json). `home_points` keeps
-  // how each home was given, for to_json.
-  Instance(std::string name, std::array<ArmModel, kArms> arms,
-           std::array<std::optional<Vec2>, kArms> home_points, std::vector<Task> tasks,
-           Millimetres margin, bool return_home);
+  // Builds from already-parsed parts (validates like from_json): 2..kMaxArms arms with
+  // distinct names, sorted by name here (the order files give).
+  Instance(std::string name, std::vector<CellArm> arms, std::vector<Task> tasks, Millimetres margin,
+           bool return_home);
 
  private:
   std::string name_;
-  std::array<ArmModel, kArms> arms_;
-  std::array<std::optional<Vec2>, kArms> home_points_;
+  std::vector<CellArm> arms_;
   std::vector<Task> tasks_;
   Millimetres margin_{0.0};
   bool return_home_ = true;
-  std::array<ArmNodes, kArms> nodes_;
+  std::vector<ArmNodes> nodes_;
   std::uint64_t fingerprint_ = 0;
 };
 

@@ -62,15 +62,19 @@ LayoutSpace::LayoutSpace(const Instance& today, LayoutVary vary, const LayoutReg
 }
 
 void LayoutSpace::init(const Instance& today, LayoutVary vary, const LayoutRegionDefaults& d) {
+  if (today.num_arms() != kLayoutArms)
+    throw UsageError("instance",
+                     "layout design places the two arms of a two-arm cell; this cell has " +
+                         std::to_string(today.num_arms()) + " arms");
   vary_ = vary;
-  for (int a = 0; a < kArms; ++a) given_base_[a] = today.arm(a).base;
+  for (int a = 0; a < kLayoutArms; ++a) given_base_[a] = today.arm(a).base;
   pivot_ = Vec2(0.0, 0.0);
   for (const Task& t : today.tasks()) pivot_ += t.point;
   pivot_ /= static_cast<double>(today.num_tasks());
   const double h = d.half_side_mm;
   if (vary == LayoutVary::Bases) {
-    for (int a = 0; a < kArms; ++a) {
-      const std::string arm(1, arm_name(a));
+    for (int a = 0; a < kLayoutArms; ++a) {
+      const std::string arm = default_arm_name(a);
       const Vec2 b = given_base_[a];
       const double y_hi = b.y() <= 0.0 ? std::min(b.y() + h, 0.0) : b.y() + h;
       names_.insert(names_.end(), {arm + ".x", arm + ".y", arm + ".mount_deg"});
@@ -142,7 +146,7 @@ Placement LayoutSpace::placement(const std::vector<double>& x) const {
   p.mount = {Radians(0.0), Radians(0.0)};
   p.pivot = pivot_;
   if (vary_ == LayoutVary::Bases) {
-    for (std::size_t a = 0; a < kArms; ++a) {
+    for (std::size_t a = 0; a < kLayoutArms; ++a) {
       p.base[a] = Vec2(x[3 * a], x[3 * a + 1]);
       p.mount[a] = Radians(x[3 * a + 2] * kRad);
     }
@@ -206,8 +210,8 @@ Instance apply_layout(const Instance& today, const LayoutSpace& space, const std
   json j = today.to_json();
   const Placement p = space.placement(x);
   if (space.vary() == LayoutVary::Bases) {
-    for (int a = 0; a < kArms; ++a) {
-      json& arm = j["arms"][std::string(1, arm_name(a))];
+    for (int a = 0; a < kLayoutArms; ++a) {
+      json& arm = j["arms"][default_arm_name(a)];
       const double turn_deg = x[3 * static_cast<std::size_t>(a) + 2];
       arm["base"] = {p.base[a].x(), p.base[a].y()};
       for (json& limit : arm["joint_limits_deg"][0]) limit = limit.get<double>() + turn_deg;

@@ -30,6 +30,9 @@ struct LayoutRange {
   [[nodiscard]] bool contains(double v) const { return lo <= v && v <= hi; }
 };
 
+// Layout design places the two arms of a two-arm cell (A and B); other cells are refused.
+inline constexpr int kLayoutArms = 2;
+
 // Defaults of the mounting region (papers/layout.md "Region").
 struct LayoutRegionDefaults {
   double half_side_mm = 400.0;   // each base (or the board's shift) within this of today's
@@ -39,11 +42,11 @@ struct LayoutRegionDefaults {
 
 // The geometry of one layout, derived from the variables.
 struct Placement {
-  std::array<Vec2, kArms> base;      // base points, mm
-  std::array<Radians, kArms> mount;  // turn of each arm's frame, relative to the instance
-  Vec2 shift{0.0, 0.0};              // board: shift of every task point, mm
-  Radians turn{0.0};                 // board: turn of every task point about `pivot`
-  Vec2 pivot{0.0, 0.0};              // the tasks' centroid in the instance as given
+  std::array<Vec2, kLayoutArms> base;      // base points, mm
+  std::array<Radians, kLayoutArms> mount;  // turn of each arm's frame, relative to the instance
+  Vec2 shift{0.0, 0.0};                    // board: shift of every task point, mm
+  Radians turn{0.0};                       // board: turn of every task point about `pivot`
+  Vec2 pivot{0.0, 0.0};                    // the tasks' centroid in the instance as given
   [[nodiscard]] Vec2 task_point(const Vec2& given) const;
 };
 
@@ -91,7 +94,7 @@ class LayoutSpace {
   std::vector<std::string> names_;
   std::vector<LayoutRange> ranges_;
   std::vector<double> today_;
-  std::array<Vec2, kArms> given_base_{};
+  std::array<Vec2, kLayoutArms> given_base_{};
   Vec2 pivot_{0.0, 0.0};
 };
 

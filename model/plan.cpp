@@ -6,12 +6,15 @@
 namespace duet {
 
 void validate_plan(const Instance& instance, const Plan& plan) {
+  if (plan.arms() != instance.num_arms())
+    throw PlanError("plan", std::to_string(plan.arms()) + " sequences for a cell of " +
+                                std::to_string(instance.num_arms()) + " arms");
   std::vector<int> seen(static_cast<std::size_t>(instance.num_tasks()), 0);
-  for (int a = 0; a < kArms; ++a)
+  for (int a = 0; a < plan.arms(); ++a)
     for (const int t : plan.tasks[a]) {
       if (t < 0 || t >= instance.num_tasks()) throw PlanError("plan", "task index out of range");
       if (!instance.serves(a, t))
-        throw PlanError("plan", std::string("arm ") + arm_name(a) + " cannot serve task id " +
+        throw PlanError("plan", "arm " + instance.arm_name(a) + " cannot serve task id " +
                                     std::to_string(instance.tasks()[t].id));
       ++seen[t];
     }
@@ -40,22 +43,28 @@ std::vector<Operation> operation_chain(const Instance& instance, int arm,
 }
 
 Schedule schedule_from_starts(const Instance& instance, const Plan& plan,
-                              const std::vector<double>& start_a,
-                              const std::vector<double>& start_b) {
-  Schedule s;
-  const std::array<const std::vector<double>*, kArms> starts{&start_a, &start_b};
-  for (int a = 0; a < kArms; ++a) {
+                              const std::vector<std::vector<double>>& starts) {
+  if (starts.size() != plan.tasks.size())
+    throw std::logic_error("schedule: wrong number of start-time lists");
+  Schedule s(plan.arms());
+  for (int a = 0; a < plan.arms(); ++a) {
     s.ops[a] = operation_chain(instance, a, plan.tasks[a]);
-    if (starts[a]->size() != s.ops[a].size())
+    if (starts[a].size() != s.ops[a].size())
       throw std::logic_error("schedule: wrong number of start times");
     for (std::size_t k = 0; k < s.ops[a].size(); ++k) {
       const double d = s.ops[a][k].end - s.ops[a][k].start;
-      s.ops[a][k].start = (*starts[a])[k];
-      s.ops[a][k].end = (*starts[a])[k] + d;
+      s.ops[a][k].start = starts[a][k];
+      s.ops[a][k].end = starts[a][k] + d;
       s.makespan = std::max(s.makespan, s.ops[a][k].end);
     }
   }
   return s;
+}
+
+Schedule schedule_from_starts(const Instance& instance, const Plan& plan,
+                              const std::vector<double>& start_a,
+                              const std::vector<double>& start_b) {
+  return schedule_from_starts(instance, plan, std::vector<std::vector<double>>{start_a, start_b});
 }
 
 }  // namespace duet

@@ -4,7 +4,6 @@
 // is a chain of operations: move to task 1, work at task 1 (only when its work time is > 0),
 // move to task 2, ..., move home. A schedule gives every operation its start and end.
 // Plan files: model/plan_file.hpp; a plan's timed-event problem: model/problem_builder.hpp.
-#include <array>
 #include <string>
 #include <vector>
 
@@ -14,12 +13,15 @@
 namespace duet {
 
 struct Plan {
-  std::array<std::vector<int>, kArms> tasks;  // task indices in visiting order
+  Plan() = default;
+  explicit Plan(int arms) : tasks(static_cast<std::size_t>(arms)) {}
+  std::vector<std::vector<int>> tasks;  // per arm: task indices in visiting order
+  [[nodiscard]] int arms() const { return static_cast<int>(tasks.size()); }
   bool operator==(const Plan&) const = default;
 };
 
-// Throws PlanError unless every task is in exactly one sequence, of an arm
-// that may serve it.
+// Throws PlanError unless the plan has one sequence per arm and every task is in exactly one
+// sequence, of an arm that may serve it.
 void validate_plan(const Instance& instance, const Plan& plan);
 
 enum class OpKind { Move, Work };
@@ -34,7 +36,9 @@ struct Operation {
 };
 
 struct Schedule {
-  std::array<std::vector<Operation>, kArms> ops;
+  Schedule() = default;
+  explicit Schedule(int arms) : ops(static_cast<std::size_t>(arms)) {}
+  std::vector<std::vector<Operation>> ops;  // per arm, in chain order
   double makespan = 0.0;
 };
 
@@ -42,7 +46,10 @@ struct Schedule {
 std::vector<Operation> operation_chain(const Instance& instance, int arm,
                                        const std::vector<int>& tasks);
 
-// The schedule of a plan given each operation's start time (1..n, 1..m in chain order).
+// The schedule of a plan given each operation's start time (per arm, in chain order).
+Schedule schedule_from_starts(const Instance& instance, const Plan& plan,
+                              const std::vector<std::vector<double>>& starts);
+// Two arms: A's starts 1..n and B's 1..m.
 Schedule schedule_from_starts(const Instance& instance, const Plan& plan,
                               const std::vector<double>& start_a,
                               const std::vector<double>& start_b);

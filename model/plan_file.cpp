@@ -7,6 +7,7 @@
 #include "model/hash.hpp"
 #include "model/json_input.hpp"
 #include "model/limits.hpp"
+#include "model/printable.hpp"
 
 namespace duet {
 namespace {
@@ -30,8 +31,8 @@ const nlohmann::json& at(const nlohmann::json& j, const char* key, const std::st
 
 nlohmann::json plan_to_json(const Instance& instance, const PlanFile& file) {
   nlohmann::json seq, sched;
-  for (int a = 0; a < kArms; ++a) {
-    const std::string arm(1, arm_name(a));
+  for (int a = 0; a < instance.num_arms(); ++a) {
+    const std::string& arm = instance.arm_name(a);
     nlohmann::json ids = nlohmann::json::array();
     for (const int t : file.plan.tasks[a]) ids.push_back(instance.tasks()[t].id);
     seq[arm] = ids;
@@ -60,8 +61,18 @@ PlanFile plan_from_json(const Instance& instance, const nlohmann::json& j) {
   if (!j.is_object()) throw PlanError("plan", "expected an object");
   const auto& seq = at(j, "sequences", "plan");
   const auto& sched = at(j, "schedule", "plan");
-  for (int a = 0; a < kArms; ++a) {
-    const std::string arm(1, arm_name(a));
+  // A sequence of an arm the cell does not have is a plan for another cell.
+  for (const auto* block : {&seq, &sched})
+    if (block->is_object())
+      for (const auto& [key, _] : block->items())
+        if (instance.arm_index(key) < 0)
+          throw PlanError(
+              std::string(block == &seq ? "sequences." : "schedule.") + printable(key, 40),
+              "the instance has no arm of this name");
+  f.plan = Plan(instance.num_arms());
+  f.schedule = Schedule(instance.num_arms());
+  for (int a = 0; a < instance.num_arms(); ++a) {
+    const std::string& arm = instance.arm_name(a);
     const auto& ids = at(seq, arm.c_str(), "sequences");
     if (!ids.is_array()) throw PlanError("sequences." + arm, "expected an array");
     for (std::size_t k = 0; k < ids.size(); ++k) {

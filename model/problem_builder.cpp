@@ -8,8 +8,8 @@ namespace duet {
 TimedEventBuilder::TimedEventBuilder(const Instance& instance, const ConflictRelation& relation)
     : instance_(&instance), relation_(&relation) {}
 
-TimedEventBuilder::Chain TimedEventBuilder::chain(int arm, const std::vector<int>& tasks) const {
-  const std::vector<Operation> ops = operation_chain(*instance_, arm, tasks);
+TimedEventBuilder::Chain TimedEventBuilder::chain(int side, const std::vector<int>& tasks) const {
+  const std::vector<Operation> ops = operation_chain(*instance_, arm_of(side), tasks);
   Chain c;
   c.points.push_back({0, 0});
   c.ops.push_back({0, 0});
@@ -29,14 +29,14 @@ bool TimedEventBuilder::conflict(int side, ArmState mine, ArmState other) const 
 }
 
 void TimedEventBuilder::set_base(const Plan& base) {
-  for (int side = 0; side < kArms; ++side) {
+  for (int side = 0; side < 2; ++side) {
     Rows& r = rows_[static_cast<std::size_t>(side)];
-    const auto& fixed = base.tasks[static_cast<std::size_t>(1 - side)];
+    const auto& fixed = base.tasks[static_cast<std::size_t>(arm_of(1 - side))];
     if (r.valid && r.fixed_tasks == fixed) continue;
     Chain next = chain(1 - side, fixed);
     if (r.slot.empty()) r.slot.assign(relation_->states(side), -1);
     if (r.valid) {
-      rebase(side, base.tasks[static_cast<std::size_t>(side)], std::move(next));
+      rebase(side, base.tasks[static_cast<std::size_t>(arm_of(side))], std::move(next));
     } else {
       r.fixed = std::move(next);
       r.words = (r.fixed.points.size() + 63) / 64;
@@ -134,12 +134,12 @@ void sort_by_a(std::vector<ConflictPair>& list, std::size_t points) {
 
 TimedEventProblem TimedEventBuilder::build(const Plan& plan) {
   int side = -1;
-  for (int k = 0; k < kArms && side < 0; ++k) {
+  for (int k = 0; k < 2 && side < 0; ++k) {
     const Rows& r = rows_[static_cast<std::size_t>(k)];
-    if (r.valid && r.fixed_tasks == plan.tasks[static_cast<std::size_t>(1 - k)]) side = k;
+    if (r.valid && r.fixed_tasks == plan.tasks[static_cast<std::size_t>(arm_of(1 - k))]) side = k;
   }
   if (side < 0) return timed_event_problem(*instance_, *relation_, plan);
-  const Chain mine = chain(side, plan.tasks[static_cast<std::size_t>(side)]);
+  const Chain mine = chain(side, plan.tasks[static_cast<std::size_t>(arm_of(side))]);
   const Rows& r = rows_[static_cast<std::size_t>(side)];
   TimedEventConflicts c;
   // Pairs are (A index, B index); `k` indexes this side's chain, `j` the fixed one.
@@ -171,8 +171,16 @@ TimedEventProblem TimedEventBuilder::build(const Plan& plan) {
 
 TimedEventProblem timed_event_problem(const Instance& instance, const ConflictRelation& relation,
                                       const Plan& plan) {
-  const auto ca = operation_chain(instance, 0, plan.tasks[0]);
-  const auto cb = operation_chain(instance, 1, plan.tasks[1]);
+  const ArmPair arms = relation.arms();
+  return timed_event_problem(instance, relation, plan.tasks[static_cast<std::size_t>(arms.first)],
+                             plan.tasks[static_cast<std::size_t>(arms.second)]);
+}
+
+TimedEventProblem timed_event_problem(const Instance& instance, const ConflictRelation& relation,
+                                      const std::vector<int>& tasks_a,
+                                      const std::vector<int>& tasks_b) {
+  const auto ca = operation_chain(instance, relation.arms().first, tasks_a);
+  const auto cb = operation_chain(instance, relation.arms().second, tasks_b);
   std::vector<double> a, b;
   for (const auto& op : ca) a.push_back(op.end - op.start);
   for (const auto& op : cb) b.push_back(op.end - op.start);

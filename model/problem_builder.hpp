@@ -18,11 +18,17 @@
 
 namespace duet {
 
-// The timed-event problem (papers/model.md 4a) of a plan: the chains' durations and every
-// conflict between their operations and points, looked up in the relation.
+// The timed-event problem (papers/model.md 4a) of a plan's two arms whose relation is given
+// (A and B of a two-arm cell): the chains' durations and every conflict between their
+// operations and points, looked up in the relation. Chain A is the pair's first arm.
 TimedEventProblem timed_event_problem(const Instance& instance, const ConflictRelation& relation,
                                       const Plan& plan);
+// The same from the pair's two sequences (first arm's, second arm's).
+TimedEventProblem timed_event_problem(const Instance& instance, const ConflictRelation& relation,
+                                      const std::vector<int>& tasks_a,
+                                      const std::vector<int>& tasks_b);
 
+// For one pair of arms (the relation's): plans may have more arms, whose sequences are ignored.
 class TimedEventBuilder {
  public:
   TimedEventBuilder(const Instance& instance, const ConflictRelation& relation);
@@ -49,14 +55,18 @@ class TimedEventBuilder {
     std::vector<std::uint64_t> pool;  // 2 * words per row: points, then operations
   };
 
-  Chain chain(int arm, const std::vector<int>& tasks) const;
+  Chain chain(int side, const std::vector<int>& tasks) const;
+  // The instance's arm on side 0 (A) or 1 (B) of the relation.
+  [[nodiscard]] int arm_of(int side) const {
+    return side == 0 ? relation_->arms().first : relation_->arms().second;
+  }
   void rebase(int side, const std::vector<int>& own_tasks, Chain next);
   const std::uint64_t* row(int side, ArmState s);
   bool conflict(int side, ArmState mine, ArmState other) const;
 
   const Instance* instance_;
   const ConflictRelation* relation_;
-  std::array<Rows, kArms> rows_;
+  std::array<Rows, 2> rows_;
 };
 
 }  // namespace duet

@@ -14,8 +14,8 @@ RoutingProblem relaxation_of(const Instance& instance) {
     throw InputError("return_home",
                      "the relaxation of open paths (return_home false) is not supported yet");
   const int n = instance.num_tasks();
-  std::vector<VehicleData> vehicles(kArms);
-  for (int a = 0; a < kArms; ++a) {
+  std::vector<VehicleData> vehicles(static_cast<std::size_t>(instance.num_arms()));
+  for (int a = 0; a < instance.num_arms(); ++a) {
     const ArmNodes& nodes = instance.nodes(a);
     auto& v = vehicles[a];
     // Legs to tasks the arm cannot serve get a prohibitive (finite) time, so that no

@@ -1,6 +1,7 @@
 #include "model/verify.hpp"
 
 #include <cmath>
+#include <functional>
 #include <limits>
 #include <sstream>
 
@@ -16,26 +17,34 @@ struct Stay {
   std::string what;
 };
 
-}  // namespace
+using ConflictLookup = std::function<bool(int, ArmState, int, ArmState)>;
 
-VerifyReport verify_schedule(const Instance& inst, const ConflictRelation& relation,
-                             const Plan& plan, const Schedule& schedule, double tol) {
+// The verifier proper; `conflict(a, sa, b, sb)` looks up the relation of arms a < b.
+VerifyReport verify(const Instance& inst, const ConflictLookup& conflict, const Plan& plan,
+                    const Schedule& schedule, double tol) {
   VerifyReport rep;
   auto error = [&](const std::string& e) {
     if (rep.errors.size() < 20) rep.errors.push_back(e);
   };
+  const int arms = inst.num_arms();
+  if (plan.arms() != arms || static_cast<int>(schedule.ops.size()) != arms) {
+    error("the plan has " + std::to_string(plan.arms()) + " sequences and " +
+          std::to_string(schedule.ops.size()) + " timelines for a cell of " + std::to_string(arms) +
+          " arms");
+    return rep;
+  }
 
   // Each task exactly once, by an arm that may serve it.
   std::vector<int> done(static_cast<std::size_t>(inst.num_tasks()), 0);
-  for (int a = 0; a < kArms; ++a)
+  for (int a = 0; a < arms; ++a)
     for (const int t : plan.tasks[a]) {
       if (t < 0 || t >= inst.num_tasks()) {
-        error("sequence of arm " + std::string(1, arm_name(a)) + " names an unknown task");
+        error("sequence of arm " + inst.arm_name(a) + " names an unknown task");
         continue;
       }
       ++done[t];
       if (!inst.serves(a, t))
-        error("arm " + std::string(1, arm_name(a)) + " cannot serve task " +
+        error("arm " + inst.arm_name(a) + " cannot serve task " +
               std::to_string(inst.tasks()[t].id));
     }
   for (int t = 0; t < inst.num_tasks(); ++t)
@@ -46,10 +55,10 @@ VerifyReport verify_schedule(const Instance& inst, const ConflictRelation& relat
 
   // Each arm's schedule must be exactly its chain: move to each task in order, work there
   // when the task has a work time, and move home at the end when the instance says so.
-  std::array<std::vector<Stay>, kArms> timeline;
+  std::vector<std::vector<Stay>> timeline(static_cast<std::size_t>(arms));
   double last_end = 0.0;
-  for (int a = 0; a < kArms; ++a) {
-    const std::string arm(1, arm_name(a));
+  for (int a = 0; a < arms; ++a) {
+    const std::string& arm = inst.arm_name(a);
     const ArmNodes& nodes = inst.nodes(a);
     const auto& ops = schedule.ops[a];
     struct Expected {
@@ -77,7 +86,8 @@ VerifyReport verify_schedule(const Instance& inst, const ConflictRelation& relat
     }
     int pos = 0;
     double free_at = 0.0;  // when the previous operation ended
-    timeline[a].push_back({{0, 0}, 0.0, ops.empty() ? kInf : ops[0].start, "at home"});
+    timeline[a].push_back(
+        {{0, 0}, 0.0, ops.empty() ? kInf : ops[0].start, "arm " + arm + " at home"});
     for (std::size_t k = 0; k < ops.size(); ++k) {
       const Operation& op = ops[k];
       const Expected& ex = expected[k];
@@ -116,18 +126,41 @@ VerifyReport verify_schedule(const Instance& inst, const ConflictRelation& relat
     error(os.str());
   }
 
-  // Every pair of states whose time intervals overlap (non-strictly: touching is allowed,
-  // and a zero-length stay conflicts only strictly inside the other interval).
-  for (const Stay& x : timeline[0])
-    for (const Stay& y : timeline[1]) {
-      if (!(x.t1 > y.t0 + tol && y.t1 > x.t0 + tol)) continue;
-      if (!relation.conflict(x.state, y.state)) continue;
-      std::ostringstream os;
-      os << "collision: " << x.what << " [" << x.t0 << ", " << x.t1 << "] with " << y.what << " ["
-         << y.t0 << ", " << y.t1 << "]";
-      error(os.str());
-    }
+  // For every pair of arms, every pair of states whose time intervals overlap (non-strictly:
+  // touching is allowed, and a zero-length stay conflicts only strictly inside the other
+  // interval).
+  for (int a = 0; a < arms; ++a)
+    for (int b = a + 1; b < arms; ++b)
+      for (const Stay& x : timeline[a])
+        for (const Stay& y : timeline[b]) {
+          if (!(x.t1 > y.t0 + tol && y.t1 > x.t0 + tol)) continue;
+          if (!conflict(a, x.state, b, y.state)) continue;
+          std::ostringstream os;
+          os << "collision: " << x.what << " [" << x.t0 << ", " << x.t1 << "] with " << y.what
+             << " [" << y.t0 << ", " << y.t1 << "]";
+          error(os.str());
+        }
   return rep;
+}
+
+}  // namespace
+
+VerifyReport verify_schedule(const Instance& instance, const CellConflicts& conflicts,
+                             const Plan& plan, const Schedule& schedule, double time_tol) {
+  return verify(
+      instance,
+      [&](int a, ArmState sa, int b, ArmState sb) { return conflicts.conflict(a, sa, b, sb); },
+      plan, schedule, time_tol);
+}
+
+VerifyReport verify_schedule(const Instance& instance, const ConflictRelation& relation,
+                             const Plan& plan, const Schedule& schedule, double time_tol) {
+  if (instance.num_arms() != 2)
+    return {{"a cell of " + std::to_string(instance.num_arms()) +
+             " arms is verified against the relations of all its pairs"}};
+  return verify(
+      instance, [&](int, ArmState sa, int, ArmState sb) { return relation.conflict(sa, sb); }, plan,
+      schedule, time_tol);
 }
 
 }  // namespace duet

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <array>
+#include <bit>
 #include <cmath>
 #include <cstdio>
 #include <limits>
@@ -12,16 +13,30 @@ namespace {
 
 using Pt = std::pair<double, double>;
 
-constexpr const char* kArmColour[kArms] = {"#1f5fbf", "#d9480f"};
-constexpr const char* kArmLight[kArms] = {"#9dbcec", "#f5b38c"};
-constexpr const char* kArmPale[kArms] = {"#dde8f8", "#fce3d3"};
+// Arm colours (A blue, B orange, as in two-arm figures; more arms cycle through eight).
+constexpr int kPalette = 8;
+constexpr const char* kArmColours[kPalette] = {"#1f5fbf", "#d9480f", "#2b8a3e", "#862e9c",
+                                               "#e67700", "#0b7285", "#c2255c", "#5c940d"};
+constexpr const char* kArmLights[kPalette] = {"#9dbcec", "#f5b38c", "#9fd4a9", "#d3a6e0",
+                                              "#ffd08a", "#8fd3df", "#f0a3bf", "#c0e08a"};
+constexpr const char* kArmPales[kPalette] = {"#dde8f8", "#fce3d3", "#dcf1df", "#f1e1f6",
+                                             "#fff0d6", "#d8f1f5", "#fbe0ea", "#eaf5d6"};
+const char* arm_colour(int a) {
+  return kArmColours[a % kPalette];
+}
+const char* arm_light(int a) {
+  return kArmLights[a % kPalette];
+}
+const char* arm_pale(int a) {
+  return kArmPales[a % kPalette];
+}
 constexpr const char* kBothPale = "#e4dcef";
 constexpr const char* kGrid = "#d9d9d9";
 constexpr const char* kInk = "#222222";
 constexpr const char* kObstacle = "#c92a2a";
 
-std::string arm_str(int a) {
-  return std::string(1, arm_name(a));
+std::string arm_str(const Instance& instance, int a) {
+  return instance.arm_name(a);
 }
 
 // Rough width in px of a text in a sans-serif font of size `size`.
@@ -76,7 +91,7 @@ double legend(Svg& svg, double x, double y, const std::vector<LegendEntry>& entr
 
 int reach_mask(const Instance& instance, const Vec2& point) {
   int mask = 0;
-  for (int a = 0; a < kArms; ++a)
+  for (int a = 0; a < instance.num_arms(); ++a)
     if (inverse(instance.arm(a), point)) mask |= 1 << a;
   return mask;
 }
@@ -85,9 +100,9 @@ int reach_mask(const Instance& instance, const Vec2& point) {
 // Cell and paths
 
 Svg cell_svg(const Instance& instance, const Plan* plan) {
-  // World box: both arms' full reach discs and every task point.
+  // World box: every arm's full reach disc and every task point.
   Box world;
-  for (int a = 0; a < kArms; ++a) {
+  for (int a = 0; a < instance.num_arms(); ++a) {
     const ArmModel& arm = instance.arm(a);
     const double reach = arm.link1.value() + arm.link2.value() + arm.link2_radius.value();
     world.add(arm.base, std::max(reach, arm.base_radius.value()));
@@ -114,7 +129,10 @@ Svg cell_svg(const Instance& instance, const Plan* plan) {
   const int cols = static_cast<int>(std::ceil(ww / cell));
   const int rows = static_cast<int>(std::ceil(wh / cell));
   svg.open_group({{"class", "reach"}, {"shape-rendering", "crispEdges"}, {"stroke", "none"}});
-  const char* fills[4] = {nullptr, kArmPale[0], kArmPale[1], kBothPale};
+  // One arm's reach in its pale colour, that of two or more arms in one shared colour.
+  auto fill_of = [&](int mask) {
+    return (mask & (mask - 1)) != 0 ? kBothPale : arm_pale(std::countr_zero(unsigned(mask)));
+  };
   for (int r = 0; r < rows; ++r) {
     const double y0 = world.ymin + r * cell;
     const double y1 = std::min(y0 + cell, world.ymax);
@@ -123,7 +141,7 @@ Svg cell_svg(const Instance& instance, const Plan* plan) {
       if (run_mask == 0 || end <= run_start) return;
       const double x0 = world.xmin + run_start * cell;
       const double x1 = std::min(world.xmin + end * cell, world.xmax);
-      svg.rect(X(x0), Y(y1), X(x1) - X(x0), Y(y0) - Y(y1), {{"fill", fills[run_mask]}});
+      svg.rect(X(x0), Y(y1), X(x1) - X(x0), Y(y0) - Y(y1), {{"fill", fill_of(run_mask)}});
     };
     for (int c = 0; c <= cols; ++c) {
       const int mask =
@@ -158,13 +176,13 @@ Svg cell_svg(const Instance& instance, const Plan* plan) {
   svg.close_group();
 
   // Arms at home: base disc r0, link capsules r1 and r2 (round-capped strokes), outlined.
-  for (int a = 0; a < kArms; ++a) {
+  for (int a = 0; a < instance.num_arms(); ++a) {
     const ArmModel& arm = instance.arm(a);
     const auto caps = shapes(arm, arm.home, 0.0);
-    svg.open_group({{"class", "arm-home"}, {"data-arm", arm_str(a)}, {"opacity", "0.6"}});
-    svg.title("arm " + arm_str(a) + " at home");
+    svg.open_group({{"class", "arm-home"}, {"data-arm", arm_str(instance, a)}, {"opacity", "0.6"}});
+    svg.title("arm " + arm_str(instance, a) + " at home");
     for (int pass = 0; pass < 2; ++pass) {
-      const char* colour = pass == 0 ? kArmColour[a] : kArmLight[a];
+      const char* colour = pass == 0 ? arm_colour(a) : arm_light(a);
       const double extra = pass == 0 ? 2.0 : 0.0;
       for (const Capsule& cap : caps) {
         const double w = 2.0 * cap.radius * scale + extra;
@@ -179,13 +197,13 @@ Svg cell_svg(const Instance& instance, const Plan* plan) {
     const ArmPose pose = forward(arm, arm.home);
     svg.circle(X(arm.base.x()), Y(arm.base.y()), 2.5, {{"fill", kInk}});
     svg.text(X(arm.base.x()), Y(arm.base.y()) + 4 + arm.base_radius.value() * scale + 10,
-             "base " + arm_str(a),
+             "base " + arm_str(instance, a),
              {{"font-size", "11"},
               {"font-weight", "bold"},
               {"text-anchor", "middle"},
-              {"fill", kArmColour[a]}});
+              {"fill", arm_colour(a)}});
     svg.circle(X(pose.tool.x()), Y(pose.tool.y()), 3, {{"fill", "white"}, {"stroke", kInk}});
-    svg.text(X(pose.tool.x()), Y(pose.tool.y()) - 7, "home " + arm_str(a),
+    svg.text(X(pose.tool.x()), Y(pose.tool.y()) - 7, "home " + arm_str(instance, a),
              {{"font-size", "9"}, {"text-anchor", "middle"}, {"fill", kInk}});
   }
 
@@ -193,7 +211,7 @@ Svg cell_svg(const Instance& instance, const Plan* plan) {
   std::vector<int> served(static_cast<std::size_t>(instance.num_tasks()), -1);
   std::vector<int> step_of(served.size(), 0);
   if (plan)
-    for (int a = 0; a < kArms; ++a)
+    for (int a = 0; a < std::min(plan->arms(), instance.num_arms()); ++a)
       for (std::size_t k = 0; k < plan->tasks[a].size(); ++k) {
         const int t = plan->tasks[a][k];
         if (t < 0 || t >= instance.num_tasks()) continue;
@@ -205,7 +223,7 @@ Svg cell_svg(const Instance& instance, const Plan* plan) {
   // the middle of each move.
   if (plan) {
     constexpr int kSamples = 16;
-    for (int a = 0; a < kArms; ++a) {
+    for (int a = 0; a < std::min(plan->arms(), instance.num_arms()); ++a) {
       const ArmModel& arm = instance.arm(a);
       const ArmNodes& nodes = instance.nodes(a);
       std::vector<int> seq{0};
@@ -236,12 +254,12 @@ Svg cell_svg(const Instance& instance, const Plan* plan) {
       }
       if (pts.empty()) pts.push_back(P(forward(arm, nodes.config[0]).tool));
       svg.path(path_data(pts), {{"fill", "none"},
-                                {"stroke", kArmColour[a]},
+                                {"stroke", arm_colour(a)},
                                 {"stroke-width", "1.8"},
                                 {"stroke-linejoin", "round"},
                                 {"class", "toolpath"},
-                                {"data-arm", arm_str(a)}});
-      svg.open_group({{"class", "arrows"}, {"fill", kArmColour[a]}});
+                                {"data-arm", arm_str(instance, a)}});
+      svg.open_group({{"class", "arrows"}, {"fill", arm_colour(a)}});
       for (const auto& tri : arrows) svg.polygon({tri[0], tri[1], tri[2]});
       svg.close_group();
     }
@@ -254,7 +272,7 @@ Svg cell_svg(const Instance& instance, const Plan* plan) {
     const Pt p = P(task.point);
     const int a = served[t];
     svg.circle(p.first, p.second, 3,
-               {{"fill", a < 0 ? "#777777" : kArmColour[a]},
+               {{"fill", a < 0 ? "#777777" : arm_colour(a)},
                 {"stroke", "white"},
                 {"stroke-width", "0.8"}});
     svg.text(p.first + 4, p.second - 4, std::to_string(task.id),
@@ -264,20 +282,23 @@ Svg cell_svg(const Instance& instance, const Plan* plan) {
                {{"font-size", "9"},
                 {"font-weight", "bold"},
                 {"text-anchor", "end"},
-                {"fill", kArmColour[a]},
+                {"fill", arm_colour(a)},
                 {"class", "step"}});
   }
   svg.close_group();
 
-  std::vector<LegendEntry> entries{{"reach A", {{"fill", kArmPale[0]}, {"stroke", "#999999"}}},
-                                   {"reach B", {{"fill", kArmPale[1]}, {"stroke", "#999999"}}},
-                                   {"reach both", {{"fill", kBothPale}, {"stroke", "#999999"}}}};
-  if (plan) {
+  std::vector<LegendEntry> entries;
+  for (int a = 0; a < instance.num_arms(); ++a)
     entries.push_back(
-        {"tool path A (step no.)", {{"stroke", kArmColour[0]}, {"stroke-width", "2"}}, true});
-    entries.push_back(
-        {"tool path B (step no.)", {{"stroke", kArmColour[1]}, {"stroke-width", "2"}}, true});
-  }
+        {"reach " + arm_str(instance, a), {{"fill", arm_pale(a)}, {"stroke", "#999999"}}});
+  entries.push_back({instance.num_arms() == 2 ? "reach both" : "reach 2+ arms",
+                     {{"fill", kBothPale}, {"stroke", "#999999"}}});
+  // Two arms: the tool paths' legend as it always was; more: the colours above name the arms.
+  if (plan && instance.num_arms() == 2)
+    for (int a = 0; a < 2; ++a)
+      entries.push_back({"tool path " + arm_str(instance, a) + " (step no.)",
+                         {{"stroke", arm_colour(a)}, {"stroke-width", "2"}},
+                         true});
   legend(svg, left, 34, entries);
   return svg;
 }
@@ -287,11 +308,12 @@ Svg cell_svg(const Instance& instance, const Plan* plan) {
 
 Svg gantt_svg(const Instance& instance, const Schedule& schedule) {
   double horizon = std::max(schedule.makespan, 0.0);
-  for (int a = 0; a < kArms; ++a)
+  const int lanes = static_cast<int>(schedule.ops.size());
+  for (int a = 0; a < lanes; ++a)
     for (const auto& op : schedule.ops[a]) horizon = std::max(horizon, op.end);
   if (!(horizon > 0.0)) horizon = 1.0;
   const double left = 40, right = 30, top = 56, lane_h = 34, lane_gap = 16, plot_w = 860;
-  const double lanes_h = kArms * lane_h + (kArms - 1) * lane_gap;
+  const double lanes_h = lanes * lane_h + std::max(lanes - 1, 0) * lane_gap;
   Svg svg(left + plot_w + right, top + lanes_h + 76);
   const double scale = plot_w / horizon;
   auto X = [&](double t) { return left + t * scale; };
@@ -313,14 +335,14 @@ Svg gantt_svg(const Instance& instance, const Schedule& schedule) {
   svg.text(left + plot_w / 2, bottom + 32, "time (s)", {{"text-anchor", "middle"}});
   svg.close_group();
 
-  for (int a = 0; a < kArms; ++a) {
+  for (int a = 0; a < lanes; ++a) {
     const double y = lane_y(a);
-    svg.text(left - 10, y + lane_h / 2 + 5, arm_str(a),
+    svg.text(left - 10, y + lane_h / 2 + 5, arm_str(instance, a),
              {{"font-size", "14"},
               {"font-weight", "bold"},
               {"text-anchor", "end"},
-              {"fill", kArmColour[a]}});
-    svg.open_group({{"class", "lane"}, {"data-arm", arm_str(a)}, {"font-size", "10"}});
+              {"fill", arm_colour(a)}});
+    svg.open_group({{"class", "lane"}, {"data-arm", arm_str(instance, a)}, {"font-size", "10"}});
     // Waits: before the first operation, between operations, after the last one.
     std::vector<std::pair<double, double>> waits;
     double t = 0.0;
@@ -351,8 +373,8 @@ Svg gantt_svg(const Instance& instance, const Schedule& schedule) {
       svg.title(std::string(move ? "move " : "work at ") + label + ": " + fixed(op.start, 3) +
                 " - " + fixed(op.end, 3) + " s");
       svg.rect(x0, y, w, lane_h,
-               {{"fill", move ? kArmLight[a] : kArmColour[a]},
-                {"stroke", kArmColour[a]},
+               {{"fill", move ? arm_light(a) : arm_colour(a)},
+                {"stroke", arm_colour(a)},
                 {"stroke-width", "0.8"}});
       if (w > text_width(label, 10) + 4)
         svg.text(x0 + w / 2, y + lane_h / 2 + 3.5, label,
@@ -374,8 +396,8 @@ Svg gantt_svg(const Instance& instance, const Schedule& schedule) {
   svg.close_group();
 
   legend(svg, left, bottom + 44,
-         {{"move (from\u2192to)", {{"fill", kArmLight[0]}, {"stroke", kArmColour[0]}}},
-          {"work", {{"fill", kArmColour[0]}}},
+         {{"move (from\u2192to)", {{"fill", arm_light(0)}, {"stroke", arm_colour(0)}}},
+          {"work", {{"fill", arm_colour(0)}}},
           {"wait", {{"fill", "#eeeeee"}, {"stroke", "#aaaaaa"}, {"stroke-dasharray", "3 2"}}}});
   return svg;
 }
@@ -420,7 +442,8 @@ std::vector<Pt> coordination_path(const TimedEventProblem& problem,
   return out;
 }
 
-Svg coordination_svg(const TimedEventProblem& problem, const TimedEventSchedule* schedule) {
+Svg coordination_svg(const TimedEventProblem& problem, const TimedEventSchedule* schedule,
+                     const CoordinationArms& arms) {
   // Grid coordinates: x_i = a_1 + ... + a_i, y_j likewise.
   std::vector<double> xs{0.0}, ys{0.0};
   for (const double v : problem.a()) xs.push_back(xs.back() + v);
@@ -461,9 +484,10 @@ Svg coordination_svg(const TimedEventProblem& problem, const TimedEventSchedule*
     if (static_cast<int>(j) % every_y == 0)
       svg.text(left + pw + 4, Y(ys[j]) + 3, std::to_string(j));
   }
-  svg.text(left + pw / 2, top - 16, "A's points", {{"text-anchor", "middle"}, {"font-size", "9"}});
+  svg.text(left + pw / 2, top - 16, arms.name_a + "'s points",
+           {{"text-anchor", "middle"}, {"font-size", "9"}});
   const double bx = left + pw + 26, by = top + ph / 2;
-  svg.text(bx, by, "B's points",
+  svg.text(bx, by, arms.name_b + "'s points",
            {{"text-anchor", "middle"},
             {"font-size", "9"},
             {"transform", "rotate(90 " + num(bx) + " " + num(by) + ")"}});
@@ -500,11 +524,11 @@ Svg coordination_svg(const TimedEventProblem& problem, const TimedEventSchedule*
     svg.text(left - 6, Y(y) + 3.5, num(y, 2), {{"text-anchor", "end"}});
   }
   svg.rect(left, top, pw, ph, {{"fill", "none"}, {"stroke", kInk}});
-  svg.text(left + pw / 2, top + ph + 32, "A's elapsed busy time (s)",
-           {{"text-anchor", "middle"}, {"fill", kArmColour[0]}});
-  svg.text(16, top + ph / 2, "B's elapsed busy time (s)",
+  svg.text(left + pw / 2, top + ph + 32, arms.name_a + "'s elapsed busy time (s)",
+           {{"text-anchor", "middle"}, {"fill", arm_colour(arms.index_a)}});
+  svg.text(16, top + ph / 2, arms.name_b + "'s elapsed busy time (s)",
            {{"text-anchor", "middle"},
-            {"fill", kArmColour[1]},
+            {"fill", arm_colour(arms.index_b)},
             {"transform", "rotate(-90 16 " + num(top + ph / 2) + ")"}});
   svg.close_group();
 
@@ -540,8 +564,8 @@ std::string gantt_figure(const Instance& instance, const Schedule& schedule) {
   return gantt_svg(instance, schedule).str();
 }
 std::string coordination_figure(const TimedEventProblem& problem,
-                                const TimedEventSchedule* schedule) {
-  return coordination_svg(problem, schedule).str();
+                                const TimedEventSchedule* schedule, const CoordinationArms& arms) {
+  return coordination_svg(problem, schedule, arms).str();
 }
 
 std::string stack_figures(const std::vector<Svg>& figures) {

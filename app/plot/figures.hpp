@@ -1,8 +1,8 @@
 #pragma once
 // Standalone SVG figures (duet plot):
-//  - the cell from above (mm, y up): bases, both arms at home as capsules, the reach regions
-//    of A, B and both, every task with its id and, for a plan, each arm's tool path with
-//    the step number of every visited task;
+//  - the cell from above (mm, y up): bases, every arm at home as capsules, the reach regions
+//    of each arm and of two or more, every task with its id and, for a plan, each arm's tool path
+//    with the step number of every visited task;
 //  - the Gantt chart of a schedule: one lane per arm, moves, work and waits, the makespan;
 //  - the coordination diagram of a timed-event problem (x = A's elapsed busy time, y = B's),
 //    its conflicts as obstacles and, optionally, the path of a schedule.
@@ -21,16 +21,23 @@
 
 namespace duet::plot {
 
+// The two arms a coordination diagram shows (x: the first, y: the second): names and colours.
+struct CoordinationArms {
+  std::string name_a = "A", name_b = "B";
+  int index_a = 0, index_b = 1;
+};
+
 Svg cell_svg(const Instance& instance, const Plan* plan = nullptr);
 Svg gantt_svg(const Instance& instance, const Schedule& schedule);
-Svg coordination_svg(const TimedEventProblem& problem,
-                     const TimedEventSchedule* schedule = nullptr);
+Svg coordination_svg(const TimedEventProblem& problem, const TimedEventSchedule* schedule = nullptr,
+                     const CoordinationArms& arms = {});
 
 // The same figures as complete SVG documents.
 std::string cell_figure(const Instance& instance, const Plan* plan = nullptr);
 std::string gantt_figure(const Instance& instance, const Schedule& schedule);
 std::string coordination_figure(const TimedEventProblem& problem,
-                                const TimedEventSchedule* schedule = nullptr);
+                                const TimedEventSchedule* schedule = nullptr,
+                                const CoordinationArms& arms = {});
 // Figures stacked top to bottom in one document (e.g. the cell above the Gantt chart).
 std::string stack_figures(const std::vector<Svg>& figures);
 
@@ -56,7 +63,7 @@ std::string layout_figure(const Instance& before, const Plan* before_plan, const
 std::vector<std::pair<double, double>> coordination_path(const TimedEventProblem& problem,
                                                          const TimedEventSchedule& schedule);
 
-// Which arms reach a point (duet::inverse): bit 0 for A, bit 1 for B.
+// Which arms reach a point (duet::inverse): bit a for arm a.
 int reach_mask(const Instance& instance, const Vec2& point);
 
 }  // namespace duet::plot

@@ -6,8 +6,9 @@ namespace duet {
 
 Plan order_crossover(const Instance& instance, const Plan& x, const Plan& y, Rng& rng) {
   std::vector<char> used(static_cast<std::size_t>(instance.num_tasks()), 0);
-  std::array<std::pair<int, int>, kArms> cut{};
-  for (int a = 0; a < kArms; ++a) {
+  const int arms = x.arms();
+  std::vector<std::pair<int, int>> cut(static_cast<std::size_t>(arms));
+  for (int a = 0; a < arms; ++a) {
     const int n = static_cast<int>(x.tasks[a].size());
     if (n == 0) continue;
     int i = rng.index(n), j = rng.index(n);
@@ -15,8 +16,8 @@ Plan order_crossover(const Instance& instance, const Plan& x, const Plan& y, Rng
     cut[a] = {i, j + 1};
     for (int k = i; k <= j; ++k) used[x.tasks[a][k]] = 1;
   }
-  Plan child;
-  for (int a = 0; a < kArms; ++a) {
+  Plan child(arms);
+  for (int a = 0; a < arms; ++a) {
     std::vector<int> fill;
     const auto& ys = y.tasks[a];
     const std::size_t n = ys.size();

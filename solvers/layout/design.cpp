@@ -46,7 +46,7 @@ void check_region_reach(const Instance& today, const LayoutSpace& space) {
   };
   for (const Task& t : today.tasks()) {
     bool possible = false;
-    for (int a = 0; a < kArms && !possible; ++a) {
+    for (int a = 0; a < kLayoutArms && !possible; ++a) {
       if (!t.allowed[a]) continue;
       const ArmModel& arm = today.arm(a);
       const double reach = arm.link1.value() + arm.link2.value();

@@ -51,7 +51,8 @@ FixedSequenceNlp::FixedSequenceNlp(const Instance& today, const LayoutSpace& spa
     : today_(&today), space_(&space), eps_(eps), layout_size_(space.size()) {
   if (!today.return_home())
     throw std::invalid_argument("FixedSequenceNlp: needs closed tours (return_home)");
-  if (tours.size() != kArms) throw std::invalid_argument("FixedSequenceNlp: one tour per arm");
+  if (tours.size() != kLayoutArms)
+    throw std::invalid_argument("FixedSequenceNlp: one tour per arm");
   for (const LayoutRange& r : space.ranges()) {
     mid_.push_back(0.5 * (r.lo + r.hi));
     half_.push_back(0.5 * (r.hi - r.lo));
@@ -59,10 +60,10 @@ FixedSequenceNlp::FixedSequenceNlp(const Instance& today, const LayoutSpace& spa
   incumbent_scaled_ = scaled(incumbent);
   const Placement p = space.placement(incumbent);
 
-  nodes_.assign(kArms, {});
-  work_.assign(kArms, 0.0);
+  nodes_.assign(kLayoutArms, {});
+  work_.assign(kLayoutArms, 0.0);
   int t_index = layout_size_ + 1;  // after the layout and z
-  for (int a = 0; a < kArms; ++a) {
+  for (int a = 0; a < kLayoutArms; ++a) {
     const ArmModel& arm = today.arm(a);
     nodes_[a].push_back(Node{});  // home: q1 = given home q1 + mount, q2 as given
     for (int task : tours[a]) {
@@ -111,7 +112,7 @@ FixedSequenceNlp::FixedSequenceNlp(const Instance& today, const LayoutSpace& spa
       ++row;
     }
   rows_busy_ = row;
-  for (int a = 0; a < kArms; ++a) {
+  for (int a = 0; a < kLayoutArms; ++a) {
     g_lo_.push_back(work_[a]);
     g_hi_.push_back(kInf);
     jac_row_.push_back(row);
@@ -124,7 +125,7 @@ FixedSequenceNlp::FixedSequenceNlp(const Instance& today, const LayoutSpace& spa
     ++row;
   }
   rows_limits_ = row;
-  for (int a = 0; a < kArms; ++a) {
+  for (int a = 0; a < kLayoutArms; ++a) {
     const ArmModel& arm = today.arm(a);
     for (std::size_t v = 1; v < nodes_[a].size(); ++v) {
       g_lo_.push_back(arm.limits[0].lo.value());  // q1 in the arm's own frame
@@ -252,7 +253,7 @@ double FixedSequenceNlp::smoothed_busy(const std::vector<double>& x) const {
 
 FixedSequenceNlp::NodeAngles FixedSequenceNlp::node_angles(const std::vector<double>& x) const {
   NodeAngles out;
-  for (int a = 0; a < kArms; ++a)
+  for (int a = 0; a < kLayoutArms; ++a)
     for (std::size_t v = 0; v < nodes_[a].size(); ++v) {
       double q[2], c2 = 0.0;
       std::vector<double> dq[2], dc2;
@@ -300,7 +301,7 @@ void FixedSequenceNlp::evaluate(const std::vector<double>& x, std::vector<double
       e += layout_size_ + 1;
       ++row;
     }
-  for (int a = 0; a < kArms; ++a) {
+  for (int a = 0; a < kLayoutArms; ++a) {
     double sum = 0.0;
     if (jac) (*jac)[e] = 1.0;
     ++e;
@@ -314,7 +315,7 @@ void FixedSequenceNlp::evaluate(const std::vector<double>& x, std::vector<double
     ++row;
   }
   std::vector<double> dm;
-  for (int a = 0; a < kArms; ++a) {
+  for (int a = 0; a < kLayoutArms; ++a) {
     space_->mount_gradient(a, dm);
     for (int k = 0; k < layout_size_; ++k) dm[k] *= half_[k];
     const double mount = space_->placement(user_layout(x)).mount[a].value();

@@ -76,10 +76,10 @@ class FixedSequenceNlp {
               double& c2, std::vector<double>& dc2) const;
   [[nodiscard]] std::vector<double> user_layout(const std::vector<double>& x) const;
   struct NodeAngles {  // per arm, per node: (q1, q2) and their gradients
-    std::array<std::vector<std::array<double, 2>>, kArms> q;
-    std::array<std::vector<std::array<std::vector<double>, 2>>, kArms> dq;
-    std::array<std::vector<double>, kArms> c2;
-    std::array<std::vector<std::vector<double>>, kArms> dc2;
+    std::array<std::vector<std::array<double, 2>>, kLayoutArms> q;
+    std::array<std::vector<std::array<std::vector<double>, 2>>, kLayoutArms> dq;
+    std::array<std::vector<double>, kLayoutArms> c2;
+    std::array<std::vector<std::vector<double>>, kLayoutArms> dc2;
   };
   [[nodiscard]] NodeAngles node_angles(const std::vector<double>& x) const;
   [[nodiscard]] std::vector<double> start_from(const std::vector<double>& layout_part) const;

@@ -41,7 +41,7 @@ double layout_violation(const Instance& today, const LayoutSpace& space,
   for (const Task& t : today.tasks()) {
     const Vec2 point = p.task_point(t.point);
     double best = std::numeric_limits<double>::infinity();
-    for (int a = 0; a < kArms; ++a)
+    for (int a = 0; a < kLayoutArms; ++a)
       if (t.allowed[a])
         best = std::min(best, reach_excess(today.arm(a), p.base[a], p.mount[a].value(), point));
     total += best;
@@ -57,7 +57,7 @@ int unservable_tasks(const Instance& cell) {
   const double m = cell.safety_margin().value();
   for (int t = 0; t < cell.num_tasks(); ++t) {
     bool servable = false;
-    for (int a = 0; a < kArms && !servable; ++a) {
+    for (int a = 0; a < kLayoutArms && !servable; ++a) {
       if (!cell.serves(a, t)) continue;
       const ArmModel& other = cell.arm(1 - a);
       const Capsule other_base{other.base, other.base, other.base_radius.value() + m};
@@ -74,7 +74,7 @@ int unservable_tasks(const Instance& cell) {
 
 double tours_busy_time(const Instance& cell, const std::vector<std::vector<int>>& tours) {
   double worst = 0.0;
-  for (int a = 0; a < kArms; ++a) {
+  for (int a = 0; a < kLayoutArms; ++a) {
     const ArmNodes& nodes = cell.nodes(a);
     double busy = 0.0;
     int at = 0;
@@ -101,7 +101,7 @@ LayoutProxy::LayoutProxy(const Instance& today, const LayoutSpace& space,
   double bound = 0.0;
   for (const Task& t : today.tasks()) bound += t.work.value();
   double longest = 0.0;
-  for (int a = 0; a < kArms; ++a)
+  for (int a = 0; a < kLayoutArms; ++a)
     for (int j = 0; j < 2; ++j)
       longest = std::max(longest, joint_time(today.arm(a).joints[j],
                                              today.arm(a).limits[j].hi - today.arm(a).limits[j].lo)

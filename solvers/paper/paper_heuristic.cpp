@@ -8,14 +8,14 @@ int PaperTiming::desynchronized() const {
   return static_cast<int>(std::count(shifted.begin(), shifted.end(), true));
 }
 
-PaperTiming partially_asynchronous(const std::array<std::vector<double>, kArms>& t,
+PaperTiming partially_asynchronous(const std::array<std::vector<double>, kPaperArms>& t,
                                    const std::function<bool(int k, int pi)>& early_ok) {
   const std::size_t m = t[0].size();
   PaperTiming r;
   auto& d = r.d;
   auto& st = r.st;
   // STEP 2: Eq. (1), (2).
-  for (int a = 0; a < kArms; ++a) {
+  for (int a = 0; a < kPaperArms; ++a) {
     d[a].resize(m);
     for (std::size_t k = 0; k < m; ++k) d[a][k] = std::max(t[0][k], t[1][k]) - t[a][k];
   }
@@ -51,7 +51,7 @@ PaperTiming partially_asynchronous(const std::array<std::vector<double>, kArms>&
       d[1][k + 1] = std::max(ea, eb) - eb;  // Eq. (7)
     }
   }
-  for (int a = 0; a < kArms; ++a) {
+  for (int a = 0; a < kPaperArms; ++a) {
     st[a].resize(m);
     for (std::size_t k = 0; k < m; ++k) st[a][k] = start(a, k);
   }

@@ -12,12 +12,12 @@
 namespace duet {
 
 struct PaperTiming {
-  std::array<std::vector<double>, kArms> d;   // waiting after step k, Eq. (1)-(2) then (5)-(11)
-  std::array<std::vector<double>, kArms> st;  // start of step k, Eq. (4)
-  double end = 0.0;                           // END_i of STEP 4
-  std::vector<bool> shifted;                  // (3) held and the shift was applied at k
-  int exceptional = 0;                        // times the exceptional case (8) was met
-  int rejected = 0;                           // times (3) held but the collision check refused
+  std::array<std::vector<double>, kPaperArms> d;  // waiting after step k, Eq. (1)-(2) then (5)-(11)
+  std::array<std::vector<double>, kPaperArms> st;  // start of step k, Eq. (4)
+  double end = 0.0;                                // END_i of STEP 4
+  std::vector<bool> shifted;                       // (3) held and the shift was applied at k
+  int exceptional = 0;                             // times the exceptional case (8) was met
+  int rejected = 0;                                // times (3) held but the collision check refused
   [[nodiscard]] int desynchronized() const;
 };
 
@@ -28,7 +28,7 @@ inline double saving_condition(double da_k, double db_k, double da_k1, double db
 
 // The numeric core, on step durations t[arm][k] (k = 0..M-1; the paper's k = 1..M).
 // `early_ok(k, pi)` answers whether arm pi's step k+1 may overlap the other arm's step k.
-PaperTiming partially_asynchronous(const std::array<std::vector<double>, kArms>& t,
+PaperTiming partially_asynchronous(const std::array<std::vector<double>, kPaperArms>& t,
                                    const std::function<bool(int k, int pi)>& early_ok);
 
 struct PaperResult {

@@ -80,14 +80,14 @@ class Ga {
   // A random construction: shared tasks split at a random x (with noise), each arm's tasks
   // ordered by nearest neighbour from its home with random tie-breaking noise.
   Individual random_individual() {
-    Plan plan;
-    for (int a = 0; a < kArms; ++a) plan.tasks[a] = only_[a];
+    Plan plan(kPaperArms);
+    for (int a = 0; a < kPaperArms; ++a) plan.tasks[a] = only_[a];
     const double split = rng_.uniform(-250.0, 250.0);
     const double noise = rng_.uniform(0.0, 200.0);
     for (const int t : shared_)
       plan.tasks[inst_.tasks()[t].point.x() + rng_.uniform(-noise, noise) < split ? 0 : 1]
           .push_back(t);
-    for (int a = 0; a < kArms; ++a) plan.tasks[a] = nearest_neighbour(a, plan.tasks[a]);
+    for (int a = 0; a < kPaperArms; ++a) plan.tasks[a] = nearest_neighbour(a, plan.tasks[a]);
     return educate(make(align(plan)));
   }
 
@@ -180,7 +180,7 @@ class Ga {
 
   bool mutate(SyncPlan& p) {
     const int m = p.size();
-    const int a = rng_.index(kArms);
+    const int a = rng_.index(kPaperArms);
     auto& s = p.steps[a];
     switch (rng_.index(5)) {
       case 0: {  // swap two steps of one arm (tasks or idle steps)
@@ -353,7 +353,7 @@ class Ga {
   SyncGaOptions opt_;
   Rng rng_;
   std::vector<int> shared_;
-  std::array<std::vector<int>, kArms> only_;
+  std::array<std::vector<int>, kPaperArms> only_;
   std::uint64_t evaluations_ = 0;
   std::map<std::pair<double, std::uint64_t>, SyncPlan> archive_;
   std::set<std::uint64_t> seen_;

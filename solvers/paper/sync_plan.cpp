@@ -7,7 +7,7 @@ namespace duet {
 
 SyncEvaluator::SyncEvaluator(const Instance& instance, const ConflictRelation& relation)
     : instance_(&instance), relation_(&relation) {
-  for (int a = 0; a < kArms; ++a) {
+  for (int a = 0; a < kPaperArms; ++a) {
     const ArmNodes& nodes = instance.nodes(a);
     work_[a].assign(static_cast<std::size_t>(nodes.size()), 0.0);
     for (int v = 1; v < nodes.size(); ++v)
@@ -35,7 +35,7 @@ SyncEvaluation SyncEvaluator::evaluate(const SyncPlan& plan) const {
 
 StepTimes SyncEvaluator::steps(const SyncPlan& plan) const {
   StepTimes st;
-  for (int a = 0; a < kArms; ++a) {
+  for (int a = 0; a < kPaperArms; ++a) {
     int at = 0;
     for (const int v : plan.steps[a]) {
       const int to = v == kIdle ? at : v;
@@ -53,8 +53,8 @@ SyncPlan SyncEvaluator::align(const Plan& plan) const {
 
 std::optional<SyncPlan> SyncEvaluator::align(const Plan& plan, const Termination& stop) const {
   // Destination nodes of each arm's moves (tasks, then home).
-  std::array<std::vector<int>, kArms> dest;
-  for (int a = 0; a < kArms; ++a) {
+  std::array<std::vector<int>, kPaperArms> dest;
+  for (int a = 0; a < kPaperArms; ++a) {
     for (const int t : plan.tasks[a]) dest[a].push_back(instance_->nodes(a).node_of_task[t]);
     if (instance_->return_home() && !plan.tasks[a].empty()) dest[a].push_back(0);
   }
@@ -112,19 +112,19 @@ std::optional<SyncPlan> SyncEvaluator::align(const Plan& plan, const Termination
 }
 
 Plan plan_of(const Instance& instance, const SyncPlan& sync) {
-  Plan plan;
-  for (int a = 0; a < kArms; ++a)
+  Plan plan(kPaperArms);
+  for (int a = 0; a < kPaperArms; ++a)
     for (const int v : sync.steps[a])
       if (v != kIdle && v != 0) plan.tasks[a].push_back(instance.nodes(a).task[v]);
   return plan;
 }
 
 Schedule step_schedule(const SyncEvaluator& eval, const SyncPlan& sync,
-                       const std::array<std::vector<double>, kArms>& start) {
+                       const std::array<std::vector<double>, kPaperArms>& start) {
   const Instance& inst = eval.instance();
   const StepTimes st = eval.steps(sync);
-  Schedule s;
-  for (int a = 0; a < kArms; ++a)
+  Schedule s(kPaperArms);
+  for (int a = 0; a < kPaperArms; ++a)
     for (int k = 0; k < sync.size(); ++k) {
       if (sync.steps[a][k] == kIdle) continue;
       const ArmState x = st.state[a][k];
@@ -140,7 +140,7 @@ Schedule step_schedule(const SyncEvaluator& eval, const SyncPlan& sync,
 
 Schedule sync_schedule(const SyncEvaluator& eval, const SyncPlan& sync) {
   const StepTimes st = eval.steps(sync);
-  std::array<std::vector<double>, kArms> start;
+  std::array<std::vector<double>, kPaperArms> start;
   double t = 0.0;
   for (int k = 0; k < sync.size(); ++k) {
     for (auto& s : start) s.push_back(t);

@@ -15,12 +15,15 @@
 
 namespace duet {
 
+// The seed paper's methods (synchronized GA, partially asynchronous heuristic) plan two arms.
+inline constexpr int kPaperArms = 2;
+
 inline constexpr int kIdle = -1;
 
 // steps[arm][k]: the node the arm moves to in step k, or kIdle. The non-idle entries of an
 // arm are its tasks' nodes in order and then, with return_home, node 0.
 struct SyncPlan {
-  std::array<std::vector<int>, kArms> steps;
+  std::array<std::vector<int>, kPaperArms> steps;
   [[nodiscard]] int size() const { return static_cast<int>(steps[0].size()); }
   bool operator==(const SyncPlan&) const = default;
 };
@@ -33,8 +36,8 @@ struct SyncEvaluation {
 
 // Per-step view: each arm's state and duration (move + work at its destination; 0 idle).
 struct StepTimes {
-  std::array<std::vector<ArmState>, kArms> state;
-  std::array<std::vector<double>, kArms> duration;
+  std::array<std::vector<ArmState>, kPaperArms> state;
+  std::array<std::vector<double>, kPaperArms> duration;
 };
 
 // Evaluates sync plans; holds per-node work times so that one evaluation is a single pass.
@@ -62,7 +65,7 @@ class SyncEvaluator {
  private:
   const Instance* instance_;
   const ConflictRelation* relation_;
-  std::array<std::vector<double>, kArms> work_;  // per node
+  std::array<std::vector<double>, kPaperArms> work_;  // per node
 };
 
 // The plan (task sequences) of a sync plan.
@@ -71,7 +74,7 @@ Plan plan_of(const Instance& instance, const SyncPlan& sync);
 // The schedule of a step layout given each arm's start time of every step (idle steps
 // give no operation): a move, then work when the destination has a work time.
 Schedule step_schedule(const SyncEvaluator& eval, const SyncPlan& sync,
-                       const std::array<std::vector<double>, kArms>& start);
+                       const std::array<std::vector<double>, kPaperArms>& start);
 
 // The synchronized schedule: step k starts for both arms when step k-1 ends.
 Schedule sync_schedule(const SyncEvaluator& eval, const SyncPlan& sync);

@@ -53,7 +53,7 @@ class Memetic {
   // One random neighbour of p: the arm, then the move, then the move's own draws. Returns
   // the move's index, or -1 when the drawn move does not apply. `busy` follows as a delta.
   int neighbour(Plan& p, ArmTimes& busy) {
-    const int a = rng_.index(kArms);
+    const int a = rng_.index(kSearchArms);
     const int k = rng_.index(static_cast<int>(moves_.size()));
     return moves_[static_cast<std::size_t>(k)]->apply(p, a, busy, rng_) ? k : -1;
   }
@@ -65,7 +65,8 @@ class Memetic {
     Member cur = m;
     timer_.set_base(cur.plan);  // most moves change one arm of it
     LateAcceptance late(opt_.late_acceptance_length, cost(m), eps);
-    Plan cand;  // reused: assigning into its buffers saves allocations on skipped moves
+    Plan cand(
+        kSearchArms);  // reused: assigning into its buffers saves allocations on skipped moves
     for (int it = 0; it < opt_.local_search_moves; ++it) {
       if (it % opt_.stop_check_interval == 0 && stop.should_stop()) return;
       const Cost now = cost(cur);

@@ -7,6 +7,7 @@
 
 #include "model/relaxation.hpp"
 #include "solvers/bounds/heuristic.hpp"
+#include "solvers/search/operators/operator.hpp"
 
 namespace duet {
 
@@ -21,10 +22,10 @@ std::vector<Plan> relaxation_plans(const Instance& instance, const RelaxationSee
     ho.seed = derive_seed(options.seed, "run " + std::to_string(run));
     ho.iterations = options.iterations;
     const HeuristicResult h = solve_heuristic(relaxation, ho, stop);
-    if (h.solution.tours.size() != kArms) continue;
+    if (h.solution.tours.size() != kSearchArms) continue;
     for (int dir = 0; dir < 4; ++dir) {
-      Plan p;
-      for (int a = 0; a < kArms; ++a) {
+      Plan p(kSearchArms);
+      for (int a = 0; a < kSearchArms; ++a) {
         p.tasks[a] = h.solution.tours[static_cast<std::size_t>(a)];
         if (dir >> a & 1) std::reverse(p.tasks[a].begin(), p.tasks[a].end());
       }

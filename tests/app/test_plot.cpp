@@ -41,7 +41,7 @@ void check_well_formed(const std::string& svg) {
 // tiny.json: A (left) serves 1, B (right) serves 0, 3, 5, 4 and then 2 on A's side.
 struct TinyCase {
   Instance instance = Instance::load(test::source_path("tests/data/tiny.json"));
-  Plan plan;
+  Plan plan{2};
   TinyCase() {
     auto task = [&](int id) { return instance.task_index(id); };
     plan.tasks[0] = {task(1)};
@@ -107,7 +107,7 @@ TEST_CASE("reach mask agrees with the instance's reachability of its tasks", "[a
   const TinyCase c;
   for (int t = 0; t < c.instance.num_tasks(); ++t) {
     const int mask = plot::reach_mask(c.instance, c.instance.tasks()[t].point);
-    for (int a = 0; a < kArms; ++a) {
+    for (int a = 0; a < 2; ++a) {
       if (!c.instance.tasks()[t].allowed[a]) continue;
       CHECK(((mask >> a) & 1) == (c.instance.nodes(a).node_of_task[t] >= 0 ? 1 : 0));
     }
@@ -239,7 +239,7 @@ TEST_CASE("plot: the Gantt time axis is bounded whatever the span", "[app]") {
   const Instance tiny = Instance::load(test::source_path("tests/data/tiny.json"));
   for (const double span : {std::numeric_limits<double>::max(), 1e300, 1e12, 1e-300}) {
     INFO(span);
-    Schedule s;
+    Schedule s(2);
     s.makespan = span;
     const std::string svg = plot::gantt_figure(tiny, s);
     check_well_formed(svg);

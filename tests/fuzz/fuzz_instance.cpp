@@ -19,7 +19,7 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     fuzz::expect_input_errors([&] {
       const Instance inst = Instance::from_text(text);
       fuzz::expect_no_error("accepted instance", [&] {
-        for (int a = 0; a < kArms; ++a)
+        for (int a = 0; a < inst.num_arms(); ++a)
           for (const double t : inst.nodes(a).travel)
             if (!std::isfinite(t) || t < 0.0)
               fuzz::finding("accepted instance with travel time " + std::to_string(t));

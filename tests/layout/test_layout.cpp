@@ -25,7 +25,7 @@ std::vector<std::vector<int>> relaxation_tours(const Instance& cell, long iterat
 
 double max_travel_difference(const Instance& a, const Instance& b) {
   double worst = 0.0;
-  for (int arm = 0; arm < kArms; ++arm) {
+  for (int arm = 0; arm < kLayoutArms; ++arm) {
     if (a.nodes(arm).travel.size() != b.nodes(arm).travel.size()) return 1e300;
     for (std::size_t k = 0; k < a.nodes(arm).travel.size(); ++k)
       worst = std::max(worst, std::abs(a.nodes(arm).travel[k] - b.nodes(arm).travel[k]));

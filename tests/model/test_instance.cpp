@@ -44,7 +44,7 @@ TEST_CASE("instances round-trip through JSON", "[model][instance][fast]") {
   const Instance inst = random_cell(40, 5, 0.3);
   const Instance back = Instance::from_json(inst.to_json());
   CHECK(back.fingerprint() == inst.fingerprint());
-  for (int a = 0; a < kArms; ++a) CHECK(back.nodes(a).travel == inst.nodes(a).travel);
+  for (int a = 0; a < 2; ++a) CHECK(back.nodes(a).travel == inst.nodes(a).travel);
 }
 
 TEST_CASE("instance files keep the angles as written", "[model][instance][fast]") {
@@ -75,7 +75,7 @@ TEST_CASE("random cells are reproducible and restricted as asked", "[model][inst
   // Every task is served by some arm, and an arm never serves a task it is not allowed.
   for (int t = 0; t < x.num_tasks(); ++t) {
     bool any = false;
-    for (int a = 0; a < kArms; ++a) {
+    for (int a = 0; a < 2; ++a) {
       const bool serves = x.nodes(a).node_of_task[t] >= 0;
       any = any || serves;
       if (serves) CHECK(x.tasks()[t].allowed[a]);

@@ -84,7 +84,7 @@ TEST_CASE("the heuristic never lengthens a synchronized timing", "[paper]") {
   };
   for (int trial = 0; trial < 2000; ++trial) {
     const int m = 1 + static_cast<int>(next() * 12);
-    std::array<std::vector<double>, kArms> t;
+    std::array<std::vector<double>, kPaperArms> t;
     double sync = 0.0;
     for (int k = 0; k < m; ++k) {
       t[0].push_back(next() < 0.15 ? 0.0 : next() * 3);
@@ -93,7 +93,7 @@ TEST_CASE("the heuristic never lengthens a synchronized timing", "[paper]") {
     }
     const PaperTiming r = partially_asynchronous(t, [&](int, int) { return next() < 0.7; });
     CHECK(r.end <= sync + 1e-9);
-    for (int a = 0; a < kArms; ++a)
+    for (int a = 0; a < kPaperArms; ++a)
       for (int k = 0; k < m; ++k)
         CHECK(r.d[a][k] >= -1e-12);  // nobody starts before its last move ends
   }

@@ -41,7 +41,7 @@ SyncGaOptions quick_ga(std::uint64_t seed, int keep) {
 }
 
 // Every interleaving of the two move lists (both move, only A, only B), by recursion.
-void enumerate(const SyncEvaluator& eval, const std::array<std::vector<int>, kArms>& dest,
+void enumerate(const SyncEvaluator& eval, const std::array<std::vector<int>, kPaperArms>& dest,
                std::size_t i, std::size_t j, SyncPlan& cur,
                const std::function<void(const SyncPlan&)>& visit) {
   if (i == dest[0].size() && j == dest[1].size()) {
@@ -70,8 +70,8 @@ TEST_CASE("the DP alignment is the best synchronized layout of fixed sequences",
     const Plan plan = bench::random_plan(cell.instance, rng);
     // Keep the enumeration small: at most 4 + 4 tasks.
     if (plan.tasks[0].size() > 4 || plan.tasks[1].size() > 4) continue;
-    std::array<std::vector<int>, kArms> dest;
-    for (int a = 0; a < kArms; ++a) {
+    std::array<std::vector<int>, kPaperArms> dest;
+    for (int a = 0; a < kPaperArms; ++a) {
       for (const int t : plan.tasks[a]) dest[a].push_back(cell.instance.nodes(a).node_of_task[t]);
       if (!plan.tasks[a].empty()) dest[a].push_back(0);
     }

@@ -40,7 +40,7 @@ std::unique_ptr<Operator> move_named(const Instance& instance, const std::string
 // Whether each arm serves every task the plan gives it (cell(5, 5, ...) above: arm A serves
 // tasks 0 and 4 only, B all five); the moves index travel times by the arm's nodes.
 bool serves_plan(const Instance& instance, const Plan& p) {
-  for (int a = 0; a < kArms; ++a)
+  for (int a = 0; a < kSearchArms; ++a)
     for (const int t : p.tasks[a])
       if (!instance.serves(a, t)) return false;
   return true;
@@ -103,7 +103,7 @@ int exercise(const Instance& instance, const std::string& name, int rounds, Chec
     for (int k = 0; k < 20; ++k) {  // the plan changes on; each delta starts exact
       const Plan before = p;
       const ArmTimes busy_before = busy;
-      const int arm = rng.index(kArms);
+      const int arm = rng.index(kSearchArms);
       if (!move->apply(p, arm, busy, rng)) {
         REQUIRE(p == before);
         REQUIRE(busy == busy_before);
@@ -147,7 +147,7 @@ TEST_CASE("busy time: edges and insertion and removal costs add up to the full p
     Rng rng(11);
     for (int k = 0; k < 30; ++k) {
       const Plan p = bench::random_plan(inst, rng);
-      for (int a = 0; a < kArms; ++a) {
+      for (int a = 0; a < kSearchArms; ++a) {
         const Seq& s = p.tasks[static_cast<std::size_t>(a)];
         double sum = 0.0;
         for (std::size_t q = 0; q <= s.size(); ++q) sum += edge_time(inst, a, s, q);
@@ -175,7 +175,7 @@ TEST_CASE("relocate: moves one task within the arm", "[search][fast]") {
   // Hand-made: on one task there is nothing to relocate.
   const Instance inst = cell(5, 5, 0.0, true);
   const auto move = move_named(inst, "relocate");
-  Plan p;
+  Plan p(2);
   p.tasks[0] = {0};
   p.tasks[1] = {1, 2, 3, 4};
   REQUIRE(serves_plan(inst, p));
@@ -196,7 +196,7 @@ TEST_CASE("swap: exchanges two tasks of the arm", "[search][fast]") {
   Rng rng(2);
   int applied = 0;
   for (int k = 0; k < 20; ++k) {
-    Plan p;
+    Plan p(2);
     p.tasks[0] = {4, 0};
     p.tasks[1] = {1, 2, 3};
     REQUIRE(serves_plan(inst, p));
@@ -219,7 +219,7 @@ TEST_CASE("reverse: reverses a segment of the arm (2-opt)", "[search][fast]") {
   const auto move = move_named(inst, "reverse");
   Rng rng(3);
   for (int k = 0; k < 20; ++k) {
-    Plan p;
+    Plan p(2);
     p.tasks[1] = {1, 2, 3};
     p.tasks[0] = {0, 4};
     REQUIRE(serves_plan(inst, p));
@@ -249,7 +249,7 @@ TEST_CASE("hand over: gives one shared task to the other arm", "[search][fast]")
 TEST_CASE("exchange: swaps a task of each arm, both shared", "[search][fast]") {
   for (const Instance& inst : cells())
     CHECK(exercise(inst, "exchange", 40, [&](const Plan& before, const Plan& after, int arm) {
-            for (int a = 0; a < kArms; ++a)
+            for (int a = 0; a < kSearchArms; ++a)
               REQUIRE(before.tasks[a].size() == after.tasks[a].size());
             std::vector<std::size_t> diff;
             const Seq& s = before.tasks[arm];
@@ -298,7 +298,7 @@ TEST_CASE("ruin and recreate: puts the removed tasks back where they cost least"
         Plan ruined = p;
         for (auto& s : ruined.tasks) std::erase(s, t);
         least = true;
-        for (int a = 0; a < kArms; ++a) {
+        for (int a = 0; a < kSearchArms; ++a) {
           if (inst.nodes(a).node_of_task[t] < 0) continue;
           for (std::size_t q = 0; q <= ruined.tasks[a].size(); ++q) {
             Plan alt = ruined;

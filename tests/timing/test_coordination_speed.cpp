@@ -105,7 +105,7 @@ TEST_CASE("bound-pruned solver equals the reference on paper102 plans", "[timing
   CoordinationSolver solver;
   Rng rng(2718);
   Timing random_plans, perturbed;
-  Plan base;
+  Plan base(2);
   for (int trial = 0; trial < 150; ++trial) {
     const Plan plan = bench::random_plan(inst, rng);
     if (trial == 0) base = plan;

@@ -13,8 +13,11 @@
 
 namespace duet {
 
+// The memetic search plans two-arm cells (its exact timing is the two-chain solver).
+inline constexpr int kSearchArms = 2;
+
 // Per-arm busy times (ExactPlanTimer::busy_time: move and work times, no waiting).
-using ArmTimes = std::array<double, kArms>;
+using ArmTimes = std::array<double, kSearchArms>;
 
 // What a move did during one memetic run.
 //  applied:  the move changed the plan it was given. For a local-search move: it was drawn

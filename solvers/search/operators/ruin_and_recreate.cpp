@@ -33,7 +33,7 @@ class RuinAndRecreate final : public Operator {
       std::erase_if(s,
                     [&](int t) { return std::find(order.begin(), order.end(), t) != order.end(); });
     rng.shuffle(order.begin(), order.end());
-    for (int a = 0; a < kArms; ++a)
+    for (int a = 0; a < kSearchArms; ++a)
       busy[static_cast<std::size_t>(a)] =
           arm_busy_time(instance_, a, plan.tasks[static_cast<std::size_t>(a)]);
     const double eps = options_.epsilon;
@@ -41,7 +41,7 @@ class RuinAndRecreate final : public Operator {
       int best_arm = -1;
       std::size_t best_q = 0;
       double best_max = 0, best_add = 0;
-      for (int a = 0; a < kArms; ++a) {
+      for (int a = 0; a < kSearchArms; ++a) {
         if (!instance_.serves(a, t)) continue;
         const auto& s = plan.tasks[static_cast<std::size_t>(a)];
         for (std::size_t q = 0; q <= s.size(); ++q) {
