@@ -39,6 +39,9 @@ inline constexpr std::int64_t kMaxTaskId = INT32_MAX;
 // conflict mask takes one byte a pair, the exact method up to about 125 bytes a pair it reaches.
 inline constexpr double kMaxDuration = 1e7;  // s
 inline constexpr long long kMaxTimedEventCells = 10'000'000;
+// K-chain timed-event problems (model/multi_chain.hpp): 2 to kMaxChains chains, and every pair
+// of chains within the two-chain size limit above.
+inline constexpr int kMaxChains = 16;
 
 // Plan files: start, end and makespan in [0, kMaxPlanTime].
 inline constexpr double kMaxPlanTime = 1e12;  // s

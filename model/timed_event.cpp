@@ -42,8 +42,13 @@ void check_durations(const std::vector<double>& d, const char* name) {
                             "]: duration must be finite and >= 0 (got " + fmt(d[k]) + ")");
 }
 
-std::vector<double> parse_durations(const nlohmann::json& j, const char* name) {
-  if (!j.is_array()) throw TimedEventError(std::string(name) + ": expected an array of durations");
+}  // namespace
+
+// Declared in timed_event.hpp: the K-chain reader (model/multi_chain.cpp) uses them too.
+namespace detail {
+
+std::vector<double> parse_durations(const nlohmann::json& j, const std::string& name) {
+  if (!j.is_array()) throw TimedEventError(name + ": expected an array of durations");
   std::vector<double> d;
   d.reserve(j.size());
   for (std::size_t k = 0; k < j.size(); ++k) {
@@ -88,7 +93,7 @@ std::vector<ConflictPair> parse_pairs(const nlohmann::json& j, const std::string
   return pairs;
 }
 
-}  // namespace
+}  // namespace detail
 
 std::string_view to_string(ConflictKind kind) {
   switch (kind) {
@@ -182,8 +187,8 @@ TimedEventProblem TimedEventProblem::from_json(const nlohmann::json& j) {
                             "\" (expected A, B, conflicts)");
   if (!j.contains("A")) throw TimedEventError("A: missing (the durations of chain A)");
   if (!j.contains("B")) throw TimedEventError("B: missing (the durations of chain B)");
-  auto a = parse_durations(j.at("A"), "A");
-  auto b = parse_durations(j.at("B"), "B");
+  auto a = detail::parse_durations(j.at("A"), "A");
+  auto b = detail::parse_durations(j.at("B"), "B");
   TimedEventConflicts c;
   if (j.contains("conflicts")) {
     const auto& cj = j.at("conflicts");
@@ -192,7 +197,7 @@ TimedEventProblem TimedEventProblem::from_json(const nlohmann::json& j) {
       bool known = false;
       for (ConflictKind kind : kKinds)
         if (key == to_string(kind)) {
-          c.list(kind) = parse_pairs(value, "conflicts." + key);
+          c.list(kind) = detail::parse_pairs(value, "conflicts." + key);
           known = true;
         }
       if (!known)

@@ -137,4 +137,12 @@ struct TimedDisjunction {
 // All disjunctions of the problem, in list order (op_op, point_op, op_point, point_point).
 std::vector<TimedDisjunction> timed_disjunctions(const TimedEventProblem& problem);
 
+// The readers of the JSON pieces, shared with the K-chain format (model/multi_chain.hpp):
+// an array of durations in [0, limits::kMaxDuration], and an array of [i, j] index pairs (the
+// indices are range-checked by the problem's constructor). Errors name `name` and the element.
+namespace detail {
+std::vector<double> parse_durations(const nlohmann::json& j, const std::string& name);
+std::vector<ConflictPair> parse_pairs(const nlohmann::json& j, const std::string& name);
+}  // namespace detail
+
 }  // namespace duet

@@ -17,8 +17,9 @@
 
 namespace duet {
 
-std::optional<std::string> milp_precision_problem(const TimedEventProblem& p) {
-  const double H = p.horizon();
+namespace {
+
+std::optional<std::string> precision_problem(double H) {
   if (!(H <= kMilpMaxHorizon)) {
     std::ostringstream why;
     why << "the sum of durations, " << H << " s, exceeds " << kMilpMaxHorizon
@@ -28,32 +29,53 @@ std::optional<std::string> milp_precision_problem(const TimedEventProblem& p) {
   return std::nullopt;
 }
 
-TimedEventSchedule solve_timed_event_milp(const TimedEventProblem& p,
-                                          const TimingMilpOptions& options) {
-  if (const auto problem = milp_precision_problem(p))
+void refuse_imprecise(const std::optional<std::string>& problem) {
+  if (problem)
     throw UsageError("--method", "milp cannot time this problem: " + *problem + " (use exact)");
+}
+
+// Two chains or K: one formulation. The chains' operations are the columns, chain by chain
+// (s_1..s_n, u_1..u_m for two), then C, then one binary per disjunction kept; each pair's
+// disjunctions come from timed_disjunctions() with A = chain k and B = chain l.
+struct PairDisjunctions {
+  int k, l;
+  const TimedEventProblem* problem;
+};
+
+struct ChainsMilpResult {
+  SolveStatus status = SolveStatus::Infeasible;
+  bool has_solution = false;
+  std::vector<std::vector<double>> start;  // CBC's start times per chain
+};
+
+ChainsMilpResult solve_chains_milp(const std::vector<const std::vector<double>*>& chains,
+                                   const std::vector<PairDisjunctions>& pairs, double H,
+                                   const TimingMilpOptions& options) {
   // The limit counts from here, the model's construction included.
   const Termination stop = Termination::after_seconds(options.time_limit) || options.stop;
-  const int n = p.n(), m = p.m();
-  const double H = p.horizon();
-  std::vector<double> X(static_cast<std::size_t>(n + 1), 0.0),
-      Y(static_cast<std::size_t>(m + 1), 0.0);
-  for (int i = 1; i <= n; ++i)
-    X[static_cast<std::size_t>(i)] = X[static_cast<std::size_t>(i - 1)] + p.a(i);
-  for (int j = 1; j <= m; ++j)
-    Y[static_cast<std::size_t>(j)] = Y[static_cast<std::size_t>(j - 1)] + p.b(j);
-  // Columns: s_1..s_n, u_1..u_m, C, then one binary per disjunction kept.
-  const int col_c = n + m;
+  const std::size_t K = chains.size();
+  std::vector<int> col_base(K + 1, 0);  // chain k's op i is column col_base[k] + i - 1
+  for (std::size_t k = 0; k < K; ++k)
+    col_base[k + 1] = col_base[k] + static_cast<int>(chains[k]->size());
+  // X[k][i] = the sum of chain k's first i durations.
+  std::vector<std::vector<double>> X(K);
+  for (std::size_t k = 0; k < K; ++k) {
+    X[k].assign(chains[k]->size() + 1, 0.0);
+    for (std::size_t i = 1; i <= chains[k]->size(); ++i)
+      X[k][i] = X[k][i - 1] + (*chains[k])[i - 1];
+  }
+  const int col_c = col_base[K];
   std::vector<double> lb, ub, obj;
-  for (int i = 1; i <= n; ++i) {
-    lb.push_back(X[static_cast<std::size_t>(i - 1)]);
-    ub.push_back(H - X[static_cast<std::size_t>(n)] + X[static_cast<std::size_t>(i - 1)]);
+  for (std::size_t k = 0; k < K; ++k) {
+    const std::size_t n = chains[k]->size();
+    for (std::size_t i = 1; i <= n; ++i) {
+      lb.push_back(X[k][i - 1]);
+      ub.push_back(H - X[k][n] + X[k][i - 1]);
+    }
   }
-  for (int j = 1; j <= m; ++j) {
-    lb.push_back(Y[static_cast<std::size_t>(j - 1)]);
-    ub.push_back(H - Y[static_cast<std::size_t>(m)] + Y[static_cast<std::size_t>(j - 1)]);
-  }
-  lb.push_back(std::max(X[static_cast<std::size_t>(n)], Y[static_cast<std::size_t>(m)]));
+  double longest = 0.0;
+  for (std::size_t k = 0; k < K; ++k) longest = std::max(longest, X[k].back());
+  lb.push_back(longest);
   ub.push_back(H);
   obj.assign(lb.size(), 0.0);
   obj[static_cast<std::size_t>(col_c)] = 1.0;
@@ -72,10 +94,13 @@ TimedEventSchedule solve_timed_event_milp(const TimedEventProblem& p,
     row_lb.push_back(-inf);
     row_ub.push_back(hi);
   };
+  const PairDisjunctions* pair = nullptr;  // the pair whose disjunctions are being added
   auto col_of = [&](const TimedEvent& e) {
     return e.kind == TimedEvent::Kind::StartA
-               ? e.op - 1
-               : (e.kind == TimedEvent::Kind::StartB ? n + e.op - 1 : -1);
+               ? col_base[static_cast<std::size_t>(pair->k)] + e.op - 1
+               : (e.kind == TimedEvent::Kind::StartB
+                      ? col_base[static_cast<std::size_t>(pair->l)] + e.op - 1
+                      : -1);
   };
   auto lo_of = [&](const TimedEvent& e) {
     const int c = col_of(e);
@@ -104,48 +129,55 @@ TimedEventSchedule solve_timed_event_milp(const TimedEventProblem& p,
     }
     add_row(idx, val, hi);
   };
-  // Chains and makespan.
-  for (int i = 1; i < n; ++i) add_row({i, i - 1}, {-1.0, 1.0}, -p.a(i));  // s_i - s_{i+1} <= -a_i
-  for (int j = 1; j < m; ++j) add_row({n + j, n + j - 1}, {-1.0, 1.0}, -p.b(j));
-  if (n > 0) add_row({n - 1, col_c}, {1.0, -1.0}, -p.a(n));
-  if (m > 0) add_row({n + m - 1, col_c}, {1.0, -1.0}, -p.b(m));
+  // Chains, then makespan.
+  for (std::size_t k = 0; k < K; ++k) {
+    const int b = col_base[k], n = static_cast<int>(chains[k]->size());
+    for (int i = 1; i < n; ++i)  // s_i - s_{i+1} <= -a_i
+      add_row({b + i, b + i - 1}, {-1.0, 1.0}, -(*chains[k])[static_cast<std::size_t>(i - 1)]);
+  }
+  for (std::size_t k = 0; k < K; ++k) {
+    const int b = col_base[k], n = static_cast<int>(chains[k]->size());
+    if (n > 0)
+      add_row({b + n - 1, col_c}, {1.0, -1.0}, -(*chains[k])[static_cast<std::size_t>(n - 1)]);
+  }
   std::vector<int> binaries;
   bool infeasible = false;
-  for (const auto& d : timed_disjunctions(p)) {
-    const bool imp1 = d.first.lhs.kind == TimedEvent::Kind::Infinite;
-    const bool imp2 = d.second.lhs.kind == TimedEvent::Kind::Infinite;
-    const bool triv1 = !imp1 && d.first.rhs.kind == TimedEvent::Kind::Infinite;
-    const bool triv2 = !imp2 && d.second.rhs.kind == TimedEvent::Kind::Infinite;
-    if (triv1 || triv2) continue;
-    if (imp1 && imp2) {
-      infeasible = true;
-      break;
+  for (const PairDisjunctions& pd : pairs) {
+    pair = &pd;
+    for (const auto& d : timed_disjunctions(*pd.problem)) {
+      const bool imp1 = d.first.lhs.kind == TimedEvent::Kind::Infinite;
+      const bool imp2 = d.second.lhs.kind == TimedEvent::Kind::Infinite;
+      const bool triv1 = !imp1 && d.first.rhs.kind == TimedEvent::Kind::Infinite;
+      const bool triv2 = !imp2 && d.second.rhs.kind == TimedEvent::Kind::Infinite;
+      if (triv1 || triv2) continue;
+      if (imp1 && imp2) {
+        infeasible = true;
+        break;
+      }
+      if (imp1) {
+        add_side(d.second, -1, 0.0, true);
+        continue;
+      }
+      if (imp2) {
+        add_side(d.first, -1, 0.0, true);
+        continue;
+      }
+      // Tight big-M: the largest violation the bounds allow.
+      const double m1 = hi_of(d.first.lhs) - lo_of(d.first.rhs);
+      const double m2 = hi_of(d.second.lhs) - lo_of(d.second.rhs);
+      if (m1 <= 0 || m2 <= 0) continue;  // one alternative holds for every schedule in the bounds
+      const int z = static_cast<int>(lb.size());
+      lb.push_back(0.0);
+      ub.push_back(1.0);
+      obj.push_back(0.0);
+      binaries.push_back(z);
+      add_side(d.first, z, m1, true);    // z = 1 relaxes the first alternative
+      add_side(d.second, z, m2, false);  // z = 0 relaxes the second
     }
-    if (imp1) {
-      add_side(d.second, -1, 0.0, true);
-      continue;
-    }
-    if (imp2) {
-      add_side(d.first, -1, 0.0, true);
-      continue;
-    }
-    // Tight big-M: the largest violation the bounds allow.
-    const double m1 = hi_of(d.first.lhs) - lo_of(d.first.rhs);
-    const double m2 = hi_of(d.second.lhs) - lo_of(d.second.rhs);
-    if (m1 <= 0 || m2 <= 0) continue;  // one alternative holds for every schedule in the bounds
-    const int z = static_cast<int>(lb.size());
-    lb.push_back(0.0);
-    ub.push_back(1.0);
-    obj.push_back(0.0);
-    binaries.push_back(z);
-    add_side(d.first, z, m1, true);    // z = 1 relaxes the first alternative
-    add_side(d.second, z, m2, false);  // z = 0 relaxes the second
+    if (infeasible) break;
   }
-  TimedEventSchedule out;
-  if (infeasible) {
-    out.status = SolveStatus::Infeasible;
-    return out;
-  }
+  ChainsMilpResult out;
+  if (infeasible) return out;
   std::vector<int> row_length;
   for (std::size_t r = 0; r + 1 < row_start.size(); ++r)
     row_length.push_back(static_cast<int>(row_start[r + 1] - row_start[r]));
@@ -183,13 +215,59 @@ TimedEventSchedule solve_timed_event_milp(const TimedEventProblem& p,
   else
     out.status = SolveStatus::TimeLimit;
   if (!sol) return out;
+  out.has_solution = true;
+  for (std::size_t k = 0; k < K; ++k)
+    out.start.emplace_back(sol + col_base[k], sol + col_base[k + 1]);
+  return out;
+}
+
+double chain_end(const std::vector<double>& start, const std::vector<double>& durations) {
+  return start.empty() ? 0.0 : start.back() + durations.back();
+}
+
+}  // namespace
+
+std::optional<std::string> milp_precision_problem(const TimedEventProblem& p) {
+  return precision_problem(p.horizon());
+}
+
+std::optional<std::string> milp_precision_problem(const MultiChainProblem& p) {
+  return precision_problem(p.horizon());
+}
+
+TimedEventSchedule solve_timed_event_milp(const TimedEventProblem& p,
+                                          const TimingMilpOptions& options) {
+  refuse_imprecise(milp_precision_problem(p));
+  const auto r = solve_chains_milp({&p.a(), &p.b()}, {{0, 1, &p}}, p.horizon(), options);
+  TimedEventSchedule out;
+  out.status = r.status;
+  if (!r.has_solution) return out;
   // CBC's own start times (feasible within its tolerances; not necessarily earliest).
-  for (int i = 0; i < n; ++i) out.start_a.push_back(sol[i]);
-  for (int j = 0; j < m; ++j) out.start_b.push_back(sol[n + j]);
-  const double ea = n > 0 ? out.start_a.back() + p.a(n) : 0.0;
-  const double fb = m > 0 ? out.start_b.back() + p.b(m) : 0.0;
-  out.makespan = std::max(ea, fb);
+  out.start_a = r.start[0];
+  out.start_b = r.start[1];
+  out.makespan = std::max(chain_end(out.start_a, p.a()), chain_end(out.start_b, p.b()));
   // Never report a schedule the definition rejects: CBC works within tolerances.
+  if (const auto violation = check_schedule(p, out, 1e-6))
+    throw std::logic_error("MILP schedule fails the timed-event check: " + *violation);
+  return out;
+}
+
+MultiChainSchedule solve_multi_chain_milp(const MultiChainProblem& p,
+                                          const TimingMilpOptions& options) {
+  refuse_imprecise(milp_precision_problem(p));
+  std::vector<const std::vector<double>*> chains;
+  for (const auto& c : p.chains()) chains.push_back(&c);
+  std::vector<PairDisjunctions> pairs;
+  for (const ChainPair& pr : p.pairs()) pairs.push_back({pr.k, pr.l, &pr.problem});
+  auto r = solve_chains_milp(chains, pairs, p.horizon(), options);
+  MultiChainSchedule out;
+  out.status = r.status;
+  if (!r.has_solution) return out;
+  out.start = std::move(r.start);
+  out.makespan = 0.0;
+  for (int k = 0; k < p.size(); ++k)
+    out.makespan =
+        std::max(out.makespan, chain_end(out.start[static_cast<std::size_t>(k)], p.chain(k)));
   if (const auto violation = check_schedule(p, out, 1e-6))
     throw std::logic_error("MILP schedule fails the timed-event check: " + *violation);
   return out;

@@ -3,10 +3,17 @@
 // one binary per disjunction, big-M values from variable bounds that are valid for an optimal
 // earliest-start schedule (every event of it lies within the sum of all durations, H):
 // s_i in [X_{i-1}, H - X_n + X_{i-1}] with X the prefix sums of A's durations, likewise u_j.
+// The same formulation times K chains (model/multi_chain.hpp), every chain's starts bounded
+// alike with H the sum of all durations of all chains. The bounds hold for K chains by the same
+// horizon argument: in the difference-constraint graph of an orientation every arc leaving an
+// operation's start weighs at most its duration, so a longest (simple) path from the origin
+// weighs at most H; hence e_n <= H for the last op of every chain, and s_i <= e_n - (X_n -
+// X_{i-1}) by the chain arcs.
 #include <limits>
 #include <optional>
 #include <string>
 
+#include "model/multi_chain.hpp"
 #include "model/timed_event.hpp"
 #include "solvers/core/termination.hpp"
 
@@ -27,10 +34,14 @@ inline constexpr double kMilpMaxHorizon = 1e6;
 
 // Why the MILP cannot time `problem` precisely, or nothing.
 std::optional<std::string> milp_precision_problem(const TimedEventProblem& problem);
+std::optional<std::string> milp_precision_problem(const MultiChainProblem& problem);
 
 // Status Optimal, Infeasible, or TimeLimit/Interrupted (with the incumbent if CBC found one).
 // Throws UsageError("--method", ...) when milp_precision_problem() names a reason.
 TimedEventSchedule solve_timed_event_milp(const TimedEventProblem& problem,
+                                          const TimingMilpOptions& options = {});
+// K chains, the same statuses and refusal; the columns are the chains' starts, chain by chain.
+MultiChainSchedule solve_multi_chain_milp(const MultiChainProblem& problem,
                                           const TimingMilpOptions& options = {});
 
 }  // namespace duet
