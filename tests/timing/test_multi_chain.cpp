@@ -168,6 +168,83 @@ TEST_CASE("multi-chain: exact agrees with the brute force on random problems",
   CHECK(feasible >= cases / 4);
 }
 
+TEST_CASE("multi-chain: exact agrees with the brute force on larger sparse problems",
+          "[timing][multichain][fast]") {
+  // Up to 5 chains (the priority timing's heuristic orders beyond K = 4), up to 9 operations,
+  // empty chains, sparse conflicts: deeper searches than above.
+  const int cases = env_count("DUET_MULTICHAIN_CASES", 3000) / 5;
+  MultiChainSolver solver;
+  Rng rng(4711);
+  int compared = 0, infeasible = 0, skipped = 0;
+  std::uint64_t nodes = 0;
+  for (int trial = 0; trial < cases; ++trial) {
+    auto spec = random_spec(rng, 3 + trial % 3, 9);
+    spec.min_ops = trial % 7 == 0 ? 0 : 2;
+    spec.density = rng.uniform(0.01, 0.2);
+    const auto p = bench::random_multi_chain_problem(rng, spec);
+    const auto ref = brute_force_multi_chain(p, 50000);
+    if (ref.status == SolveStatus::IterationLimit) {
+      ++skipped;
+      continue;
+    }
+    INFO(describe(p));
+    const auto got = solver.solve(p);
+    nodes += solver.stats().nodes;
+    REQUIRE(got.status == ref.status);
+    const auto prio = solve_multi_chain_priority(p);
+    if (ref.status == SolveStatus::Infeasible) {
+      ++infeasible;
+      REQUIRE(!prio.has_schedule());
+      continue;
+    }
+    REQUIRE(close(got.makespan, ref.makespan, 1e-9));
+    REQUIRE(!check_schedule(p, got));
+    if (prio.has_schedule()) {
+      REQUIRE(!check_schedule(p, prio));
+      REQUIRE(prio.makespan >= got.makespan - 1e-9 * std::max(1.0, got.makespan));
+    }
+    ++compared;
+  }
+  WARN("multichain larger: " << cases << " cases, " << compared << " feasible, " << infeasible
+                             << " infeasible, " << skipped << " skipped; " << nodes << " nodes");
+  CHECK(compared + infeasible >= cases * 8 / 10);
+  CHECK(compared >= cases / 2);
+}
+
+TEST_CASE("multi-chain: the priority timing's orders", "[timing][multichain][fast]") {
+  Rng rng(2718);
+  for (int trial = 0; trial < 300; ++trial) {
+    const int K = 3 + trial % 4;
+    const auto p = bench::random_multi_chain_problem(rng, random_spec(rng, K, 5));
+    INFO(describe(p));
+    std::vector<int> id(static_cast<std::size_t>(K));
+    for (int k = 0; k < K; ++k) id[static_cast<std::size_t>(k)] = k;
+    PriorityOptions one;
+    one.max_orders = 1;  // the identity order, both rebuilds of the start times
+    const auto first = solve_multi_chain_priority(p, one);
+    const auto identity = solve_multi_chain_order(p, id);
+    if (identity.has_schedule()) {
+      REQUIRE(first.has_schedule());
+      REQUIRE(first.makespan <= identity.makespan + 1e-12);
+      REQUIRE(!check_schedule(p, identity));
+    }
+    const auto all = solve_multi_chain_priority(p);
+    PriorityOptions many;
+    many.max_orders = 40;
+    const auto more = solve_multi_chain_priority(p, many);
+    if (first.has_schedule()) {
+      REQUIRE(all.has_schedule());
+      REQUIRE(all.makespan <= first.makespan + 1e-12);
+    }
+    if (all.has_schedule()) {
+      REQUIRE(more.has_schedule());
+      REQUIRE(more.makespan <= all.makespan + 1e-12);
+      REQUIRE(!check_schedule(p, more));
+    }
+  }
+  CHECK_THROWS_AS(solve_multi_chain_order(MultiChainProblem(), {0, 0}), std::invalid_argument);
+}
+
 TEST_CASE("multi-chain: the branching reference agrees with full enumeration",
           "[timing][multichain][fast]") {
   Rng rng(5150);
@@ -577,4 +654,60 @@ TEST_CASE("multi-chain: limits and stop conditions", "[timing][multichain][fast]
   CHECK(milp_precision_problem(big).has_value());
   CHECK_THROWS_AS(solve_multi_chain_milp(big), UsageError);
   CHECK(solve_multi_chain_exact(big).makespan == Approx(2e6 + 1));
+}
+
+TEST_CASE("multi-chain: speed on cell-like problems of three chains of 50 operations",
+          "[timing][multichain]") {
+  // Three arms in a row, 50 operations each (moves and zero-duration work), conflicts in the
+  // stretches where neighbouring arms reach into the shared middle. Measured on a 2-core
+  // machine (Release): about 1 ms a solve at threshold 1.5 (a few hundred to 2 500 conflicts),
+  // 5 ms at 1.3 (2 000 to 4 500), at most 16 ms. The bounds below are 10x and more.
+  MultiChainSolver solver;
+  for (const double threshold : {1.5, 1.3}) {
+    Rng rng(1);
+    const int count = 20;
+    double total_s = 0.0, max_s = 0.0, gap = 0.0;
+    std::size_t conflicts = 0;
+    std::uint64_t nodes = 0;
+    int milp_checked = 0;
+    for (int t = 0; t < count; ++t) {
+      const auto p = bench::random_cell_like_multi_chain(rng, 3, 50, threshold);
+      std::size_t c = 0;
+      for (const auto& pr : p.pairs()) c += pr.problem.conflicts().size();
+      conflicts += c;
+      INFO(describe(p));
+      MultiChainOptions o;
+      o.time_limit = 10.0;
+      const auto t0 = std::chrono::steady_clock::now();
+      const auto s = solver.solve(p, o);
+      const double dt = seconds_since(t0);
+      total_s += dt;
+      max_s = std::max(max_s, dt);
+      nodes += solver.stats().nodes;
+      REQUIRE(s.status == SolveStatus::Optimal);
+      INFO(ok(check_schedule(p, s)));
+      REQUIRE(!check_schedule(p, s));
+      REQUIRE(s.makespan >= solver.stats().lower_bound - 1e-9);
+      REQUIRE(s.makespan <= solver.stats().first_makespan + 1e-9);
+      gap += solver.stats().first_makespan / s.makespan - 1.0;
+      // CBC agrees where it is fast (a few hundred conflicts: a second or so).
+      if (c >= 100 && c <= 400 && milp_checked < 2) {
+        TimingMilpOptions mo;
+        mo.time_limit = 60.0;
+        const auto m = solve_multi_chain_milp(p, mo);
+        if (m.status != SolveStatus::TimeLimit) {
+          REQUIRE(m.status == SolveStatus::Optimal);
+          REQUIRE(close(m.makespan, s.makespan, 1e-6));
+          ++milp_checked;
+        }
+      }
+    }
+    WARN("multichain 3 x 50 ops, threshold "
+         << threshold << ": " << conflicts / count << " conflicts a problem, "
+         << 1e3 * total_s / count << " ms a solve (max " << 1e3 * max_s << " ms), " << nodes / count
+         << " nodes a solve; priority gap " << 100.0 * gap / count << " %; " << milp_checked
+         << " checked against CBC");
+    CHECK(total_s / count < 0.1);
+    CHECK(max_s < 2.0);
+  }
 }
