@@ -42,8 +42,9 @@ struct RandomMultiChainSpec {
 MultiChainProblem random_multi_chain_problem(Rng& rng, const RandomMultiChainSpec& spec);
 
 // K arms of a cell in a row, like random_cell_like_problem: moves alternate with zero-duration
-// work ops, every state has a depth into the shared middle (a random walk in [0, 1], home and
-// the last point shallow), and two states of neighbouring arms conflict when their depths add
+// work ops, every state has a depth into the shared middle (a random walk in [0, 1] that drifts
+// back out, so that excursions are shorter than random_cell_like_problem's; home and the last
+// point shallow), and two states of neighbouring arms conflict when their depths add
 // up to more than `threshold` (arms two or more apart: more than threshold + 0.3), so conflicts
 // cluster in the stretches where the arms reach into the middle.
 MultiChainProblem random_cell_like_multi_chain(Rng& rng, int chains, int ops_per_chain,

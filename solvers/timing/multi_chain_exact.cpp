@@ -422,7 +422,19 @@ MultiChainSchedule MultiChainSolver::solve(const MultiChainProblem& p,
     std::optional<MultiChainProblem> part;
     if (group.size() < static_cast<std::size_t>(K)) part = sub_problem(p, group);
     const MultiChainProblem& q = part ? *part : p;
-    const double lb = pairwise_lower_bound(q);
+    // pairwise_lower_bound, under the stop condition.
+    double lb = 0.0;
+    for (int k = 0; k < q.size(); ++k) lb = std::max(lb, q.length(k));
+    bool lb_stopped = false;
+    for (const ChainPair& pr : q.pairs()) {
+      lb = std::max(lb, coordination.makespan(pr.problem));
+      if ((lb_stopped = coordination.stopped()) || !(lb < kInf)) break;
+    }
+    if (lb_stopped) {
+      status = stop.status_if_stopped(SolveStatus::TimeLimit);
+      complete = false;
+      continue;
+    }
     if (!(lb < kInf)) return MultiChainSchedule{};
     stats_.lower_bound = std::max(stats_.lower_bound, lb);
     PriorityOptions po;

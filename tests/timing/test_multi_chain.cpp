@@ -383,8 +383,10 @@ TEST_CASE("multi-chain: hand-made cases with known answers", "[timing][multichai
     const auto p = make({{1}, {1}, {1}}, {{0, 1, before}, {1, 2, before}, {0, 2, after}});
     CHECK(pairwise_lower_bound(p) == Approx(2));
     CHECK(std::isinf(solve_all(p)));
-    const auto s = solve_multi_chain_exact(p);
+    MultiChainStats stats;
+    const auto s = solve_multi_chain_exact(p, {}, &stats);
     CHECK(s.status == SolveStatus::Infeasible);
+    CHECK(stats.nodes > 0);  // proven by the search: no pair and no order tells
     // Without the third conflict the chains run one after another.
     CHECK(solve_all(make({{1}, {1}, {1}}, {{0, 1, before}, {1, 2, before}})) == Approx(3));
   }
