@@ -20,9 +20,10 @@
 // window of an interval [a, b] of R_i is [a, L(b)] (L does not decrease), the starts of op i+1
 // are the departure windows met with its feasible starts, and R_{i+1} is those shifted by
 // d_{i+1} and met with the point's feasible arrivals. The earliest arrival at the last point
-// from which the chain can stay is its end; start times are rebuilt backwards. So a step finds a
-// timing whenever one exists for that order and those fixed schedules. Several orders are tried
-// (all K! for K <= 4) and the best schedule is returned.
+// from which the chain can stay is its end; start times are rebuilt backwards, once with the
+// latest arrival at each point and once with the earliest (the chains timed later see different
+// fixed schedules). So a step finds a timing whenever one exists for that order and those fixed
+// schedules. Several orders are tried (all K! for K <= 4) and the best schedule is returned.
 //
 // Exact branch and bound over the orientations of the disjunctions (each conflict is an "or" of
 // two difference constraints, timed_disjunctions()). A node fixes one alternative of some
