@@ -47,8 +47,8 @@ inline constexpr int kMaxChains = 16;
 inline constexpr double kMaxPlanTime = 1e12;  // s
 
 // TSPLIB files.
-inline constexpr long kMaxTsplibDimension = 10001;  // nodes, the depot included
-inline constexpr double kMaxTsplibCoordinate = 1e9;         // |x|, |y|
+inline constexpr long kMaxTsplibDimension = 10001;   // nodes, the depot included
+inline constexpr double kMaxTsplibCoordinate = 1e9;  // |x|, |y|
 
 // A limit as messages and docs write it: 0.001, 1e6, 1e-3 (no "1e+06").
 inline std::string text(double v) {

@@ -54,8 +54,8 @@ class TimedEventProblem {
   static constexpr std::uint8_t kOpOp = 1, kPointOp = 2, kOpPoint = 4, kPointPoint = 8;
 
   TimedEventProblem() : TimedEventProblem({}, {}, {}) {}
-  // Validates (throws TimedEventError, also when the problem exceeds limits::kMaxTimedEventCells) and
-  // normalizes: every list sorted, duplicates removed.
+  // Validates (throws TimedEventError, also when the problem exceeds limits::kMaxTimedEventCells)
+  // and normalizes: every list sorted, duplicates removed.
   TimedEventProblem(std::vector<double> a, std::vector<double> b, TimedEventConflicts conflicts);
 
   int n() const { return static_cast<int>(a_.size()); }
