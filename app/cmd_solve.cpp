@@ -29,10 +29,11 @@ void run(const SolveFlags& f) {
     log_settings(changed);
   }
   const Instance instance = Instance::load(f.instance);
-  const LoadedRelation loaded = load_relation(instance, f.relation);
+  check_method_applies(instance, f.options.method);
+  const LoadedCell loaded = load_cell(instance, f.relation);
   std::optional<SolveResult> solved;
   try {
-    solved = solve(instance, *loaded.relation, f.options, control);
+    solved = solve(instance, *loaded.conflicts, f.options, control);
   } catch (const NoSolution& e) {
     // Scripts reading --json still get a status (time_limit: no plan within the limit).
     if (f.json)
@@ -59,7 +60,7 @@ void run(const SolveFlags& f) {
 const CommandRegistrar reg{
     30, [](CLI::App& app) {
       auto f = std::make_shared<SolveFlags>();
-      auto* sub = app.add_subcommand("solve", "plan both arms and write a verified plan file");
+      auto* sub = app.add_subcommand("solve", "plan every arm and write a verified plan file");
       sub->add_option("instance", f->instance, "instance JSON file")->required();
       sub->add_option("--out", f->out, "plan file to write");
       sub->add_flag("--json", f->json, "machine-readable summary on stdout");

@@ -26,8 +26,8 @@ void run(const VerifyFlags& f) {
   if (fp != file.meta.end() && *fp != to_hex(instance.fingerprint()))
     errors.push_back("the plan was made for another instance (fingerprint " +
                      printable(fp->dump(), 40) + ")");
-  const LoadedRelation rel = load_relation(instance, f.relation);
-  const VerifyReport rep = verify_schedule(instance, *rel.relation, file.plan, file.schedule);
+  const LoadedCell cell = load_cell(instance, f.relation);
+  const VerifyReport rep = verify_schedule(instance, *cell.conflicts, file.plan, file.schedule);
   errors.insert(errors.end(), rep.errors.begin(), rep.errors.end());
   if (f.json) {
     print_json(

@@ -141,11 +141,13 @@ MultiChainProblem random_cell_like_multi_chain(Rng& rng, int chains, int ops_per
 }
 
 Plan random_plan(const Instance& instance, Rng& rng) {
-  Plan p(2);
+  Plan p(instance.num_arms());
   for (int task = 0; task < instance.num_tasks(); ++task) {
-    const bool a = instance.nodes(0).node_of_task[static_cast<std::size_t>(task)] >= 0;
-    const bool b = instance.nodes(1).node_of_task[static_cast<std::size_t>(task)] >= 0;
-    p.tasks[a && b ? static_cast<std::size_t>(rng.index(2)) : (a ? 0u : 1u)].push_back(task);
+    std::vector<int> arms;  // the arms that serve it; two arms: as the two-arm draws always were
+    for (int a = 0; a < instance.num_arms(); ++a)
+      if (instance.serves(a, task)) arms.push_back(a);
+    const int pick = arms.size() > 1 ? rng.index(static_cast<int>(arms.size())) : 0;
+    p.tasks[static_cast<std::size_t>(arms[static_cast<std::size_t>(pick)])].push_back(task);
   }
   for (auto& s : p.tasks) rng.shuffle(s.begin(), s.end());
   return p;

@@ -174,7 +174,7 @@ Instance line_cell(int count_arms, int count, std::uint64_t seed, double restric
       ArmModel m = paper[0];
       m.base = base;
       m.limits[0] = {degrees(-60.0), degrees(240.0)};
-      arms.push_back(with_home(default_arm_name(k), m, base + Vec2(0.0, -400.0)));
+      arms.push_back(with_home(default_arm_name(k), m, base + Vec2(0.0, 700.0)));
     }
   }
   const double last = -first;

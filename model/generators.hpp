@@ -26,7 +26,8 @@ Instance random_cell(int tasks, std::uint64_t seed, double restricted);
 // `arms` (2..kMaxArms) arms of paper102's geometry in a row, bases 600 mm apart on y = 0 (as
 // paper102's), named A, B, ...: the first is paper102's A and the last paper102's B (moved
 // along x); the arms between are A's kind (elbow negative, q1 in [-60, 240] deg) with their
-// home behind the base (tool at base + (0, -400) mm). `tasks` points are drawn uniformly from
+// home straight ahead beyond the board (tool at base + (0, 700) mm: a move from a home behind
+// the base swings the tool through the neighbour's base). `tasks` points are drawn uniformly from
 // the board in front, 250 <= y <= 650 mm and from 340 mm left of the first base to 340 mm
 // right of the last. A task may be served by each arm within 450 mm in x of it that reaches
 // it (and whose pose clears the other bases): next to a base only that arm, between two

@@ -223,4 +223,21 @@ TimedEventProblem timed_event_problem(const Instance& instance, const ConflictRe
   return {std::move(a), std::move(b), std::move(conflicts)};
 }
 
+MultiChainProblem multi_chain_problem(const Instance& instance, const CellConflicts& conflicts,
+                                      const Plan& plan) {
+  const int arms = plan.arms();
+  std::vector<std::vector<double>> chains(static_cast<std::size_t>(arms));
+  for (int a = 0; a < arms; ++a)
+    for (const Operation& op : operation_chain(instance, a, plan.tasks[a]))
+      chains[a].push_back(op.end - op.start);
+  std::vector<ChainConflicts> pairs;
+  for (const ArmPair p : conflicts.pairs()) {
+    if (!conflicts.can_meet(p.first, p.second)) continue;
+    TimedEventProblem two = timed_event_problem(instance, conflicts.pair(p.first, p.second),
+                                                plan.tasks[p.first], plan.tasks[p.second]);
+    pairs.push_back({p.first, p.second, two.conflicts()});
+  }
+  return {std::move(chains), std::move(pairs)};
+}
+
 }  // namespace duet

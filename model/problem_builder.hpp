@@ -12,7 +12,9 @@
 #include <cstdint>
 #include <vector>
 
+#include "model/cell_conflicts.hpp"
 #include "model/conflict.hpp"
+#include "model/multi_chain.hpp"
 #include "model/plan.hpp"
 #include "model/timed_event.hpp"
 
@@ -29,6 +31,12 @@ TimedEventProblem timed_event_problem(const Instance& instance, const ConflictRe
                                       const std::vector<int>& tasks_b);
 
 // For one pair of arms (the relation's): plans may have more arms, whose sequences are ignored.
+// The K-chain timed-event problem (model/multi_chain.hpp) of a plan of any number of arms:
+// chain k is arm k's operation chain, and every pair of arms that can meet contributes the
+// conflicts of its two chains (timed_event_problem above); pairs that cannot meet have none.
+MultiChainProblem multi_chain_problem(const Instance& instance, const CellConflicts& conflicts,
+                                      const Plan& plan);
+
 class TimedEventBuilder {
  public:
   TimedEventBuilder(const Instance& instance, const ConflictRelation& relation);

@@ -21,6 +21,7 @@
 #include <utility>
 #include <vector>
 
+#include "model/cell_conflicts.hpp"
 #include "model/conflict.hpp"
 #include "model/instance.hpp"
 #include "model/options.hpp"
@@ -109,6 +110,15 @@ struct SolveResult {
 // that do not apply (e.g. --method relaxation on open paths).
 SolveResult solve(const Instance& instance, const ConflictRelation& relation,
                   const SolveOptions& options, const SolveControl& control = {});
+
+// Any number of arms: two-arm cells go to the solve above (their one relation), cells of three or
+// more arms to the K-arm methods (memetic and relaxation on the priority timing, the best plan
+// re-timed exactly: cell_solve.cpp); the seed's two-arm methods refuse them (UsageError).
+SolveResult solve(const Instance& instance, const CellConflicts& conflicts,
+                  const SolveOptions& options, const SolveControl& control = {});
+// Throws that UsageError for a method the cell's number of arms rules out (callers check before
+// building the relations).
+void check_method_applies(const Instance& instance, Method method);
 
 // The machine-readable summary of a solve (`duet solve --json`): method,
 // status, makespan, bound and gap, history, phases and counters. Wall-clock facts live here,

@@ -125,4 +125,12 @@ PlanFile verified_plan(const Instance& instance, const ConflictRelation& relatio
   return {plan, schedule, timing, std::move(meta)};
 }
 
+PlanFile verified_plan(const Instance& instance, const CellConflicts& conflicts, const Plan& plan,
+                       const Schedule& schedule, const std::string& timing, nlohmann::json meta) {
+  const VerifyReport rep = verify_schedule(instance, conflicts, plan, schedule);
+  if (!rep.ok())
+    throw std::logic_error("a " + timing + " schedule failed verification: " + rep.errors.front());
+  return {plan, schedule, timing, std::move(meta)};
+}
+
 }  // namespace duet

@@ -91,5 +91,8 @@ MemeticStage run_memetic_stage(const Instance& instance, const ConflictRelation&
 // every solver's schedule must pass) and returns the plan file.
 PlanFile verified_plan(const Instance& instance, const ConflictRelation& relation, const Plan& plan,
                        const Schedule& schedule, const std::string& timing, nlohmann::json meta);
+// The same for a cell of any number of arms, against every pair's relation.
+PlanFile verified_plan(const Instance& instance, const CellConflicts& conflicts, const Plan& plan,
+                       const Schedule& schedule, const std::string& timing, nlohmann::json meta);
 
 }  // namespace duet

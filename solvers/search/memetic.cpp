@@ -18,8 +18,8 @@ namespace {
 struct Member {
   Plan plan;
   double makespan = 0.0;
-  ArmTimes arm_busy{};  // full passes (ExactPlanTimer::busy_time)
-  double busy = 0.0;    // both arms' busy time: the tie-breaker between equal makespans
+  ArmTimes arm_busy;  // full passes (PlanTimer::busy_time)
+  double busy = 0.0;  // all arms' busy time: the tie-breaker between equal makespans
 };
 
 Cost cost(const Member& m) {
@@ -28,7 +28,7 @@ Cost cost(const Member& m) {
 
 class Memetic {
  public:
-  Memetic(ExactPlanTimer& timer, const MemeticOptions& opt)
+  Memetic(PlanTimer& timer, const MemeticOptions& opt)
       : timer_(timer),
         inst_(timer.instance()),
         opt_(opt),
@@ -41,19 +41,22 @@ class Memetic {
   }
 
   ArmTimes arm_busy(const Plan& p) const {
-    return {timer_.busy_time(0, p.tasks[0]), timer_.busy_time(1, p.tasks[1])};
+    ArmTimes t(p.arms());
+    for (int a = 0; a < p.arms(); ++a)
+      t[static_cast<std::size_t>(a)] = timer_.busy_time(a, p.tasks[static_cast<std::size_t>(a)]);
+    return t;
   }
 
   // Sets the busy times of m from full passes.
   void time_busy(Member& m) const {
     m.arm_busy = arm_busy(m.plan);
-    m.busy = m.arm_busy[0] + m.arm_busy[1];
+    m.busy = m.arm_busy.sum();
   }
 
   // One random neighbour of p: the arm, then the move, then the move's own draws. Returns
   // the move's index, or -1 when the drawn move does not apply. `busy` follows as a delta.
   int neighbour(Plan& p, ArmTimes& busy) {
-    const int a = rng_.index(kSearchArms);
+    const int a = rng_.index(p.arms());
     const int k = rng_.index(static_cast<int>(moves_.size()));
     return moves_[static_cast<std::size_t>(k)]->apply(p, a, busy, rng_) ? k : -1;
   }
@@ -65,8 +68,7 @@ class Memetic {
     Member cur = m;
     timer_.set_base(cur.plan);  // most moves change one arm of it
     LateAcceptance late(opt_.late_acceptance_length, cost(m), eps);
-    Plan cand(
-        kSearchArms);  // reused: assigning into its buffers saves allocations on skipped moves
+    Plan cand;  // reused: assigning into its buffers saves allocations on skipped moves
     for (int it = 0; it < opt_.local_search_moves; ++it) {
       if (it % opt_.stop_check_interval == 0 && stop.should_stop()) return;
       const Cost now = cost(cur);
@@ -80,16 +82,16 @@ class Memetic {
       // exact >= busy-time bound. The delta decides alone only when clearly above the
       // limit, so that every decision is the full pass's.
       const double limit = threshold.makespan + eps;
-      if (std::max(busy[0], busy[1]) > limit + opt_.delta_margin) {
+      if (busy.max() > limit + opt_.delta_margin) {
         ++skipped_;
         continue;
       }
       busy = arm_busy(cand);
-      if (std::max(busy[0], busy[1]) > limit) {
+      if (busy.max() > limit) {
         ++skipped_;
         continue;
       }
-      const double b = busy[0] + busy[1];
+      const double b = busy.sum();
       // Polled before every exact timing too: on a large cell one takes a second or more.
       if (stop.should_stop()) return;
       // Only whether the candidate reaches the threshold matters: time it with that cutoff.
@@ -141,7 +143,7 @@ class Memetic {
       // Under a deadline, the next timing only if one more (and the final one) fits.
       if (!pop.empty() && given_stop.remaining_seconds() < 3.0 * longest_timing) break;
       const auto t = std::chrono::steady_clock::now();
-      Member m{p, timer_.makespan(p)};
+      Member m{p, timer_.makespan(p), ArmTimes(), 0.0};
       longest_timing =
           std::max(longest_timing,
                    std::chrono::duration<double>(std::chrono::steady_clock::now() - t).count());
@@ -258,7 +260,7 @@ class Memetic {
   }
 
  private:
-  ExactPlanTimer& timer_;
+  PlanTimer& timer_;
   const Instance& inst_;
   MemeticOptions opt_;
   Rng rng_;
@@ -274,7 +276,7 @@ class Memetic {
 
 }  // namespace
 
-MemeticResult run_memetic(ExactPlanTimer& timer, const std::vector<Plan>& initial,
+MemeticResult run_memetic(PlanTimer& timer, const std::vector<Plan>& initial,
                           const MemeticOptions& options, const Termination& stop,
                           std::ostream* progress) {
   Memetic m(timer, options);

@@ -97,7 +97,7 @@ struct MemeticResult {
 // Throws NoSolution when none has a collision-free timing (status Infeasible) or when `stop`
 // fires before one was timed (its status). Under a deadline the search ends twice the longest
 // start-plan timing early, leaving time for the caller's timing of the best plan.
-MemeticResult run_memetic(ExactPlanTimer& timer, const std::vector<Plan>& initial,
+MemeticResult run_memetic(PlanTimer& timer, const std::vector<Plan>& initial,
                           const MemeticOptions& options, const Termination& stop,
                           std::ostream* progress);
 

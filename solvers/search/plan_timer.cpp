@@ -1,11 +1,25 @@
 #include "solvers/search/plan_timer.hpp"
 
+#include <algorithm>
+
 #include "solvers/search/operators/busy_time.hpp"
+#include "solvers/timing/multi_chain.hpp"
 
 namespace duet {
 
+double PlanTimer::busy_time(int arm, const std::vector<int>& tasks) const {
+  return arm_busy_time(*instance_, arm, tasks);
+}
+
+double PlanTimer::relaxed(const Plan& plan) const {
+  double m = 0.0;
+  for (int a = 0; a < plan.arms(); ++a)
+    m = std::max(m, busy_time(a, plan.tasks[static_cast<std::size_t>(a)]));
+  return m;
+}
+
 ExactPlanTimer::ExactPlanTimer(const Instance& instance, const ConflictRelation& relation)
-    : instance_(&instance), relation_(&relation), builder_(instance, relation) {}
+    : PlanTimer(instance), relation_(&relation), builder_(instance, relation) {}
 
 double ExactPlanTimer::makespan(const Plan& plan, double cutoff) {
   ++evaluations_;
@@ -17,8 +31,29 @@ TimedEventSchedule ExactPlanTimer::schedule(const Plan& plan) {
   return solver_.solve(builder_.build(plan));
 }
 
-double ExactPlanTimer::busy_time(int arm, const std::vector<int>& tasks) const {
-  return arm_busy_time(*instance_, arm, tasks);
+PriorityPlanTimer::PriorityPlanTimer(const Instance& instance, const CellConflicts& conflicts)
+    : PlanTimer(instance), conflicts_(&conflicts) {}
+
+double PriorityPlanTimer::makespan(const Plan& plan, double cutoff) {
+  const MultiChainSchedule s = schedule(plan);
+  return s.has_schedule() && s.makespan <= cutoff ? s.makespan
+                                                  : std::numeric_limits<double>::infinity();
+}
+
+MultiChainSchedule PriorityPlanTimer::schedule(const Plan& plan) {
+  ++evaluations_;
+  PriorityOptions options;
+  options.lower_bound = 0.0;  // the status (optimal or not) is not needed here
+  const MultiChainProblem p = problem(plan);
+  MultiChainSchedule s = solve_multi_chain_priority(p, options);
+  if (s.has_schedule()) return s;
+  // No order of the arms times the plan alone (an arm timed early may cross a later arm's
+  // home while it rests there): the branch and bound, within a node budget, may.
+  MultiChainOptions exact;
+  exact.node_limit = fallback_nodes_;
+  s = solver_.solve(p, exact);
+  ++fallbacks_;
+  return s;
 }
 
 }  // namespace duet

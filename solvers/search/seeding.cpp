@@ -4,10 +4,8 @@
 #include <string>
 
 #include "model/hash.hpp"
-
 #include "model/relaxation.hpp"
 #include "solvers/bounds/heuristic.hpp"
-#include "solvers/search/operators/operator.hpp"
 
 namespace duet {
 
@@ -22,10 +20,20 @@ std::vector<Plan> relaxation_plans(const Instance& instance, const RelaxationSee
     ho.seed = derive_seed(options.seed, "run " + std::to_string(run));
     ho.iterations = options.iterations;
     const HeuristicResult h = solve_heuristic(relaxation, ho, stop);
-    if (h.solution.tours.size() != kSearchArms) continue;
-    for (int dir = 0; dir < 4; ++dir) {
-      Plan p(kSearchArms);
-      for (int a = 0; a < kSearchArms; ++a) {
+    const int arms = instance.num_arms();
+    if (h.solution.tours.size() != static_cast<std::size_t>(arms)) continue;
+    // Every combination of directions up to four arms (16 plans a run), beyond that each arm
+    // reversed alone, all forward and all reversed.
+    std::vector<unsigned> dirs;
+    if (arms <= 4) {
+      for (unsigned d = 0; d < 1u << arms; ++d) dirs.push_back(d);
+    } else {
+      dirs = {0u, (1u << arms) - 1};
+      for (int a = 0; a < arms; ++a) dirs.push_back(1u << a);
+    }
+    for (const unsigned dir : dirs) {
+      Plan p(arms);
+      for (int a = 0; a < arms; ++a) {
         p.tasks[a] = h.solution.tours[static_cast<std::size_t>(a)];
         if (dir >> a & 1) std::reverse(p.tasks[a].begin(), p.tasks[a].end());
       }

@@ -1,9 +1,10 @@
 #pragma once
 // Start plans from the collision-free relaxation (model.md 5): the routing heuristic's tours,
-// each taken in its four direction combinations. They ignore collisions, so some of them
-// deadlock or wait a lot, but they carry the balanced split of the tasks that the relaxation's
-// bound is made of; on paper102 the best of them is often collision-free as it is.
-// Deterministic: fixed seeds and iteration counts, no clock (only `stop` can cut it short).
+// each taken in every combination of directions (four for two arms; see relaxation_plans). They
+// ignore collisions, so some of them deadlock or wait a lot, but they carry the balanced split of
+// the tasks that the relaxation's bound is made of; on paper102 the best of them is often
+// collision-free as it is. Deterministic: fixed seeds and iteration counts, no clock (only `stop`
+// can cut it short).
 #include <cstdint>
 #include <vector>
 

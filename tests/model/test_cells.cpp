@@ -118,7 +118,7 @@ TEST_CASE("K-arm instances: bad input names the field", "[model][cells][fast]") 
           j["arms"]["D"] = j["arms"]["B"];
           j["arms"]["D"]["base"] = {j["arms"]["B"]["base"][0].get<double>() + 100.0, 0.0};
           j["arms"]["D"]["home"] = {
-              {"point", {j["arms"]["B"]["base"][0].get<double>() + 100.0, -400.0}}};
+              {"point", {j["arms"]["B"]["base"][0].get<double>() + 100.0, 700.0}}};
         }) == "arms.D.home: collides with arm B's home");
 }
 

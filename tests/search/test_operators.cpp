@@ -40,14 +40,18 @@ std::unique_ptr<Operator> move_named(const Instance& instance, const std::string
 // Whether each arm serves every task the plan gives it (cell(5, 5, ...) above: arm A serves
 // tasks 0 and 4 only, B all five); the moves index travel times by the arm's nodes.
 bool serves_plan(const Instance& instance, const Plan& p) {
-  for (int a = 0; a < kSearchArms; ++a)
+  for (int a = 0; a < 2; ++a)
     for (const int t : p.tasks[a])
       if (!instance.serves(a, t)) return false;
   return true;
 }
 
 ArmTimes full_pass(const Instance& instance, const Plan& p) {
-  return {arm_busy_time(instance, 0, p.tasks[0]), arm_busy_time(instance, 1, p.tasks[1])};
+  ArmTimes t(p.arms());
+  for (int a = 0; a < p.arms(); ++a)
+    t[static_cast<std::size_t>(a)] =
+        arm_busy_time(instance, a, p.tasks[static_cast<std::size_t>(a)]);
+  return t;
 }
 
 double longer_arm(const Instance& instance, const Plan& p) {
@@ -103,7 +107,7 @@ int exercise(const Instance& instance, const std::string& name, int rounds, Chec
     for (int k = 0; k < 20; ++k) {  // the plan changes on; each delta starts exact
       const Plan before = p;
       const ArmTimes busy_before = busy;
-      const int arm = rng.index(kSearchArms);
+      const int arm = rng.index(instance.num_arms());
       if (!move->apply(p, arm, busy, rng)) {
         REQUIRE(p == before);
         REQUIRE(busy == busy_before);
@@ -113,8 +117,8 @@ int exercise(const Instance& instance, const std::string& name, int rounds, Chec
       REQUIRE(p != before);
       REQUIRE_NOTHROW(validate_plan(instance, p));
       const ArmTimes exact = full_pass(instance, p);
-      REQUIRE(busy[0] == Approx(exact[0]).margin(1e-9));
-      REQUIRE(busy[1] == Approx(exact[1]).margin(1e-9));
+      for (std::size_t a = 0; a < static_cast<std::size_t>(instance.num_arms()); ++a)
+        REQUIRE(busy[a] == Approx(exact[a]).margin(1e-9));
       check(before, p, arm);
       busy = exact;
     }
@@ -147,7 +151,7 @@ TEST_CASE("busy time: edges and insertion and removal costs add up to the full p
     Rng rng(11);
     for (int k = 0; k < 30; ++k) {
       const Plan p = bench::random_plan(inst, rng);
-      for (int a = 0; a < kSearchArms; ++a) {
+      for (int a = 0; a < 2; ++a) {
         const Seq& s = p.tasks[static_cast<std::size_t>(a)];
         double sum = 0.0;
         for (std::size_t q = 0; q <= s.size(); ++q) sum += edge_time(inst, a, s, q);
@@ -249,8 +253,7 @@ TEST_CASE("hand over: gives one shared task to the other arm", "[search][fast]")
 TEST_CASE("exchange: swaps a task of each arm, both shared", "[search][fast]") {
   for (const Instance& inst : cells())
     CHECK(exercise(inst, "exchange", 40, [&](const Plan& before, const Plan& after, int arm) {
-            for (int a = 0; a < kSearchArms; ++a)
-              REQUIRE(before.tasks[a].size() == after.tasks[a].size());
+            for (int a = 0; a < 2; ++a) REQUIRE(before.tasks[a].size() == after.tasks[a].size());
             std::vector<std::size_t> diff;
             const Seq& s = before.tasks[arm];
             for (std::size_t q = 0; q < s.size(); ++q)
@@ -298,7 +301,7 @@ TEST_CASE("ruin and recreate: puts the removed tasks back where they cost least"
         Plan ruined = p;
         for (auto& s : ruined.tasks) std::erase(s, t);
         least = true;
-        for (int a = 0; a < kSearchArms; ++a) {
+        for (int a = 0; a < 2; ++a) {
           if (inst.nodes(a).node_of_task[t] < 0) continue;
           for (std::size_t q = 0; q <= ruined.tasks[a].size(); ++q) {
             Plan alt = ruined;
@@ -361,5 +364,31 @@ TEST_CASE("memetic: counts each operator's applications and improvements", "[sea
       CHECK(r.operators[3].applied == 0);
       CHECK(r.operators[4].applied == 0);
     }
+  }
+}
+
+TEST_CASE("every move on a three-arm line: valid plans, exact deltas, tasks between eligible arms",
+          "[search][fast][cells]") {
+  const Instance line = line_cell(3, 24, 5, 0.0);
+  for (const auto& m : local_search_moves(line)) {
+    const std::string name(m->name());
+    INFO(name);
+    CHECK(exercise(line, name, 40, [&](const Plan& before, const Plan& after, int arm) {
+            // The arm drawn changes; one other arm at most (hand-over, exchange), and every
+            // task stays with an arm that serves it (validate_plan in exercise()).
+            int changed = 0;
+            for (int a = 0; a < 3; ++a) changed += before.tasks[a] != after.tasks[a] && a != arm;
+            CHECK(changed <= (name == "hand-over" || name == "exchange" ? 1 : 0));
+          }) > 0);
+  }
+  const auto ruin = make_ruin_and_recreate(line, {});
+  Rng rng(9);
+  for (int k = 0; k < 30; ++k) {
+    Plan p = bench::random_plan(line, rng);
+    ArmTimes busy = full_pass(line, p);
+    ruin->apply(p, 0, busy, rng);
+    REQUIRE_NOTHROW(validate_plan(line, p));
+    const ArmTimes exact = full_pass(line, p);
+    for (std::size_t a = 0; a < 3; ++a) CHECK(busy[a] == Approx(exact[a]).margin(1e-9));
   }
 }

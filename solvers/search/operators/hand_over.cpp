@@ -14,7 +14,7 @@ class HandOver final : public Operator {
   [[nodiscard]] std::string_view name() const override { return "hand-over"; }
 
   bool apply(Plan& plan, int arm, ArmTimes& busy, Rng& rng) const override {
-    const int other = 1 - arm;
+    const int other = other_arm(arm, plan.arms(), rng);
     auto& s = plan.tasks[static_cast<std::size_t>(arm)];
     auto& o = plan.tasks[static_cast<std::size_t>(other)];
     const int n = static_cast<int>(s.size());

@@ -33,7 +33,8 @@ class RuinAndRecreate final : public Operator {
       std::erase_if(s,
                     [&](int t) { return std::find(order.begin(), order.end(), t) != order.end(); });
     rng.shuffle(order.begin(), order.end());
-    for (int a = 0; a < kSearchArms; ++a)
+    const int arms = plan.arms();
+    for (int a = 0; a < arms; ++a)
       busy[static_cast<std::size_t>(a)] =
           arm_busy_time(instance_, a, plan.tasks[static_cast<std::size_t>(a)]);
     const double eps = options_.epsilon;
@@ -41,13 +42,12 @@ class RuinAndRecreate final : public Operator {
       int best_arm = -1;
       std::size_t best_q = 0;
       double best_max = 0, best_add = 0;
-      for (int a = 0; a < kSearchArms; ++a) {
+      for (int a = 0; a < arms; ++a) {
         if (!instance_.serves(a, t)) continue;
         const auto& s = plan.tasks[static_cast<std::size_t>(a)];
         for (std::size_t q = 0; q <= s.size(); ++q) {
           const double add = insertion_cost(instance_, a, s, q, t);
-          const double mx = std::max(busy[static_cast<std::size_t>(a)] + add,
-                                     busy[static_cast<std::size_t>(1 - a)]);
+          const double mx = std::max(busy[static_cast<std::size_t>(a)] + add, busy.max_except(a));
           if (best_arm < 0 || mx < best_max - eps || (mx <= best_max + eps && add < best_add)) {
             best_arm = a, best_q = q, best_max = mx, best_add = add;
           }

@@ -1,0 +1,209 @@
+// solve() for cells of three or more arms (two-arm cells take solve.cpp's path unchanged).
+//   relaxation  the K-vehicle relaxation's tours (every direction combination), each timed by
+//               the priority timing; the best is re-timed by the exact branch and bound;
+//   memetic     the memetic search from those tours, on the priority timing's makespan, with
+//               the relaxation's proven bound; the best plan re-timed exactly.
+// The exact re-timing gets at most kExactShare of the limit (and kExactCap seconds); when it
+// does not finish, the better of its incumbent and the priority timing is kept, and the plan
+// file says which ("exact-async" only for a proven optimal timing of the sequences).
+// The seed's synchronized GA and its heuristic plan two arms: sync-ga, paper and exact refuse.
+#include <algorithm>
+#include <cmath>
+#include <ostream>
+
+#include "model/errors.hpp"
+#include "model/hash.hpp"
+#include "solvers/pipeline/solve.hpp"
+#include "solvers/pipeline/stages.hpp"
+#include "solvers/search/plan_timer.hpp"
+#include "solvers/timing/multi_chain.hpp"
+
+namespace duet {
+namespace {
+
+using Clock = std::chrono::steady_clock;
+constexpr double kExactShare = 0.1;  // of the time limit, for the exact re-timing
+constexpr double kExactCap = 10.0;   // seconds, at most, for it
+
+class CellSolver {
+ public:
+  CellSolver(const Instance& instance, const CellConflicts& conflicts, const SolveOptions& options,
+             const SolveControl& control)
+      : inst_(instance), cell_(conflicts), opt_(options), ctl_(control) {
+    limit_ = options.effective_time_limit();
+    meta_ = {{"method", std::string(to_string(options.method))},
+             {"seed", options.seed},
+             {"settings", options.settings()}};
+    meta_["settings"]["time_limit"] =
+        std::isfinite(limit_) ? nlohmann::json(limit_) : nlohmann::json(nullptr);
+    res_.method = options.method;
+    mark_ = elapsed();
+    if (mark_ > 0) res_.phases.push_back({"load", mark_});
+  }
+
+  SolveResult run() {
+    switch (opt_.method) {
+      case Method::Relaxation:
+        relaxation();
+        break;
+      case Method::Memetic:
+        memetic();
+        break;
+      default:
+        check_method_applies(inst_, opt_.method);
+    }
+    res_.seconds = elapsed();
+    return std::move(res_);
+  }
+
+ private:
+  double elapsed() const {
+    return std::chrono::duration<double>(Clock::now() - ctl_.start).count();
+  }
+  Termination within(double seconds) const {
+    return Termination::after_seconds(seconds) || ctl_.stop;
+  }
+  void phase(const std::string& name) {
+    const double now = elapsed();
+    res_.phases.push_back({name, now - mark_});
+    mark_ = now;
+  }
+  // The time the exact re-timing may take, kept out of the earlier phases' budgets.
+  double exact_reserve() const {
+    return std::isfinite(limit_) ? std::min(kExactCap, kExactShare * limit_) : kExactCap;
+  }
+
+  std::vector<Plan> tours(const Termination& stop) {
+    if (!inst_.return_home())
+      throw UsageError("--method", std::string(to_string(opt_.method)) + " on " +
+                                       std::to_string(inst_.num_arms()) +
+                                       " arms starts from the relaxation's closed tours "
+                                       "(return_home true)");
+    RelaxationSeedOptions so = opt_.relaxation;
+    so.seed = derive_seed(opt_.seed, kRelaxationSeed);
+    return relaxation_plans(inst_, so, stop);
+  }
+
+  // The plan's final timing: the exact branch and bound within the reserve, else the better of
+  // its incumbent and the priority timing `fast`. Verified; the result's file is set.
+  void finish(const Plan& plan, MultiChainSchedule fast) {
+    const MultiChainProblem problem = multi_chain_problem(inst_, cell_, plan);
+    MultiChainOptions mo;
+    mo.stop = within(std::max(0.0, std::min(exact_reserve(), limit_ - elapsed())));
+    MultiChainStats stats;
+    MultiChainSchedule exact = solve_multi_chain_exact(problem, mo, &stats);
+    std::string timing = "priority";
+    MultiChainSchedule chosen = std::move(fast);
+    if (exact.status == SolveStatus::Optimal) {
+      chosen = std::move(exact), timing = "exact-async";
+    } else if (exact.has_schedule() && exact.makespan < chosen.makespan) {
+      chosen = std::move(exact), timing = "branch-and-bound";
+    }
+    meta_["timing_lower_bound"] = stats.lower_bound;  // the pairwise bound of these sequences
+    meta_["timing_nodes"] = stats.nodes;
+    phase("timing");
+    const Schedule schedule = schedule_from_starts(inst_, plan, chosen.start);
+    res_.file = verified_plan(inst_, cell_, plan, schedule, timing, meta_);
+    phase("verify");
+  }
+
+  void relaxation() {
+    const Termination limit = within(limit_ - elapsed() - exact_reserve());
+    const std::vector<Plan> plans = tours(limit);
+    PriorityPlanTimer timer(inst_, cell_);
+    Plan best;
+    MultiChainSchedule best_timing;
+    for (const Plan& p : plans) {
+      if (limit.should_stop()) break;
+      MultiChainSchedule t = timer.schedule(p);
+      if (t.has_schedule() && t.makespan < best_timing.makespan)
+        best_timing = std::move(t), best = p;
+    }
+    phase("relaxation_starts");
+    if (!best_timing.has_schedule())
+      throw NoSolution(limit.should_stop() ? "no relaxation tours timed within the limit"
+                                           : "no priority order times any relaxation tours",
+                       limit.status_if_stopped(SolveStatus::Feasible));
+    res_.status = limit.should_stop() ? limit.status_if_stopped(SolveStatus::TimeLimit)
+                                      : SolveStatus::Feasible;
+    meta_["status"] = to_string(res_.status);
+    finish(best, std::move(best_timing));
+  }
+
+  void memetic() {
+    BoundOptions bo;
+    bo.seed = derive_seed(opt_.seed, kBoundSeed);
+    bo.time_limit = std::max(0.1, std::min(opt_.bound_time, opt_.bound_share * limit_));
+    bo.branch_and_cut = false;
+    const Termination bound_stop = within(limit_ - elapsed() - exact_reserve());
+    std::optional<BoundReport> bound;
+    if (!bound_stop.should_stop()) bound = relaxation_bound(inst_, bo, bound_stop);
+    if (bound && bound->lower_bound > 0) res_.lower_bound = bound->lower_bound;
+    phase("bound");
+    const std::vector<Plan> starts =
+        tours(within(std::min(opt_.relaxation_share * limit_, limit_ - elapsed())));
+    phase("relaxation_starts");
+    PriorityPlanTimer timer(inst_, cell_);
+    MemeticOptions mo = opt_.memetic;
+    mo.seed = derive_seed(opt_.seed, kSearchSeed);
+    mo.generations = opt_.children;
+    mo.lower_bound = res_.lower_bound.value_or(0.0);
+    const auto search_start = Clock::now();
+    MemeticResult r;
+    try {
+      r = run_memetic(timer, starts, mo, within(limit_ - elapsed() - exact_reserve()),
+                      ctl_.progress);
+    } catch (const NoSolution& e) {
+      if (e.status() == SolveStatus::TimeLimit || e.status() == SolveStatus::Interrupted)
+        throw NoSolution("no plan timed within the time limit", e.status());
+      throw NoSolution("no priority order times any relaxation tours", e.status());
+    }
+    phase("search");
+    res_.status = r.status;
+    const double offset = std::chrono::duration<double>(search_start - ctl_.start).count();
+    for (const auto& [t, v] : r.history) res_.history.emplace_back(offset + t, v);
+    res_.seconds_to_best = res_.history.empty() ? 0.0 : res_.history.back().first;
+    meta_["status"] = to_string(r.status);
+    meta_["children"] = r.generations;
+    meta_["timings"] = r.evaluations;
+    if (ctl_.progress)
+      *ctl_.progress << "memetic: " << r.generations << " children, " << r.evaluations
+                     << " priority timings (" << r.skipped << " moves pruned by the bound) in "
+                     << r.seconds << " s; best found after " << r.seconds_to_best << " s\n";
+    const Plan best = r.best;
+    MultiChainSchedule fast = timer.schedule(best);
+    res_.search = std::move(r);
+    finish(best, std::move(fast));
+    // The exact re-timing can only shorten the plan: the history's last point follows it.
+    if (!res_.history.empty() && res_.makespan() < res_.history.back().second - 1e-12)
+      res_.history.emplace_back(elapsed(), res_.makespan());
+  }
+
+  const Instance& inst_;
+  const CellConflicts& cell_;
+  const SolveOptions& opt_;
+  const SolveControl& ctl_;
+  double limit_ = 0.0;
+  double mark_ = 0.0;
+  nlohmann::json meta_;
+  SolveResult res_;
+};
+
+}  // namespace
+
+void check_method_applies(const Instance& instance, Method method) {
+  if (instance.num_arms() == 2 || method == Method::Memetic || method == Method::Relaxation) return;
+  throw UsageError("--method", std::string(to_string(method)) +
+                                   " is one of the seed's two-arm methods; this cell has " +
+                                   std::to_string(instance.num_arms()) +
+                                   " arms (use memetic or relaxation)");
+}
+
+SolveResult solve(const Instance& instance, const CellConflicts& conflicts,
+                  const SolveOptions& options, const SolveControl& control) {
+  if (instance.num_arms() == 2) return solve(instance, conflicts.two_arm(), options, control);
+  options.validate();
+  return CellSolver(instance, conflicts, options, control).run();
+}
+
+}  // namespace duet
