@@ -1,7 +1,9 @@
 // duet bench-timing: time per solve of the exact coordination-diagram algorithm on random
 // cell-like problems (moves alternating with zero-duration work, clustered conflicts), and its
 // speed against the CBC MILP of the same problems (same optimum checked); with --instance also on
-// the plans of a cell: the sync GA's best plans, neighbours of the best one, random plans.
+// the plans of a cell: the sync GA's best plans, neighbours of the best one, random plans (cells
+// of three or more arms: the K-chain priority timing and branch and bound on the K-arm search's
+// plans).
 // Markdown tables.
 #include <algorithm>
 #include <chrono>
@@ -17,13 +19,17 @@
 #include "app/command.hpp"
 #include "app/common.hpp"
 #include "bench/random_problems.hpp"
+#include "model/hash.hpp"
 #include "model/plan.hpp"
 #include "model/problem_builder.hpp"
 #include "model/rng.hpp"
 #include "solvers/core/termination.hpp"
 #include "solvers/pipeline/stages.hpp"
+#include "solvers/search/operators/registry.hpp"
+#include "solvers/search/seeding.hpp"
 #include "solvers/timing/coordination.hpp"
 #include "solvers/timing/milp.hpp"
+#include "solvers/timing/multi_chain.hpp"
 
 namespace duet::app {
 namespace {
@@ -158,6 +164,81 @@ void run_cell(const BenchFlags& f) {
   }
 }
 
+// Cells of three or more arms: the plans the K-arm search times (the relaxation's tours, random
+// moves of the best one, random plans), each timed by the priority timing and by the exact branch
+// and bound (limit --milp-time-limit), the priority timing's gap to the exact optimum reported.
+void run_cell_k(const BenchFlags& f, const Instance& instance) {
+  const LoadedCell loaded = load_cell(instance, f.relation);
+  const CellConflicts& cell = *loaded.conflicts;
+  RelaxationSeedOptions so;
+  so.seed = derive_seed(f.seed, kRelaxationSeed);
+  const std::vector<Plan> tours = relaxation_plans(instance, so, Termination::interrupted());
+  Rng rng(f.seed);
+  std::vector<std::pair<std::string, std::vector<Plan>>> rows(3);
+  rows[0] = {"relaxation tours, all directions", tours};
+  rows[1].first = "local-search moves of the first tour";
+  const auto moves = local_search_moves(instance);
+  for (int k = 0; k < f.problems && !tours.empty(); ++k) {
+    Plan p = tours.front();
+    ArmTimes busy(instance.num_arms());
+    const int arm = rng.index(instance.num_arms());
+    if (moves[static_cast<std::size_t>(rng.index(static_cast<int>(moves.size())))]->apply(
+            p, arm, busy, rng))
+      rows[1].second.push_back(std::move(p));
+  }
+  rows[2].first = "random plans";
+  for (int k = 0; k < std::min(f.problems, 50); ++k)
+    rows[2].second.push_back(bench::random_plan(instance, rng));
+  std::printf("\nPlans of %s, %d arms (one core; exact limit %.0f s per plan)\n\n",
+              f.instance.c_str(), instance.num_arms(), f.milp_time_limit);
+  std::printf(
+      "| plans | count | ops per arm (mean) | conflicts (mean) | build us | priority us | exact ms "
+      "(mean) | exact ms (max) | exact optimal | priority timed | priority gap to exact (mean) | "
+      "(max) |\n");
+  std::printf("|---|---|---|---|---|---|---|---|---|---|---|---|\n");
+  MultiChainSolver solver;
+  for (const auto& [name, plans] : rows) {
+    if (plans.empty()) continue;
+    double ops = 0, conflicts = 0, build_s = 0, priority_s = 0, exact_s = 0, exact_max = 0;
+    double gap_sum = 0, gap_max = 0;
+    int optimal = 0, timed = 0, compared = 0;
+    for (const Plan& plan : plans) {
+      if (Termination::interrupted().should_stop()) return;
+      const auto t0 = Clock::now();
+      const MultiChainProblem p = multi_chain_problem(instance, cell, plan);
+      const auto t1 = Clock::now();
+      PriorityOptions po;
+      po.lower_bound = 0.0;
+      const MultiChainSchedule fast = solve_multi_chain_priority(p, po);
+      const auto t2 = Clock::now();
+      MultiChainOptions mo;
+      mo.time_limit = f.milp_time_limit;
+      const MultiChainSchedule exact = solver.solve(p, mo);
+      const auto t3 = Clock::now();
+      for (int k = 0; k < p.size(); ++k) ops += p.ops(k) / static_cast<double>(p.size());
+      for (const ChainPair& pair : p.pairs())
+        conflicts += static_cast<double>(pair.problem.conflicts().size());
+      build_s += std::chrono::duration<double>(t1 - t0).count();
+      priority_s += std::chrono::duration<double>(t2 - t1).count();
+      const double e = std::chrono::duration<double>(t3 - t2).count();
+      exact_s += e, exact_max = std::max(exact_max, e);
+      optimal += exact.status == SolveStatus::Optimal;
+      timed += fast.has_schedule();
+      if (exact.status == SolveStatus::Optimal && fast.has_schedule()) {
+        const double gap = (fast.makespan - exact.makespan) / exact.makespan;
+        gap_sum += gap, gap_max = std::max(gap_max, gap), ++compared;
+      }
+    }
+    const auto n = static_cast<double>(plans.size());
+    std::printf(
+        "| %s | %zu | %.1f | %.0f | %.0f | %.0f | %.2f | %.2f | %d | %d | %.2f %% | %.2f %% |\n",
+        name.c_str(), plans.size(), ops / n, conflicts / n, 1e6 * build_s / n, 1e6 * priority_s / n,
+        1e3 * exact_s / n, 1e3 * exact_max, optimal, timed,
+        compared ? 100.0 * gap_sum / compared : 0.0, 100.0 * gap_max);
+    std::fflush(stdout);
+  }
+}
+
 void run(const BenchFlags& f) {
   std::printf(
       "Exact solver (one core, solver object reused), %d random cell-like problems per row\n\n",
@@ -244,7 +325,12 @@ const CommandRegistrar reg{
       sub->callback([f] {
         stop_on_signals();
         if (!f->cell_only) run(*f);
-        if (!f->instance.empty()) run_cell(*f);
+        if (f->instance.empty()) return;
+        const Instance instance = Instance::load(f->instance);
+        if (instance.num_arms() == 2)
+          run_cell(*f);
+        else
+          run_cell_k(*f, instance);
       });
     }};
 

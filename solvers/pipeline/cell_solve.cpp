@@ -1,11 +1,12 @@
 // solve() for cells of three or more arms (two-arm cells take solve.cpp's path unchanged).
 //   relaxation  the K-vehicle relaxation's tours (every direction combination), each timed by
-//               the priority timing; the best is re-timed by the exact branch and bound;
-//   memetic     the memetic search from those tours, on the priority timing's makespan, with
-//               the relaxation's proven bound; the best plan re-timed exactly.
+//               the branch and bound within a node budget (CellPlanTimer); the best is re-timed
+//               by the branch and bound without the budget;
+//   memetic     the memetic search from those tours, on that makespan (exact wherever the
+//               budget suffices), with the relaxation's proven bound; the best plan re-timed.
 // The exact re-timing gets at most kExactShare of the limit (and kExactCap seconds); when it
-// does not finish, the better of its incumbent and the priority timing is kept, and the plan
-// file says which ("exact-async" only for a proven optimal timing of the sequences).
+// does not finish, its best schedule is kept and the plan file says "branch-and-bound"
+// ("exact-async" only for a proven optimal timing of the sequences).
 // The seed's synchronized GA and its heuristic plan two arms: sync-ga, paper and exact refuse.
 #include <algorithm>
 #include <cmath>
@@ -84,23 +85,22 @@ class CellSolver {
     return relaxation_plans(inst_, so, stop);
   }
 
-  // The plan's final timing: the exact branch and bound within the reserve, else the better of
-  // its incumbent and the priority timing `fast`. Verified; the result's file is set.
+  // The plan's final timing: `fast` (the search's, within the node budget) when it is proven
+  // optimal, else the branch and bound again within the reserve. Verified; sets the file.
   void finish(const Plan& plan, MultiChainSchedule fast) {
     const MultiChainProblem problem = multi_chain_problem(inst_, cell_, plan);
-    MultiChainOptions mo;
-    mo.stop = within(std::max(0.0, std::min(exact_reserve(), limit_ - elapsed())));
-    MultiChainStats stats;
-    MultiChainSchedule exact = solve_multi_chain_exact(problem, mo, &stats);
-    std::string timing = "priority";
     MultiChainSchedule chosen = std::move(fast);
-    if (exact.status == SolveStatus::Optimal) {
-      chosen = std::move(exact), timing = "exact-async";
-    } else if (exact.has_schedule() && exact.makespan < chosen.makespan) {
-      chosen = std::move(exact), timing = "branch-and-bound";
+    if (chosen.status != SolveStatus::Optimal) {
+      MultiChainOptions mo;
+      mo.stop = within(std::max(0.0, std::min(exact_reserve(), limit_ - elapsed())));
+      MultiChainSchedule exact = solve_multi_chain_exact(problem, mo);
+      if (exact.status == SolveStatus::Optimal ||
+          (exact.has_schedule() && exact.makespan < chosen.makespan))
+        chosen = std::move(exact);
     }
-    meta_["timing_lower_bound"] = stats.lower_bound;  // the pairwise bound of these sequences
-    meta_["timing_nodes"] = stats.nodes;
+    const std::string timing =
+        chosen.status == SolveStatus::Optimal ? "exact-async" : "branch-and-bound";
+    meta_["timing_lower_bound"] = pairwise_lower_bound(problem);  // of these sequences
     phase("timing");
     const Schedule schedule = schedule_from_starts(inst_, plan, chosen.start);
     res_.file = verified_plan(inst_, cell_, plan, schedule, timing, meta_);
@@ -110,9 +110,9 @@ class CellSolver {
   void relaxation() {
     const Termination limit = within(limit_ - elapsed() - exact_reserve());
     const std::vector<Plan> plans = tours(limit);
-    PriorityPlanTimer timer(inst_, cell_);
+    CellPlanTimer timer(inst_, cell_);
     Plan best;
-    MultiChainSchedule best_timing;
+    MultiChainSchedule best_timing;  // kept, so that the best plan is not timed twice
     for (const Plan& p : plans) {
       if (limit.should_stop()) break;
       MultiChainSchedule t = timer.schedule(p);
@@ -122,7 +122,7 @@ class CellSolver {
     phase("relaxation_starts");
     if (!best_timing.has_schedule())
       throw NoSolution(limit.should_stop() ? "no relaxation tours timed within the limit"
-                                           : "no priority order times any relaxation tours",
+                                           : "every set of relaxation tours deadlocks",
                        limit.status_if_stopped(SolveStatus::Feasible));
     res_.status = limit.should_stop() ? limit.status_if_stopped(SolveStatus::TimeLimit)
                                       : SolveStatus::Feasible;
@@ -143,7 +143,7 @@ class CellSolver {
     const std::vector<Plan> starts =
         tours(within(std::min(opt_.relaxation_share * limit_, limit_ - elapsed())));
     phase("relaxation_starts");
-    PriorityPlanTimer timer(inst_, cell_);
+    CellPlanTimer timer(inst_, cell_);
     MemeticOptions mo = opt_.memetic;
     mo.seed = derive_seed(opt_.seed, kSearchSeed);
     mo.generations = opt_.children;
@@ -156,7 +156,7 @@ class CellSolver {
     } catch (const NoSolution& e) {
       if (e.status() == SolveStatus::TimeLimit || e.status() == SolveStatus::Interrupted)
         throw NoSolution("no plan timed within the time limit", e.status());
-      throw NoSolution("no priority order times any relaxation tours", e.status());
+      throw NoSolution("every set of relaxation tours deadlocks", e.status());
     }
     phase("search");
     res_.status = r.status;
@@ -168,8 +168,8 @@ class CellSolver {
     meta_["timings"] = r.evaluations;
     if (ctl_.progress)
       *ctl_.progress << "memetic: " << r.generations << " children, " << r.evaluations
-                     << " priority timings (" << r.skipped << " moves pruned by the bound) in "
-                     << r.seconds << " s; best found after " << r.seconds_to_best << " s\n";
+                     << " timings (" << r.skipped << " moves pruned by the bound) in " << r.seconds
+                     << " s; best found after " << r.seconds_to_best << " s\n";
     const Plan best = r.best;
     MultiChainSchedule fast = timer.schedule(best);
     res_.search = std::move(r);

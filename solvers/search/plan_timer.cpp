@@ -31,28 +31,21 @@ TimedEventSchedule ExactPlanTimer::schedule(const Plan& plan) {
   return solver_.solve(builder_.build(plan));
 }
 
-PriorityPlanTimer::PriorityPlanTimer(const Instance& instance, const CellConflicts& conflicts)
+CellPlanTimer::CellPlanTimer(const Instance& instance, const CellConflicts& conflicts)
     : PlanTimer(instance), conflicts_(&conflicts) {}
 
-double PriorityPlanTimer::makespan(const Plan& plan, double cutoff) {
+double CellPlanTimer::makespan(const Plan& plan, double cutoff) {
   const MultiChainSchedule s = schedule(plan);
   return s.has_schedule() && s.makespan <= cutoff ? s.makespan
                                                   : std::numeric_limits<double>::infinity();
 }
 
-MultiChainSchedule PriorityPlanTimer::schedule(const Plan& plan) {
+MultiChainSchedule CellPlanTimer::schedule(const Plan& plan) {
   ++evaluations_;
-  PriorityOptions options;
-  options.lower_bound = 0.0;  // the status (optimal or not) is not needed here
-  const MultiChainProblem p = problem(plan);
-  MultiChainSchedule s = solve_multi_chain_priority(p, options);
-  if (s.has_schedule()) return s;
-  // No order of the arms times the plan alone (an arm timed early may cross a later arm's
-  // home while it rests there): the branch and bound, within a node budget, may.
-  MultiChainOptions exact;
-  exact.node_limit = fallback_nodes_;
-  s = solver_.solve(p, exact);
-  ++fallbacks_;
+  MultiChainOptions options;
+  options.node_limit = node_budget_;
+  MultiChainSchedule s = solver_.solve(problem(plan), options);
+  if (s.status == SolveStatus::IterationLimit) ++unproven_;
   return s;
 }
 

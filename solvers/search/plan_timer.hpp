@@ -3,9 +3,10 @@
 // bound on it (the busiest arm's busy time, no waiting), used to skip moves that cannot improve.
 //  - ExactPlanTimer, two arms: the optimum of the plan's timed-event problem (the coordination
 //    diagram, exact and fast);
-//  - PriorityPlanTimer, any number of arms: the priority timing of the plan's K-chain problem
-//    (solvers/timing/multi_chain.hpp), an upper bound found in microseconds; the pipeline
-//    re-times the best plan by the exact branch and bound.
+//  - CellPlanTimer, any number of arms: the branch and bound of the plan's K-chain problem
+//    (solvers/timing/multi_chain.hpp) within a node budget, started from the priority timing: the
+//    optimum on the search's plans (a fraction of a millisecond on 3 x 50 operations), else the
+//    best schedule found; the pipeline re-times the best plan without the budget.
 #include <cstdint>
 #include <limits>
 
@@ -58,27 +59,29 @@ class ExactPlanTimer final : public PlanTimer {
   CoordinationSolver solver_;
 };
 
-class PriorityPlanTimer final : public PlanTimer {
+class CellPlanTimer final : public PlanTimer {
  public:
-  PriorityPlanTimer(const Instance& instance, const CellConflicts& conflicts);
+  CellPlanTimer(const Instance& instance, const CellConflicts& conflicts);
 
-  // The priority timing's makespan (+infinity when no order of the arms times the plan; the
-  // plan may still have a timing, which the search then does not see).
+  // The makespan of schedule() (+infinity when it found none: a deadlock, or none within the
+  // node budget).
   double makespan(const Plan& plan,
                   double cutoff = std::numeric_limits<double>::infinity()) override;
+  // The branch and bound within the node budget: Optimal, Infeasible, or IterationLimit with
+  // the best schedule found (the priority timing's at least, when an order times the plan).
   MultiChainSchedule schedule(const Plan& plan);
   [[nodiscard]] MultiChainProblem problem(const Plan& plan) const {
     return multi_chain_problem(*instance_, *conflicts_, plan);
   }
   [[nodiscard]] const CellConflicts& conflicts() const { return *conflicts_; }
-  // Plans no priority order timed, handed to the branch and bound (within its node budget).
-  [[nodiscard]] std::uint64_t fallbacks() const { return fallbacks_; }
+  // Timings the node budget cut short (their makespan is an upper bound only).
+  [[nodiscard]] std::uint64_t unproven() const { return unproven_; }
 
  private:
   const CellConflicts* conflicts_;
   MultiChainSolver solver_;
-  std::uint64_t fallback_nodes_ = 20000;
-  std::uint64_t fallbacks_ = 0;
+  std::uint64_t node_budget_ = 20000;
+  std::uint64_t unproven_ = 0;
 };
 
 }  // namespace duet
