@@ -26,21 +26,11 @@ using Clock = std::chrono::steady_clock;
 constexpr double kExactShare = 0.1;  // of the time limit, for the exact re-timing
 constexpr double kExactCap = 10.0;   // seconds, at most, for it
 
-class CellSolver {
+class CellSolver : SolveRun {
  public:
   CellSolver(const Instance& instance, const CellConflicts& conflicts, const SolveOptions& options,
              const SolveControl& control)
-      : inst_(instance), cell_(conflicts), opt_(options), ctl_(control) {
-    limit_ = options.effective_time_limit();
-    meta_ = {{"method", std::string(to_string(options.method))},
-             {"seed", options.seed},
-             {"settings", options.settings()}};
-    meta_["settings"]["time_limit"] =
-        std::isfinite(limit_) ? nlohmann::json(limit_) : nlohmann::json(nullptr);
-    res_.method = options.method;
-    mark_ = elapsed();
-    if (mark_ > 0) res_.phases.push_back({"load", mark_});
-  }
+      : SolveRun(options, control), inst_(instance), cell_(conflicts) {}
 
   SolveResult run() {
     switch (opt_.method) {
@@ -58,17 +48,6 @@ class CellSolver {
   }
 
  private:
-  double elapsed() const {
-    return std::chrono::duration<double>(Clock::now() - ctl_.start).count();
-  }
-  Termination within(double seconds) const {
-    return Termination::after_seconds(seconds) || ctl_.stop;
-  }
-  void phase(const std::string& name) {
-    const double now = elapsed();
-    res_.phases.push_back({name, now - mark_});
-    mark_ = now;
-  }
   // The time the exact re-timing may take, kept out of the earlier phases' budgets.
   double exact_reserve() const {
     return std::isfinite(limit_) ? std::min(kExactCap, kExactShare * limit_) : kExactCap;
@@ -181,12 +160,6 @@ class CellSolver {
 
   const Instance& inst_;
   const CellConflicts& cell_;
-  const SolveOptions& opt_;
-  const SolveControl& ctl_;
-  double limit_ = 0.0;
-  double mark_ = 0.0;
-  nlohmann::json meta_;
-  SolveResult res_;
 };
 
 }  // namespace

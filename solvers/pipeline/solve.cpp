@@ -19,21 +19,11 @@ constexpr double kFirstPlanGrace = 0.25;  // seconds
 const std::vector<std::string> kMethodNames = {"memetic", "sync-ga", "paper", "exact",
                                                "relaxation"};
 
-class Solver {
+class Solver : SolveRun {
  public:
   Solver(const Instance& instance, const ConflictRelation& relation, const SolveOptions& options,
          const SolveControl& control)
-      : inst_(instance), rel_(relation), opt_(options), ctl_(control), eval_(instance, relation) {
-    limit_ = options.effective_time_limit();
-    meta_ = {{"method", std::string(to_string(options.method))},
-             {"seed", options.seed},
-             {"settings", options.settings()}};
-    meta_["settings"]["time_limit"] =
-        std::isfinite(limit_) ? nlohmann::json(limit_) : nlohmann::json(nullptr);
-    res_.method = options.method;
-    mark_ = elapsed();  // phases count from the solve's start, not the caller's clock
-    if (mark_ > 0) res_.phases.push_back({"load", mark_});
-  }
+      : SolveRun(options, control), inst_(instance), rel_(relation), eval_(instance, relation) {}
 
   SolveResult run() {
     switch (opt_.method) {
@@ -58,20 +48,6 @@ class Solver {
   }
 
  private:
-  double elapsed() const {
-    return std::chrono::duration<double>(Clock::now() - ctl_.start).count();
-  }
-  // The caller's stop, or `seconds` from now.
-  Termination within(double seconds) const {
-    return Termination::after_seconds(seconds) || ctl_.stop;
-  }
-  // Records how long the phase since the last mark took.
-  void phase(const std::string& name) {
-    const double now = elapsed();
-    res_.phases.push_back({name, now - mark_});
-    mark_ = now;
-  }
-
   // NoSolution for a solve whose stop came before any plan existed, saying which stop it was.
   [[noreturn]] void no_plan(const NoSolution& e) const {
     if (e.status() == SolveStatus::Interrupted)
@@ -302,13 +278,7 @@ class Solver {
 
   const Instance& inst_;
   const ConflictRelation& rel_;
-  const SolveOptions& opt_;
-  const SolveControl& ctl_;
   SyncEvaluator eval_;
-  double limit_ = 0.0;
-  double mark_ = 0.0;
-  nlohmann::json meta_;
-  SolveResult res_;
 };
 
 }  // namespace

@@ -1,5 +1,7 @@
 #include "solvers/pipeline/stages.hpp"
 
+#include <cmath>
+
 #include <chrono>
 #include <limits>
 #include <stdexcept>
@@ -115,6 +117,32 @@ MemeticStage run_memetic_stage(const Instance& instance, const ConflictRelation&
   out.timing = timer.schedule(out.result.best);
   phase("search");
   return out;
+}
+
+SolveRun::SolveRun(const SolveOptions& options, const SolveControl& control)
+    : opt_(options), ctl_(control), limit_(options.effective_time_limit()) {
+  meta_ = {{"method", std::string(to_string(options.method))},
+           {"seed", options.seed},
+           {"settings", options.settings()}};
+  meta_["settings"]["time_limit"] =
+      std::isfinite(limit_) ? nlohmann::json(limit_) : nlohmann::json(nullptr);
+  res_.method = options.method;
+  mark_ = elapsed();  // phases count from the solve's start, not the caller's clock
+  if (mark_ > 0) res_.phases.push_back({"load", mark_});
+}
+
+double SolveRun::elapsed() const {
+  return std::chrono::duration<double>(std::chrono::steady_clock::now() - ctl_.start).count();
+}
+
+Termination SolveRun::within(double seconds) const {
+  return Termination::after_seconds(seconds) || ctl_.stop;
+}
+
+void SolveRun::phase(const std::string& name) {
+  const double now = elapsed();
+  res_.phases.push_back({name, now - mark_});
+  mark_ = now;
 }
 
 PlanFile verified_plan(const Instance& instance, const ConflictRelation& relation, const Plan& plan,

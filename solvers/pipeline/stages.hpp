@@ -87,6 +87,26 @@ MemeticStage run_memetic_stage(const Instance& instance, const ConflictRelation&
                                const std::function<Termination()>& search_stop,
                                std::ostream* progress);
 
+// What a solve keeps while it runs, for the two-arm methods (solve.cpp) and the K-arm ones
+// (cell_solve.cpp) alike: the clock from SolveControl::start, the limit in force, the phase
+// marks, the plan file's meta block (method, seed, settings) and the result being filled.
+class SolveRun {
+ protected:
+  SolveRun(const SolveOptions& options, const SolveControl& control);
+  [[nodiscard]] double elapsed() const;
+  // The caller's stop, or `seconds` from now.
+  [[nodiscard]] Termination within(double seconds) const;
+  // Records how long the phase since the last mark took.
+  void phase(const std::string& name);
+
+  const SolveOptions& opt_;
+  const SolveControl& ctl_;
+  double limit_ = 0.0;
+  double mark_ = 0.0;
+  nlohmann::json meta_;
+  SolveResult res_;
+};
+
 // Verifies the schedule (throws std::logic_error naming the first violation: a bug, since
 // every solver's schedule must pass) and returns the plan file.
 PlanFile verified_plan(const Instance& instance, const ConflictRelation& relation, const Plan& plan,
