@@ -24,6 +24,9 @@ void run(const ReproduceFlags& f) {
   SolveControl control;
   if (!f.quiet) control.progress = &std::cerr;
   const Instance instance = Instance::load(f.instance);
+  if (instance.num_arms() != 2)  // before building the relations
+    throw UsageError("reproduce", "the seed's pipeline plans two arms; this cell has " +
+                                      std::to_string(instance.num_arms()));
   const LoadedRelation loaded = load_relation(instance, f.relation);
   const ConflictRelation& rel = *loaded.relation;
   const std::string dir = f.out_dir.empty() ? "out/" + file_name_part(instance.name()) : f.out_dir;

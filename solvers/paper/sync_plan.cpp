@@ -1,5 +1,7 @@
 #include "solvers/paper/sync_plan.hpp"
 
+#include "model/errors.hpp"
+
 #include <algorithm>
 #include <limits>
 
@@ -7,6 +9,9 @@ namespace duet {
 
 SyncEvaluator::SyncEvaluator(const Instance& instance, const ConflictRelation& relation)
     : instance_(&instance), relation_(&relation) {
+  if (instance.num_arms() != kPaperArms)
+    throw UsageError("instance", "the seed's synchronized plans have two arms; this cell has " +
+                                     std::to_string(instance.num_arms()));
   for (int a = 0; a < kPaperArms; ++a) {
     const ArmNodes& nodes = instance.nodes(a);
     work_[a].assign(static_cast<std::size_t>(nodes.size()), 0.0);

@@ -84,13 +84,13 @@ class PlanChecker {
       e.instance = std::make_unique<Instance>(Instance::load(dir_ + "/" + file));
       if (e.instance->fingerprint() != fingerprint)
         throw InputError(dir_ + "/" + file, "is not the cell its run solved (fingerprint)");
-      e.relation = load_relation(*e.instance, relation);
+      e.relation = load_cell(*e.instance, relation);
       it = loaded_.emplace(key, std::move(e)).first;
     }
     const Instance& instance = *it->second.instance;
     const PlanFile plan = read_plan_file(instance, dir_ + "/" + record["plan"].get<std::string>());
     const VerifyReport v =
-        verify_schedule(instance, *it->second.relation.relation, plan.plan, plan.schedule);
+        verify_schedule(instance, *it->second.relation.conflicts, plan.plan, plan.schedule);
     if (!v.ok()) throw InputError(where, "its plan fails verification: " + v.errors.front());
     const double ms = record["makespan"].get<double>();
     if (std::abs(plan.schedule.makespan - ms) > 1e-9 * std::max(1.0, ms))
@@ -100,7 +100,7 @@ class PlanChecker {
  private:
   struct Entry {
     std::unique_ptr<Instance> instance;
-    LoadedRelation relation;
+    LoadedCell relation;  // every pair's relation
   };
   std::string dir_;
   const Sweep& sweep_;

@@ -87,15 +87,16 @@ void run_solve(const std::string& dir, const Sweep& sweep, const Job& job, const
   const std::string path = dir + "/" + inst.file;
   const Instance instance = Instance::load(path);
   check_fingerprint(inst, instance.fingerprint(), path);
-  const LoadedRelation loaded = load_relation(instance, setup.relation);
+  check_method_applies(instance, setup.solve.method);
+  const LoadedCell loaded = load_cell(instance, setup.relation);
   SolveControl control;
   control.stop = stop;
   control.start = start;
   control.progress = flags.progress;
-  const SolveResult result = solve(instance, *loaded.relation, setup.solve, control);
+  const SolveResult result = solve(instance, *loaded.conflicts, setup.solve, control);
   // The pipeline verified its plan; the record's flag is the verifier's word, asked again here.
   const VerifyReport check =
-      verify_schedule(instance, *loaded.relation, result.file.plan, result.file.schedule);
+      verify_schedule(instance, *loaded.conflicts, result.file.plan, result.file.schedule);
   const json s = summary_json(result);
   r["status"] = s["status"];
   r["makespan"] = result.makespan();
@@ -113,7 +114,7 @@ void run_solve(const std::string& dir, const Sweep& sweep, const Job& job, const
   json counters = json::object();
   for (const char* key : {"ga", "search", "plans", "ga_best"})
     if (s.contains(key)) counters[key] = s[key];
-  counters["relation_cache"] = to_string(loaded.cache);
+  counters["relation_cache"] = to_string(loaded.cache());
   r["counters"] = counters;
   if (sweep.record_plans) {
     write_plan_file(instance, result.file, plan_path(dir, job));

@@ -1,5 +1,7 @@
 // End-to-end: the command line on cells of three and four arms (issue "Three or more arms").
 #include <catch2/catch.hpp>
+#include <filesystem>
+#include <fstream>
 #include <nlohmann/json.hpp>
 
 #include "tests/support.hpp"
@@ -92,6 +94,15 @@ TEST_CASE("cli: solve, verify and plot a three-arm cell; two-arm methods refuse"
                              "memetic or relaxation)\n");
   }
 
+  const auto reproduce = run_duet("reproduce --quiet " + c.inst + c.cache);
+  CHECK(reproduce.exit_code == 2);
+  CHECK(reproduce.err ==
+        "duet: usage: reproduce: the seed's pipeline plans two arms; this cell has 3\n");
+  const auto layout = run_duet("layout " + c.inst + " --out " + c.dir + "/moved.json");
+  CHECK(layout.exit_code == 2);
+  CHECK(layout.err.find("layout design places the two arms of a two-arm cell; this cell has 3 "
+                        "arms") != std::string::npos);
+
   // Figures: three Gantt lanes, the coordination diagram of a chosen pair.
   const std::string svg = c.dir + "/f.svg";
   REQUIRE(run_duet("plot " + c.inst + " " + plan + " --kind gantt --out " + svg).exit_code == 0);
@@ -127,4 +138,32 @@ TEST_CASE("cli: coordinate times three chains; the committed K-arm instances loa
     const bool table = std::string(name).find("table") != std::string::npos;
     CHECK(nlohmann::json::parse(r.out)["arms"].size() == (table ? 4u : 3u));
   }
+}
+
+TEST_CASE("cli: a sweep over a three-arm cell records verified plans", "[app][cells]") {
+  const Line3 c;
+  const nlohmann::json spec = {
+      {"name", "cells"},
+      {"instances", {{{"file", c.inst}}}},
+      {"methods",
+       {{{"name", "memetic"}, {"solve", {{"method", "memetic"}, {"children", 20}}}},
+        {{"name", "relaxation"}, {"solve", {{"method", "relaxation"}}}}}},
+      {"seeds", 1u},
+      {"time_limits", {30}}};
+  std::ofstream(c.dir + "/spec.json") << spec.dump();
+  REQUIRE(run_duet("sweep plan " + c.dir + "/spec.json --out " + c.dir + "/d").exit_code == 0);
+  const auto run = run_duet("sweep local " + c.dir + "/d --sequential");
+  INFO(run.err);
+  REQUIRE(run.exit_code == 0);
+  const auto report = run_duet("sweep report " + c.dir + "/d --markdown");
+  INFO(report.err);
+  REQUIRE(report.exit_code == 0);  // every record's plan verified again against all three pairs
+  int records = 0;
+  for (const auto& e : std::filesystem::directory_iterator(c.dir + "/d/records")) {
+    const auto r = nlohmann::json::parse(read_text(e.path().string()));
+    CHECK(r["verified"] == true);
+    CHECK(r["makespan"].is_number());
+    ++records;
+  }
+  CHECK(records == 2);
 }
