@@ -1,5 +1,6 @@
 // duet solve INSTANCE --method memetic|sync-ga|paper|exact|relaxation: plan, time, verify, write
 // the plan file. The solve itself is one library call (solvers/pipeline/solve.hpp).
+#include <iomanip>
 #include <iostream>
 #include <optional>
 
@@ -55,6 +56,14 @@ void run(const SolveFlags& f) {
   if (r.ga) std::cout << "; best GA plan " << r.ga->makespans[0] << " s";
   std::cout << "; " << to_string(r.status) << ")" << (f.out.empty() ? "" : ", written to " + f.out)
             << "\n";
+  // The bound is the collision-free relaxation's, proven within the solve's bound budget
+  // (--bound-time): say which, and where a stronger one comes from.
+  if (r.lower_bound)
+    std::cout << "proven lower bound " << *r.lower_bound << " s (collision-free relaxation, "
+              << r.lower_bound_method << "), gap " << std::fixed << std::setprecision(2)
+              << 100.0 * r.gap().value_or(0.0) << std::defaultfloat << std::setprecision(6)
+              << " %; `duet bound " << f.instance
+              << " --time-limit 120` proves more of the relaxation\n";
 }
 
 const CommandRegistrar reg{

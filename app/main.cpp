@@ -57,7 +57,7 @@ std::string one_line(const std::string& s) {
 }  // namespace
 
 int main(int argc, char** argv) {
-  CLI::App app{"duet: collision-free task planning for two arms sharing a planar cell"};
+  CLI::App app{"duet: collision-free task planning for 2 to 16 robot arms sharing a planar cell"};
   app.require_subcommand(1);
   app.set_version_flag("--version", "duet 0.1.0");
   auto& registry = duet::app::command_registry();

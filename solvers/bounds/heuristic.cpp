@@ -227,6 +227,34 @@ class Search {
   TourMoves moves_;
 };
 
+// The best distinct states seen, best first (at most `size`): a state enters when it beats the
+// worst kept one and is not kept already.
+class ElitePool {
+ public:
+  explicit ElitePool(int size) : size_(static_cast<std::size_t>(std::max(0, size))) {}
+
+  void offer(const State& s) {
+    if (size_ == 0) return;
+    if (kept_.size() == size_ && !improves(s, kept_.back())) return;
+    for (const State& k : kept_)
+      if (k.routes == s.routes) return;
+    auto at =
+        std::find_if(kept_.begin(), kept_.end(), [&](const State& k) { return improves(s, k); });
+    kept_.insert(at, s);
+    if (kept_.size() > size_) kept_.pop_back();
+  }
+
+  [[nodiscard]] std::vector<RoutingSolution> solutions() const {
+    std::vector<RoutingSolution> out;
+    for (const State& k : kept_) out.push_back({k.routes});
+    return out;
+  }
+
+ private:
+  std::size_t size_;
+  std::vector<State> kept_;
+};
+
 }  // namespace
 
 HeuristicResult solve_heuristic(const RoutingProblem& p, const HeuristicOptions& options,
@@ -241,6 +269,8 @@ HeuristicResult solve_heuristic(const RoutingProblem& p, const HeuristicOptions&
   search.polish(current);
   State best = current;
   State candidate = current;
+  ElitePool elite(options.elite);
+  elite.offer(current);
   const double start_makespan = std::max(best.makespan(), kEps);
   const double t0 = kStartTemperature * start_makespan;
   const double t1 = kEndTemperature * start_makespan;
@@ -269,7 +299,10 @@ HeuristicResult solve_heuristic(const RoutingProblem& p, const HeuristicOptions&
     search.polish(candidate);
     // Accept below the current cost plus a random threshold (simulated annealing).
     const double threshold = -temperature * std::log(std::max(rng.uniform(), 1e-300));
-    if (candidate.makespan() < current.makespan() + threshold) std::swap(current, candidate);
+    if (candidate.makespan() < current.makespan() + threshold) {
+      std::swap(current, candidate);
+      elite.offer(current);
+    }
     if (improves(current, best)) {
       best = current;
       result.seconds_to_best = elapsed();
@@ -278,6 +311,7 @@ HeuristicResult solve_heuristic(const RoutingProblem& p, const HeuristicOptions&
   if (search.stopped()) result.status = stop.status_if_stopped(SolveStatus::TimeLimit);
   result.iterations = it;
   result.solution.tours = best.routes;
+  result.elite = elite.solutions();
   result.evaluation = evaluate(p, result.solution);
   return result;
 }

@@ -8,6 +8,7 @@
 // (tour_moves.hpp). Deterministic: the same seed and iteration count give the same tours (a
 // Termination that fires early is the only source of non-determinism).
 #include <cstdint>
+#include <vector>
 
 #include "model/routing.hpp"
 #include "model/status.hpp"
@@ -20,6 +21,11 @@ struct HeuristicOptions {
   long iterations = 4000;  // ruin-and-recreate iterations after the first local optimum
                            // (the annealing schedule spans them)
   double target = 0.0;     // stop once the makespan is at most this (a proven lower bound)
+  // Keep the `elite` best distinct solutions the search accepted (by makespan, then summed
+  // time), for callers that judge tours by more than the relaxation's makespan: the memetic
+  // search times them with collisions. 0: none kept (the bound's runs); the tours returned do
+  // not depend on it.
+  int elite = 0;
 };
 
 struct HeuristicResult {
@@ -28,6 +34,8 @@ struct HeuristicResult {
   long iterations = 0;           // iterations actually done
   double seconds_to_best = 0.0;  // when the returned tours were found, from the call's start
   SolveStatus status = SolveStatus::Feasible;  // TimeLimit if `stop` fired first
+  // At most options.elite distinct solutions, best first (the returned tours among them).
+  std::vector<RoutingSolution> elite;
 };
 
 HeuristicResult solve_heuristic(const RoutingProblem& p, const HeuristicOptions& options = {},

@@ -117,7 +117,10 @@ class CellSolver : SolveRun {
     const Termination bound_stop = within(limit_ - elapsed() - exact_reserve());
     std::optional<BoundReport> bound;
     if (!bound_stop.should_stop()) bound = relaxation_bound(inst_, bo, bound_stop);
-    if (bound && bound->lower_bound > 0) res_.lower_bound = bound->lower_bound;
+    if (bound && bound->lower_bound > 0) {
+      res_.lower_bound = bound->lower_bound;
+      res_.lower_bound_method = bound->lower_method;
+    }
     phase("bound");
     const std::vector<Plan> starts =
         tours(within(std::min(opt_.relaxation_share * limit_, limit_ - elapsed())));

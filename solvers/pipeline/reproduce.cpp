@@ -185,9 +185,11 @@ std::string reproduction_markdown(const Instance& instance, const ReproduceResul
      << " % vs the best GA plan; gap to the bound "
      << (lb > 0 ? fmt(100.0 * (mem.makespan - lb) / lb, 2) + " %" : std::string("-")) << "; "
      << mem.evaluations << " exact timings) |\n"
-     << "| \"ideal\" (heuristic value of the collision-free relaxation, not a bound) | "
-     << fmt(bound.upper_bound) << " s (" << fmt(100.0 * (bound.upper_bound - r1.sync) / r1.sync, 1)
-     << " % vs the best GA plan) |\n"
+     << "| \"ideal\" (the collision-free relaxation's best tours, found by "
+     << (bound.upper_method == "branch_and_cut" ? "branch and cut" : "the routing heuristic")
+     << (bound.status == SolveStatus::Optimal ? "; proven optimal for the relaxation" : "")
+     << "; collisions ignored, not a plan) | " << fmt(bound.upper_bound) << " s ("
+     << fmt(100.0 * (bound.upper_bound - r1.sync) / r1.sync, 1) << " % vs the best GA plan) |\n"
      << "| the relaxation's tours (" << res.relaxation_runs << " heuristic runs), exactly timed | "
      << (std::isfinite(res.tours_exact) ? fmt(res.tours_exact) + " s" : std::string("all deadlock"))
      << " |\n"

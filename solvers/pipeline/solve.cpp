@@ -256,7 +256,10 @@ class Solver : SolveRun {
       if (res_.history.empty() || v < res_.history.back().second - eps)
         res_.history.emplace_back(offset + t, v);
     res_.seconds_to_best = res_.history.empty() ? 0.0 : res_.history.back().first;
-    if (stage.bound && stage.bound->lower_bound > 0) res_.lower_bound = stage.bound->lower_bound;
+    if (stage.bound && stage.bound->lower_bound > 0) {
+      res_.lower_bound = stage.bound->lower_bound;
+      res_.lower_bound_method = stage.bound->lower_method;
+    }
     meta_["status"] = to_string(r.status);
     meta_["children"] = r.generations;
     meta_["timings"] = r.evaluations;
@@ -379,6 +382,7 @@ nlohmann::json summary_json(const SolveResult& r) {
                       {"seconds", r.seconds}};
   j["lower_bound"] = r.lower_bound ? nlohmann::json(*r.lower_bound) : nlohmann::json(nullptr);
   j["gap"] = r.gap() ? nlohmann::json(*r.gap()) : nlohmann::json(nullptr);
+  if (r.lower_bound) j["lower_bound_method"] = r.lower_bound_method;
   nlohmann::json phases = nlohmann::json::object();
   for (const PhaseTime& p : r.phases) phases[p.phase] = p.seconds;
   j["phases"] = phases;

@@ -93,6 +93,9 @@ struct SolveResult {
   PlanFile file;  // the plan, its verified schedule, the timing kind and the meta block
   [[nodiscard]] double makespan() const { return file.schedule.makespan; }
   std::optional<double> lower_bound;  // proven, where computed (memetic on closed tours)
+  // Which bound it is: the collision-free relaxation's method that proved it ("lp",
+  // "lagrangian", "round_trip", ...; bounds.hpp), within the solve's bound budget.
+  std::string lower_bound_method;
   [[nodiscard]] std::optional<double> gap() const;
   // (seconds since SolveControl::start, makespan): each verified improvement (memetic: the
   // GA's best plan timed exactly, then the search's).

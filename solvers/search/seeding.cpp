@@ -19,9 +19,9 @@ std::vector<Plan> relaxation_plans(const Instance& instance, const RelaxationSee
     HeuristicOptions ho;
     ho.seed = derive_seed(options.seed, "run " + std::to_string(run));
     ho.iterations = options.iterations;
+    ho.elite = options.elite;
     const HeuristicResult h = solve_heuristic(relaxation, ho, stop);
     const int arms = instance.num_arms();
-    if (h.solution.tours.size() != static_cast<std::size_t>(arms)) continue;
     // Every combination of directions up to four arms (16 plans a run), beyond that each arm
     // reversed alone, all forward and all reversed.
     std::vector<unsigned> dirs;
@@ -31,13 +31,16 @@ std::vector<Plan> relaxation_plans(const Instance& instance, const RelaxationSee
       dirs = {0u, (1u << arms) - 1};
       for (int a = 0; a < arms; ++a) dirs.push_back(1u << a);
     }
-    for (const unsigned dir : dirs) {
-      Plan p(arms);
-      for (int a = 0; a < arms; ++a) {
-        p.tasks[a] = h.solution.tours[static_cast<std::size_t>(a)];
-        if (dir >> a & 1) std::reverse(p.tasks[a].begin(), p.tasks[a].end());
+    for (const RoutingSolution& tours : h.elite) {
+      if (tours.tours.size() != static_cast<std::size_t>(arms)) continue;
+      for (const unsigned dir : dirs) {
+        Plan p(arms);
+        for (int a = 0; a < arms; ++a) {
+          p.tasks[a] = tours.tours[static_cast<std::size_t>(a)];
+          if (dir >> a & 1) std::reverse(p.tasks[a].begin(), p.tasks[a].end());
+        }
+        if (std::find(plans.begin(), plans.end(), p) == plans.end()) plans.push_back(std::move(p));
       }
-      if (std::find(plans.begin(), plans.end(), p) == plans.end()) plans.push_back(std::move(p));
     }
   }
   return plans;

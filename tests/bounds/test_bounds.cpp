@@ -334,6 +334,26 @@ TEST_CASE("heuristic is deterministic per seed", "[bounds]") {
   CHECK(a.iterations == 300);
 }
 
+TEST_CASE("heuristic elite: distinct valid tours, best first, the returned tours unchanged",
+          "[bounds]") {
+  Rng rng(9);
+  const RoutingProblem p = random_general(rng, 14, 2);
+  const auto plain = solve_heuristic(p, {.seed = 4, .iterations = 400});
+  const auto kept = solve_heuristic(p, {.seed = 4, .iterations = 400, .elite = 8});
+  CHECK(plain.elite.empty());
+  CHECK(kept.solution.tours == plain.solution.tours);  // keeping an elite changes no draw
+  REQUIRE(kept.elite.size() >= 2);
+  REQUIRE(kept.elite.size() <= 8);
+  CHECK(kept.elite.front().tours == kept.solution.tours);
+  double previous = 0.0;
+  for (std::size_t i = 0; i < kept.elite.size(); ++i) {
+    const double ms = evaluate(p, kept.elite[i]).makespan;  // throws for an invalid solution
+    CHECK(ms >= previous * (1 - 1e-9) - 1e-9);  // improves() ties within a relative 1e-9
+    previous = ms;
+    for (std::size_t j = 0; j < i; ++j) CHECK(kept.elite[j].tours != kept.elite[i].tours);
+  }
+}
+
 TEST_CASE("evaluate and the problem reject invalid input", "[bounds][fast]") {
   VehicleData v;
   v.travel = {{0, 1, 2}, {1, 0, 3}, {2, 3, 0}};
