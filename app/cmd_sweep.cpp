@@ -379,7 +379,7 @@ void slurm(const SlurmFlags& f) {
 
 // ---- report ----
 struct ReportFlags {
-  std::string dir, out, update;
+  std::string dir, out, update, command;
   bool markdown = false, csv = false, figures = false, runs = false, brief = false,
        no_verify = false, allow_missing = false;
 };
@@ -509,9 +509,23 @@ void report(const ReportFlags& f) {
       throw NoSolution("sweep report: " + std::to_string(rep.missing.size()) +
                        " jobs missing and " + std::to_string(failed) + " failed: " + f.update +
                        " not updated (--allow-missing to update anyway)");
+    // The stamp names the command that made the table (default: this one), the records' one
+    // commit and the latest run's date (papers/formats.md, "Table stamps").
+    const std::string command = !f.command.empty() ? f.command
+                                                   : "duet sweep report " + f.dir +
+                                                         (f.brief  ? " --brief"
+                                                          : f.runs ? " --runs"
+                                                                   : "") +
+                                                         " --update " + f.update;
+    const TableStamp stamp = sweep_stamp(rep, command);
+    if (stamp.commit.find("-dirty") != std::string::npos)
+      std::cerr << "sweep report: warning: the records ran at " << stamp.commit
+                << " (uncommitted changes): scripts/check_docs.py will refuse this stamp\n";
     const std::string doc = read_text_file(f.update);
-    write_file_atomic(f.update, replace_block(doc, s.name, md, f.update));
-    std::cerr << "updated the block sweep:" << s.name << " of " << f.update << "\n";
+    write_file_atomic(f.update,
+                      replace_block(doc, s.name, stamp_line(stamp) + "\n" + md, f.update));
+    std::cerr << "updated the block sweep:" << s.name << " of " << f.update << " (commit "
+              << stamp.commit << ", " << stamp.date << ")\n";
   }
 }
 
@@ -609,7 +623,10 @@ const CommandRegistrar reg{
                   "write convergence-INSTANCE.svg (gap over time per method) and profile.svg");
       q->add_option("--out", qf->out, "folder for the CSV files and figures (default DIR/report)");
       q->add_option("--update", qf->update,
-                    "replace the block <!-- sweep:NAME --> ... <!-- /sweep:NAME --> of this file");
+                    "replace the block <!-- sweep:NAME --> ... <!-- /sweep:NAME --> of this file, "
+                    "stamped with the records' commit and date");
+      q->add_option("--command", qf->command,
+                    "the command the stamp names as the table's (default: this report command)");
       q->add_flag("--no-verify", qf->no_verify, "do not verify the plans again");
       q->add_flag("--allow-missing", qf->allow_missing,
                   "--update even when jobs are missing or failed (the tables list them)");

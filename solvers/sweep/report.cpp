@@ -52,6 +52,7 @@ RunRow row_of(const json& r, const Sweep& sweep, const Job& job) {
   }
   row.host = text_of(r, "host");
   row.commit = text_of(r, "git_commit");
+  row.started_at = text_of(r, "started_at");
   return row;
 }
 
@@ -514,6 +515,36 @@ std::string replace_block(const std::string& document, const std::string& name,
   if (b == std::string::npos)
     throw InputError(what, "has no block " + open + " ... " + close + " to replace");
   return document.substr(0, a + open.size()) + "\n" + block + document.substr(b);
+}
+
+TableStamp sweep_stamp(const Report& report, const std::string& command) {
+  const std::string what = "sweep report " + report.name;
+  if (report.commits.size() != 1) {
+    std::string names;
+    for (const std::string& c : report.commits) names += (names.empty() ? "" : ", ") + c;
+    throw InputError(what, report.commits.empty()
+                               ? "no record names its commit: the table cannot be stamped"
+                               : "the records ran at " + std::to_string(report.commits.size()) +
+                                     " commits (" + names +
+                                     "): a table is stamped with one; run the sweep again "
+                                     "at one commit");
+  }
+  std::string date;
+  for (const RunRow& r : report.runs)
+    if (r.started_at.size() >= 10) date = std::max(date, r.started_at.substr(0, 10));
+  if (date.empty()) throw InputError(what, "no record has its start time: no date to stamp");
+  return {report.name, report.commits.front(), date, command};
+}
+
+std::string stamp_line(const TableStamp& stamp) {
+  if (stamp.command.find('"') != std::string::npos ||
+      stamp.command.find("-->") != std::string::npos)
+    throw InputError("table stamp " + stamp.name,
+                     "the command may not hold '\"' or \"-->\" (it is quoted in an HTML "
+                     "comment): " +
+                         stamp.command);
+  return "<!-- table:" + stamp.name + " commit=" + stamp.commit + " date=" + stamp.date +
+         " command=\"" + stamp.command + "\" -->";
 }
 
 }  // namespace duet::sweep

@@ -30,6 +30,7 @@ struct RunRow {
   std::optional<double> lower_seconds;             // bound runs: when the lower bound was proven
   double wall = 0.0, cpu = 0.0, memory_mb = 0.0;
   std::string host, commit;
+  std::string started_at;  // "YYYY-MM-DDTHH:MM:SSZ", or "" in records without it
   // Layout runs: the makespan and bound above are the written cell's (fingerprint `cell`);
   // today's cell is the sweep's instance.
   std::string cell;
@@ -97,5 +98,17 @@ std::string summary_csv(const Report& report);
 // with `block`; throws InputError(what, ...) when the markers are missing.
 std::string replace_block(const std::string& document, const std::string& name,
                           const std::string& block, const std::string& what);
+
+// The stamp of a generated table (papers/formats.md, "Table stamps"): the line
+//   <!-- table:NAME commit=C date=YYYY-MM-DD command="..." -->
+// that `--update` writes as the first line of the block. The commit is the one every record
+// ran at (refused, InputError naming them, when the records name several or none: a table
+// stands for one build); the date is the latest run's start (UTC).
+struct TableStamp {
+  std::string name, commit, date, command;
+};
+TableStamp sweep_stamp(const Report& report, const std::string& command);
+// The stamp's line, without a newline; InputError when the command holds '"' or "-->".
+std::string stamp_line(const TableStamp& stamp);
 
 }  // namespace duet::sweep

@@ -370,6 +370,25 @@ TEST_CASE("sweep report: plans verified again, a bound above a makespan refused"
   CHECK(sw::replace_block(doc, "unit", "new\n", "doc") ==
         "a\n<!-- sweep:unit -->\nnew\n<!-- /sweep:unit -->\nb\n");
   CHECK_THROWS_AS(sw::replace_block(doc, "other", "x", "doc"), duet::InputError);
+
+  // The stamp: the records' one commit and the latest run's date; several commits refused.
+  sw::Report one = rep;
+  REQUIRE_FALSE(one.runs.empty());
+  one.commits = {"abc123"};
+  one.runs[0].started_at = "2026-12-18T10:00:00Z";
+  for (std::size_t k = 1; k < one.runs.size(); ++k) one.runs[k].started_at = "2026-12-17T23:59:59Z";
+  const sw::TableStamp st =
+      sw::sweep_stamp(one, "scripts/sweep_table.sh x.json --jobs 1 README.md");
+  CHECK(st.commit == "abc123");
+  CHECK(st.date == "2026-12-18");
+  CHECK(sw::stamp_line(st) == "<!-- table:" + one.name +
+                                  " commit=abc123 date=2026-12-18 command=\"scripts/sweep_table.sh "
+                                  "x.json --jobs 1 README.md\" -->");
+  one.commits = {"abc123", "def456"};
+  CHECK_THROWS_AS(sw::sweep_stamp(one, "c"), duet::InputError);
+  one.commits.clear();
+  CHECK_THROWS_AS(sw::sweep_stamp(one, "c"), duet::InputError);
+  CHECK_THROWS_AS(sw::stamp_line({"n", "c", "d", "say \"x\""}), duet::InputError);
 }
 
 TEST_CASE("sweep layout runs: the written cell's plan verified, its bound kept to its own cell",
