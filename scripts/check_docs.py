@@ -11,7 +11,7 @@ A stamp (papers/formats.md, "Table stamps") is one line, the first of the table'
 
     <!-- table:NAME commit=C date=YYYY-MM-DD command="..." [kept="why"] [stale="why"] -->
 
-The block runs from the stamp to `<!-- /table:NAME -->`, or, for a sweep table, from
+A marker or stamp is a line of its own. The block runs from the stamp to `<!-- /table:NAME -->`, or, for a sweep table, from
 `<!-- sweep:NAME -->` (the stamp on the next line, written by `duet sweep report --update`)
 to `<!-- /sweep:NAME -->`. The manifest (papers/tables.json) names each table's one
 document, its command, the code paths it measures (git pathspecs; "@group" expands a group of
@@ -34,7 +34,8 @@ Problems (exit 1):
   - two tables that are views of one measurement (the same command) stamped at different
     commits;
   - the same row stated twice (best effort): a Markdown table row is keyed by its table's
-    header row and its first cell. A row of a stamped table whose key is also a row of another
+    header row and its first cell (and its second when that column is the method, seed,
+    vehicles or arms). A row of a stamped table whose key is also a row of another
     document's stamped table (other command) with other cells; or a row outside any stamped
     block that holds a number with a unit (s, ms, us, MB, %, x, ...) and has the key of a
     stamped table's row in another document. Tables with different headers are never
@@ -55,6 +56,7 @@ ATTR = re.compile(r"([a-z]+)=(\"[^\"]*\"|\S+)")
 SWEEP_OPEN = re.compile(r"<!--\s*sweep:([A-Za-z0-9_.-]+)\s*-->")
 CLOSE = re.compile(r"<!--\s*/(table|sweep):([A-Za-z0-9_.-]+)\s*-->")
 UNIT = re.compile(r"\d\s?(s|ms|µs|us|min|MB|GB|KB|%|x)(\b|$|\s|\))")
+KEY2 = {"method", "seed", "vehicles", "arms", "m"}  # second cells that are part of a row's key
 DATE = re.compile(r"^\d{4}-\d{2}-\d{2}$")
 
 
@@ -94,12 +96,12 @@ def parse_doc(path, text):
     stamp_of_block = None
     header = None
     for i, line in enumerate(lines, 1):
-        m = SWEEP_OPEN.search(line)
+        m = SWEEP_OPEN.fullmatch(line.strip())
         if m:
             sweeps.append((m.group(1), i))
             block, stamp_of_block = ("sweep", m.group(1)), None
             continue
-        m = STAMP.search(line)
+        m = STAMP.fullmatch(line.strip())
         if m:
             attrs = {k: v.strip('"') for k, v in ATTR.findall(m.group(2))}
             stamps.append({"name": m.group(1), "attrs": attrs, "doc": path, "line": i,
@@ -108,7 +110,7 @@ def parse_doc(path, text):
                 block = ("table", m.group(1))
             stamp_of_block = stamps[-1]
             continue
-        m = CLOSE.search(line)
+        m = CLOSE.fullmatch(line.strip())
         if m:
             if block == (m.group(1), m.group(2)) and stamp_of_block is not None:
                 stamp_of_block["closed"] = True
@@ -124,7 +126,8 @@ def parse_doc(path, text):
             header = tuple(c.lower() for c in cs)
             continue
         owner = stamp_of_block["name"] if stamp_of_block is not None else None
-        rows.append({"key": (header, cs[0]), "cells": cs, "line": i, "doc": path,
+        key = (header, cs[0]) + ((cs[1],) if len(header) > 1 and header[1] in KEY2 else ())
+        rows.append({"key": key, "cells": cs, "line": i, "doc": path,
                      "table": owner, "text": line.strip()})
     return stamps, sweeps, rows
 
@@ -229,7 +232,8 @@ def main():
             if t.get("automated") and at["command"] != t.get("command"):
                 problems.append(f'{where}: table {name}: the stamp\'s command "{at["command"]}" '
                                 f'is not the manifest\'s "{t.get("command")}"')
-            commands.setdefault(at["command"], []).append((name, at["commit"], where))
+            if not t.get("history"):
+                commands.setdefault(at["command"], []).append((name, at["commit"], where))
             c = at["commit"]
             if not known(c):
                 problems.append(f"{where}: table {name}: commit {c} is not in this repository's "
