@@ -38,6 +38,11 @@ else()
   foreach(tag model timing paper bounds search pipeline layout sweep app slurm)
     add_test(NAME ${tag} COMMAND duet_tests "[${tag}]")
   endforeach()
+  # The measured tables of README.md and papers/: stamped, in one document, current against the
+  # code they measure (scripts/check_docs.py; reads the docs and git, runs nothing long), and the
+  # check itself on a fixture repository.
+  add_test(NAME docs COMMAND python3 ${DUET_ROOT}/scripts/check_docs.py --root ${DUET_ROOT})
+  add_test(NAME docs-fixture COMMAND python3 ${DUET_ROOT}/scripts/test_check_docs.py)
   if(TARGET mtsp_glpk)  # GLPK re-check against a Python enumeration, eil51, bad input
     add_test(NAME recheck COMMAND python3 ${DUET_ROOT}/scripts/recheck/test_mtsp_glpk.py
                                   $<TARGET_FILE:mtsp_glpk> ${DUET_ROOT})
