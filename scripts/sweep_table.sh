@@ -7,7 +7,7 @@
 # the records' commit and date and this command (papers/formats.md, "Table stamps"). The
 # documents' tables are this output, never edited by hand.
 # Usage: scripts/sweep_table.sh SPEC [--jobs N] [--dir DIR] [DOCUMENT[:runs|:brief]...]
-#   scripts/sweep_table.sh scripts/sweeps/search.json README.md:brief papers/search_benchmark.md:runs
+#   scripts/sweep_table.sh scripts/sweeps/search.json papers/search_benchmark.md:runs
 set -euo pipefail
 duet=${DUET:-./build/app/duet}
 spec=${1:?usage: sweep_table.sh SPEC [--jobs N] [--dir DIR] [DOCUMENT[:runs|:brief]...]}
