@@ -133,6 +133,13 @@ std::string secs(const std::optional<double>& v) {
   return buf;
 }
 
+// "222.73 (literature)": the spec's best-known value and its source.
+std::string best_known_cell(const MethodSummary& m) {
+  if (!m.best_known) return "-";
+  const std::string v = fmt(m.best_known, 2);
+  return m.best_known_source.empty() ? v : v + " (" + m.best_known_source + ")";
+}
+
 // "3", or "3 (1 interrupted, 0 failed)".
 std::string runs_cell(const MethodSummary& m) {
   std::string out = std::to_string(m.runs);
@@ -338,6 +345,7 @@ Report build_report(const std::string& dir, const Sweep& sweep, const ReportOpti
       if (!first_at.empty()) ms.first_at = mean(first_at);
       if (!lower_at.empty()) ms.lower_at = mean(lower_at);
       ms.best_known = sweep.instances[i].best_known;
+      ms.best_known_source = sweep.instances[i].best_known_source;
       if (!gaps.empty()) {
         ms.gap_mean = mean(gaps);
         ms.gap_best = *std::min_element(gaps.begin(), gaps.end());
@@ -427,16 +435,16 @@ std::string markdown_report(const Report& rep, const MarkdownParts& parts) {
         "Bounds of the collision-free relaxation: the best proven lower bound and the best "
         "upper bound (verified tours) over the seeds; gap (UB - LB) / UB, as `duet bound` reports "
         "it; the mean LB and the worst UB over the seeds; when the final UB was found and the "
-        "final LB proven (means); the spec's best-known value, where it gives one.\n\n"
+        "final LB proven (means); the spec's best-known value, where it gives one, with its "
+        "source (the literature, duet's own runs or LKH-3).\n\n"
         "| instance | method | runs | LB | UB | gap | status | mean LB | worst UB | UB found | "
         "LB proven | best known | wall |\n"
         "| --- | --- | --- | --- | --- | --- | --- | --- | --- | --- | --- | --- | --- |\n";
     for (const MethodSummary& m : rep.summary) {
       if (m.kind != RunKind::Bound) continue;
-      out +=
-          md_row({m.instance, m.method, std::to_string(m.runs), fmt(m.best), fmt(m.best_upper),
-                  pct(m.gap_best), m.statuses, fmt(m.mean), fmt(m.worst_upper), secs(m.upper_at),
-                  secs(m.lower_at), m.best_known ? fmt(m.best_known, 2) : "-", secs(m.mean_wall)});
+      out += md_row({m.instance, m.method, std::to_string(m.runs), fmt(m.best), fmt(m.best_upper),
+                     pct(m.gap_best), m.statuses, fmt(m.mean), fmt(m.worst_upper), secs(m.upper_at),
+                     secs(m.lower_at), best_known_cell(m), secs(m.mean_wall)});
     }
   }
   bool any_layout = false;

@@ -56,6 +56,7 @@ struct MethodSummary {  // one instance x method
   std::optional<double> upper_at, lower_at;  // bound runs: mean times the final UB / LB came
   std::optional<double> first_at;            // solves: mean time of the first verified plan
   std::optional<double> best_known;          // the instance's, from the spec
+  std::string best_known_source;             // and where the spec says it comes from
   // Layout runs: today's mean makespan, and the written cell's reduction 1 - new / today.
   std::optional<double> today_mean, reduction_mean, reduction_best, reduction_worst;
   std::optional<double> lower_mean;  // layout runs: the written cells' proven bounds

@@ -179,8 +179,8 @@ std::vector<Materialized> instances_of(const json& entry, const std::string& fie
     Materialized m;
     m.text = read_text_file(path);
     const Instance inst = Instance::from_json(parse_json_as<InstanceError>(m.text, path));
-    m.instance = {inst.name(),      path,        "", false, 2, inst.fingerprint(),
-                  inst.num_tasks(), std::nullopt};
+    m.instance = {inst.name(),      path,         "", false, 2, inst.fingerprint(),
+                  inst.num_tasks(), std::nullopt, {}};
     out.push_back(std::move(m));
   } else if (entry.contains("generate")) {
     const std::string call = string_field(entry["generate"], field + ".generate");
@@ -190,8 +190,8 @@ std::vector<Materialized> instances_of(const json& entry, const std::string& fie
       m.text = inst.to_json().dump(2) + "\n";
       // What the runs read is the written text: fingerprint that, not the generator's object.
       const Instance back = Instance::from_json(parse_json_as<InstanceError>(m.text, c));
-      m.instance = {back.name(),        "generate " + c,  "",          false, 2,
-                    back.fingerprint(), back.num_tasks(), std::nullopt};
+      m.instance = {back.name(),        "generate " + c,  "",           false, 2,
+                    back.fingerprint(), back.num_tasks(), std::nullopt, {}};
       out.push_back(std::move(m));
     }
   } else {
@@ -218,7 +218,8 @@ std::vector<Materialized> instances_of(const json& entry, const std::string& fie
                     vehicles,
                     tsplib_fingerprint(text, vehicles),
                     static_cast<int>(tsp.x.size()) - 1,
-                    std::nullopt};
+                    std::nullopt,
+                    {}};
       out.push_back(std::move(m));
     }
   }
@@ -231,12 +232,25 @@ std::vector<Materialized> instances_of(const json& entry, const std::string& fie
   if (entry.contains("best_known")) {
     // A number for one instance; for a TSPLIB fleet range, an object by fleet size.
     const json& bk = entry["best_known"];
-    auto value = [&](const json& v, const std::string& f) {
-      if (!v.is_number() || !std::isfinite(v.get<double>()) || v.get<double>() < 0)
-        throw InputError(f, "expected a finite makespan >= 0");
-      return v.get<double>();
+    // A value is a number, or {"value": number, "source": "literature"} (its provenance).
+    auto set = [&](SweepInstance& si, const json& v, const std::string& f) {
+      const json* number = &v;
+      if (v.is_object() && v.contains("value")) {
+        check_keys(v, f, {"value", "source"});
+        number = &v["value"];
+        if (v.contains("source")) {
+          if (!v["source"].is_string() || v["source"].get<std::string>().empty() ||
+              v["source"].get<std::string>().size() > 40)
+            throw InputError(f + ".source", "expected a text of 1 to 40 bytes");
+          si.best_known_source = printable(v["source"].get<std::string>(), 40);
+        }
+      }
+      if (!number->is_number() || !std::isfinite(number->get<double>()) ||
+          number->get<double>() < 0)
+        throw InputError(number == &v ? f : f + ".value", "expected a finite makespan >= 0");
+      si.best_known = number->get<double>();
     };
-    if (bk.is_object()) {
+    if (bk.is_object() && !bk.contains("value")) {
       if (!entry.contains("tsplib"))
         throw InputError(field + ".best_known", "an object applies to TSPLIB fleets only");
       for (const auto& [key, v] : bk.items()) {
@@ -245,13 +259,13 @@ std::vector<Materialized> instances_of(const json& entry, const std::string& fie
         });
         if (it == out.end())
           throw InputError(field + ".best_known." + printable(key, 20), "no such fleet size");
-        it->instance.best_known = value(v, field + ".best_known." + key);
+        set(it->instance, v, field + ".best_known." + key);
       }
     } else {
       if (out.size() != 1)
         throw InputError(field + ".best_known",
                          "a number for one instance; give an object by fleet size");
-      out[0].instance.best_known = value(bk, field + ".best_known");
+      set(out[0].instance, bk, field + ".best_known");
     }
   }
   return out;
@@ -299,11 +313,15 @@ std::uint64_t definition_of(const SweepInstance& inst, const SweepMethod& m, con
 }
 
 json instance_json(const SweepInstance& i) {
-  return {
-      {"name", i.name},         {"source", i.source},
-      {"file", i.file},         {"tsplib", i.tsplib},
-      {"vehicles", i.vehicles}, {"fingerprint", to_hex(i.fingerprint)},
-      {"tasks", i.tasks},       {"best_known", i.best_known ? json(*i.best_known) : json(nullptr)}};
+  return {{"name", i.name},
+          {"source", i.source},
+          {"file", i.file},
+          {"tsplib", i.tsplib},
+          {"vehicles", i.vehicles},
+          {"fingerprint", to_hex(i.fingerprint)},
+          {"tasks", i.tasks},
+          {"best_known", i.best_known ? json(*i.best_known) : json(nullptr)},
+          {"best_known_source", i.best_known_source}};
 }
 
 std::uint64_t from_hex(const std::string& s, const std::string& field) {
@@ -487,13 +505,20 @@ Sweep Sweep::from_json(const json& j) {
                        i.at("vehicles").get<int>(),
                        from_hex(i.at("fingerprint").get<std::string>(), "fingerprint"),
                        i.at("tasks").get<int>(),
-                       std::nullopt};
+                       std::nullopt,
+                       {}};
       if (i.contains("best_known") && !i["best_known"].is_null()) {
         const json& bk = i["best_known"];
         if (!bk.is_number() || !std::isfinite(bk.get<double>()) || bk.get<double>() < 0)
           throw InputError("instances", "entry " + printable(si.name, 60) +
                                             ": best_known is not a finite makespan >= 0");
         si.best_known = bk.get<double>();
+      }
+      if (i.contains("best_known_source")) {
+        if (!i["best_known_source"].is_string())
+          throw InputError("instances",
+                           "entry " + printable(si.name, 60) + ": best_known_source is not a text");
+        si.best_known_source = printable(i["best_known_source"].get<std::string>(), 40);
       }
       if (si.name != safe_name(si.name) || !names.insert(si.name).second ||
           si.file != "instances/" + si.name + (si.tsplib ? ".tsp" : ".json") || si.vehicles < 1)

@@ -38,6 +38,9 @@ struct SweepInstance {
   // A published or best-known makespan, rounded to 0.01 (the report refuses a lower bound more
   // than 0.005 above it); not part of the jobs' definitions.
   std::optional<double> best_known;
+  // Where that value comes from ("literature", "duet", "LKH-3", ...): the report prints it
+  // beside the value, so a reader sees which rows are duet's own numbers.
+  std::string best_known_source;
 };
 
 struct SweepMethod {

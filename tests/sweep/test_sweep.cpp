@@ -172,6 +172,20 @@ TEST_CASE("sweep spec errors name the field", "[sweep][fast]") {
   const sw::Sweep fleet = sw::expand_spec(s, "");
   CHECK(!fleet.instances[0].best_known);
   CHECK(fleet.instances[1].best_known == 159.57);
+  CHECK(fleet.instances[1].best_known_source.empty());
+  // With its provenance: {"value": ..., "source": ...}, a number's errors naming .value.
+  s["instances"][0]["best_known"] = {{"2", {{"value", 222.73}, {"source", "literature"}}},
+                                     {"3", {{"value", 159.57}, {"source", "duet"}}}};
+  const sw::Sweep sourced = sw::expand_spec(s, "");
+  CHECK(sourced.instances[0].best_known == 222.73);
+  CHECK(sourced.instances[0].best_known_source == "literature");
+  CHECK(sourced.instances[1].best_known_source == "duet");
+  s["instances"][0]["best_known"] = {{"2", {{"value", "x"}, {"source", "literature"}}}};
+  CHECK(err(s) == "instances[0].best_known.2.value: expected a finite makespan >= 0");
+  s["instances"][0]["best_known"] = {{"2", {{"value", 1.0}, {"source", ""}}}};
+  CHECK(err(s) == "instances[0].best_known.2.source: expected a text of 1 to 40 bytes");
+  s["instances"][0]["best_known"] = {{"2", {{"value", 1.0}, {"by", "me"}}}};
+  CHECK(err(s).rfind("instances[0].best_known.2.by: ", 0) == 0);
   // A TSPLIB file gets the bound methods only.
   s = small_spec();
   s["instances"] = {{{"tsplib", source_path("instances/tsplib/eil51.tsp")}, {"vehicles", "2..3"}}};
