@@ -17,7 +17,8 @@ namespace {
 using Clock = std::chrono::steady_clock;
 
 const std::vector<std::string> kMethods = {"nlopt", "grid"};
-const std::vector<std::string> kGlobals = {"direct-l", "crs2", "isres"};
+const std::vector<std::string> kGlobals = {"direct-l",   "crs2",   "isres", "grid",
+                                           "reach-grid", "random", "none"};
 const std::vector<std::string> kLocals = {"ipopt", "slsqp", "none"};
 
 template <class E>
@@ -86,10 +87,14 @@ std::string layout_name(const std::string& name) {
 OptionTable LayoutOptions::table() {
   return OptionTable("layout")
       .choice("method", choice_of(kMethods, method),
-              "nlopt: NLopt's global stage then the fixed-sequence NLP; grid: the baseline, a "
-              "plain grid with the same evaluations and no local stage")
+              "nlopt: the global stage --global then the local stage --local; grid: the old "
+              "baseline, a plain grid over the whole box with the same evaluations and no local "
+              "stage (--global grid --local none)")
       .choice("global", choice_of(kGlobals, global),
-              "NLopt's global method: DIRECT-L, CRS2 (local mutation) or ISRES")
+              "global stage: NLopt's DIRECT-L, CRS2 (local mutation) or ISRES; or a baseline "
+              "with the same evaluations: grid (the whole box), reach-grid (the grid points "
+              "that pass the reach check), random (uniform draws that pass it); or none "
+              "(today's layout alone: the local stage's ablation)")
       .choice("local", choice_of(kLocals, local),
               "local stage: Ipopt or NLopt's SLSQP on the fixed-sequence NLP, or none")
       .integer("evaluations", evaluations, "proxy evaluations of the global stage", 1, 1e9)
@@ -110,6 +115,20 @@ OptionTable LayoutOptions::table() {
 
 void LayoutOptions::validate() const {
   validate_options(*this);
+  if (method == LayoutMethod::Grid && global != GlobalMethod::DirectL &&
+      global != GlobalMethod::Grid)
+    throw UsageError("--global", std::string(to_string(global)) +
+                                     " with --method grid, which is the plain grid alone: give "
+                                     "--method nlopt --global " +
+                                     to_string(global));
+  if (method == LayoutMethod::Grid && local == LocalMethod::Slsqp)
+    throw UsageError("--local",
+                     "slsqp with --method grid, which has no local stage: give "
+                     "--method nlopt --global grid --local slsqp");
+  if (method == LayoutMethod::Nlopt && global == GlobalMethod::None && local == LocalMethod::None)
+    throw UsageError("--local",
+                     "none with --global none searches nothing: give a local stage "
+                     "or a global method");
 }
 std::vector<std::string> LayoutOptions::non_defaults() const {
   return options_non_defaults(*this);
@@ -184,12 +203,10 @@ LayoutResult design_layout(const Instance& today, const LayoutSpace& space,
     *log << "layout: warning: --time-limit leaves no time for the search after today's solve "
             "and the final one's reserve (2 x --solve-time)\n";
   const Termination global_stop =
-      overall || Termination::after_seconds(options.method == LayoutMethod::Grid ||
-                                                    options.local == LocalMethod::None
-                                                ? search_time
-                                                : search_time * 2.0 / 3.0);
+      overall ||
+      Termination::after_seconds(options.local_stage() ? search_time * 2.0 / 3.0 : search_time);
   GlobalOptions go;
-  go.method = options.method == LayoutMethod::Grid ? GlobalMethod::Grid : options.global;
+  go.method = options.global_stage();
   go.evaluations = options.evaluations;
   go.seed = options.seed;
   const double global_start = seconds_since(t0);
@@ -197,16 +214,19 @@ LayoutResult design_layout(const Instance& today, const LayoutSpace& space,
   for (const auto& [s, v] : r.global.history) r.history.push_back({global_start + s, "global", v});
   if (log)
     *log << "layout: " << to_string(go.method) << ": " << r.global.evaluations << " evaluations ("
-         << r.global.feasible << " feasible) in " << r.global.seconds << " s, best proxy "
-         << proxy.penalized(r.global.best_value) << " s\n";
+         << r.global.feasible << " feasible"
+         << (r.global.rejected > 0
+                 ? "; " + std::to_string(r.global.rejected) + " refused by the reach check"
+                 : std::string())
+         << ") in " << r.global.seconds << " s, best proxy " << proxy.penalized(r.global.best_value)
+         << " s\n";
   std::vector<double> best = r.global.best;
   double best_proxy = std::numeric_limits<double>::infinity();  // the local stage's busy time
 
   // 3. Local stage, from each start: layout with fixed sequences, then sequences with fixed
   // layout. The NLP is local, and the proxy's best basin need not be the NLP's: the starts are
   // the global stage's best layouts and today's.
-  if (options.method == LayoutMethod::Nlopt && options.local != LocalMethod::None &&
-      r.global.best_value.feasible && !overall.should_stop()) {
+  if (options.local_stage() && r.global.best_value.feasible && !overall.should_stop()) {
     const Termination local_stop =
         overall ||
         Termination::after_seconds(std::max(0.0, overall.remaining_seconds() - options.solve_time));
@@ -391,11 +411,9 @@ nlohmann::json layout_json(const LayoutSpace& space, const LayoutResult& r) {
       r.today.solve && r.candidate.solve
           ? nlohmann::json(1.0 - r.candidate.solve->makespan() / r.today.solve->makespan())
           : nlohmann::json(nullptr);
-  j["global"] = {{"method", to_string(r.global.method)},
-                 {"evaluations", r.global.evaluations},
-                 {"feasible", r.global.feasible},
-                 {"seconds", r.global.seconds},
-                 {"grid_points", r.global.grid_points}};
+  j["global"] = {{"method", to_string(r.global.method)}, {"evaluations", r.global.evaluations},
+                 {"feasible", r.global.feasible},        {"rejected", r.global.rejected},
+                 {"seconds", r.global.seconds},          {"grid_points", r.global.grid_points}};
   j["rounds"] = rounds;
   j["history"] = history;
   j["seconds"] = r.seconds;

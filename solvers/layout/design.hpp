@@ -3,7 +3,8 @@
 // where to put the work board) for the shortest cycle.
 //
 //   1. today's cell: the memetic solve (verified makespan, proven bound): the incumbent;
-//   2. global stage (global.hpp): the proxy over the region, NLopt or the grid baseline;
+//   2. global stage (global.hpp): the proxy over the region, NLopt or a baseline (grid,
+//      reach-grid, random), or none (today's layout alone);
 //   3. local stage (nlp.hpp, local.hpp), nlopt method only: from each of `local_starts`
 //      layouts (the global stage's best ones and today's), alternate "layout with fixed sequences"
 //      (Ipopt or SLSQP on the NLP; a step is kept only if the tours' exact busy time drops, halving
@@ -41,7 +42,9 @@ enum class LayoutMethod { Nlopt, Grid };
 enum class LocalMethod { Ipopt, Slsqp, None };
 
 struct LayoutOptions {
-  LayoutMethod method = LayoutMethod::Nlopt;  // grid: the baseline, no local stage
+  // nlopt: the stages `global` and `local`; grid: the plain grid alone (global grid, local
+  // none, as before the baselines; the others then must keep their defaults).
+  LayoutMethod method = LayoutMethod::Nlopt;
   GlobalMethod global = GlobalMethod::DirectL;
   LocalMethod local = LocalMethod::Ipopt;
   long evaluations = 600;           // proxy evaluations of the global stage
@@ -54,7 +57,13 @@ struct LayoutOptions {
   std::uint64_t seed = 1;
 
   OptionTable table();
-  void validate() const;
+  void validate() const;  // ranges, and stages that fit the method (UsageError naming one)
+  [[nodiscard]] GlobalMethod global_stage() const {
+    return method == LayoutMethod::Grid ? GlobalMethod::Grid : global;
+  }
+  [[nodiscard]] bool local_stage() const {
+    return method == LayoutMethod::Nlopt && local != LocalMethod::None;
+  }
   [[nodiscard]] std::vector<std::string> non_defaults() const;
   [[nodiscard]] nlohmann::json to_json() const;
 };

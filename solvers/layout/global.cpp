@@ -5,6 +5,9 @@
 #include <cmath>
 #include <nlopt.hpp>
 
+#include "model/hash.hpp"
+#include "model/rng.hpp"
+
 namespace duet {
 
 const char* to_string(GlobalMethod m) {
@@ -17,6 +20,12 @@ const char* to_string(GlobalMethod m) {
       return "isres";
     case GlobalMethod::Grid:
       return "grid";
+    case GlobalMethod::ReachGrid:
+      return "reach-grid";
+    case GlobalMethod::Random:
+      return "random";
+    case GlobalMethod::None:
+      return "none";
   }
   return "direct-l";
 }
@@ -24,6 +33,12 @@ const char* to_string(GlobalMethod m) {
 namespace {
 
 using Clock = std::chrono::steady_clock;
+
+// Random sampling gives up after this many draws per evaluation of the budget (a region whose
+// reachable part is that small is no place for a sampling baseline).
+constexpr long kDrawsPerEvaluation = 10000;
+// The reach grid's finest grid, in points before the reach check.
+constexpr double kMaxReachGridPoints = 2e6;
 
 // The free variables (lo < hi) of the space, scaled to [0, 1]; fixed ones stay at lo.
 struct Search {
@@ -94,6 +109,129 @@ double nlopt_objective(unsigned, const double* u, double*, void* data) {
   return s.evaluate(s.layout(u));
 }
 
+double product(const std::vector<int>& count) {
+  double p = 1.0;
+  for (int c : count) p *= c;
+  return p;
+}
+
+// Calls f(u) at every point of the grid (cell centres, so that an odd count holds the
+// centre; the first axis fastest) until f returns false.
+template <class F>
+void for_each_grid_point(const std::vector<int>& count, F&& f) {
+  std::vector<int> index(count.size(), 0);
+  std::vector<double> u(count.size());
+  for (bool more = true; more;) {
+    for (std::size_t i = 0; i < count.size(); ++i) u[i] = (index[i] + 0.5) / count[i];
+    if (!f(u)) return;
+    more = false;
+    for (std::size_t i = 0; i < count.size(); ++i) {
+      if (++index[i] < count[i]) {
+        more = true;
+        break;
+      }
+      index[i] = 0;
+    }
+  }
+}
+
+// The plain grid: points per axis as even as possible with their product within the budget
+// left (one axis at a time gets one more).
+void box_grid(Search& s, unsigned dims, long left) {
+  std::vector<int> count(dims, 1);
+  for (unsigned i = 0;; i = (i + 1) % dims) {
+    std::vector<int> more = count;
+    ++more[i];
+    if (product(more) > static_cast<double>(left)) break;
+    count = more;
+  }
+  s.result->grid_points = count;
+  for_each_grid_point(count, [&s](const std::vector<double>& u) {
+    s.evaluate(s.layout(u.data()));
+    return !s.exhausted();
+  });
+}
+
+// The layouts of grid `count` that pass the reach check, in grid order; stops after
+// `cap` + 1 of them (or on the stop).
+std::vector<std::vector<double>> reachable_points(const Search& s, const std::vector<int>& count,
+                                                  long cap) {
+  std::vector<std::vector<double>> out;
+  for_each_grid_point(count, [&](const std::vector<double>& u) {
+    std::vector<double> x = s.layout(u.data());
+    if (s.proxy->reaches(x)) out.push_back(std::move(x));
+    return static_cast<long>(out.size()) <= cap && !s.stop->should_stop();
+  });
+  return out;
+}
+
+// The grid over the reachable layouts: points per axis grown as for the plain grid, as long as
+// the points that pass the reach check stay within the budget left; those points are
+// evaluated, the others refused without an evaluation.
+void reach_grid(Search& s, unsigned dims, long left) {
+  std::vector<int> count(dims, 1);
+  std::vector<std::vector<double>> points = reachable_points(s, count, left);
+  for (unsigned i = 0; !s.stop->should_stop(); i = (i + 1) % dims) {
+    std::vector<int> more = count;
+    ++more[i];
+    if (product(more) > kMaxReachGridPoints) break;
+    std::vector<std::vector<double>> next = reachable_points(s, more, left);
+    if (static_cast<long>(next.size()) > left) break;
+    count = std::move(more);
+    points = std::move(next);
+  }
+  s.result->grid_points = count;
+  s.result->rejected = static_cast<long>(product(count)) - static_cast<long>(points.size());
+  for (const std::vector<double>& x : points) {
+    if (s.exhausted()) break;
+    s.evaluate(x);
+  }
+}
+
+// Uniform draws over the box; a draw that fails the reach check is refused before the proxy.
+void random_samples(Search& s, unsigned dims, std::uint64_t seed) {
+  Rng rng(derive_seed(seed, "layout random"));
+  std::vector<double> u(dims);
+  const long draws = kDrawsPerEvaluation * s.budget;
+  for (long k = 0; k < draws && !s.exhausted(); ++k) {
+    for (double& v : u) v = rng.uniform();
+    std::vector<double> x = s.layout(u.data());
+    if (s.proxy->reaches(x))
+      s.evaluate(x);
+    else
+      ++s.result->rejected;
+  }
+}
+
+void nlopt_search(Search& s, const GlobalOptions& options, unsigned dims) {
+  const nlopt::algorithm algorithm = options.method == GlobalMethod::DirectL ? nlopt::GN_DIRECT_L
+                                     : options.method == GlobalMethod::Crs2  ? nlopt::GN_CRS2_LM
+                                                                             : nlopt::GN_ISRES;
+  nlopt::opt opt(algorithm, dims);
+  s.opt = &opt;
+  nlopt::srand(options.seed);
+  opt.set_lower_bounds(std::vector<double>(dims, 0.0));
+  opt.set_upper_bounds(std::vector<double>(dims, 1.0));
+  opt.set_min_objective(nlopt_objective, &s);
+  opt.set_maxeval(static_cast<int>(options.evaluations - s.result->evaluations));
+  const double left = s.stop->remaining_seconds();
+  if (std::isfinite(left)) opt.set_maxtime(std::max(left, 1e-3));
+  // CRS2 and ISRES start around x; DIRECT-L ignores it.
+  const LayoutSpace& space = *s.space;
+  std::vector<double> u(dims);
+  for (unsigned i = 0; i < dims; ++i) {
+    const auto k = static_cast<std::size_t>(s.free[i]);
+    const auto& r = space.ranges()[k];
+    u[i] = std::clamp((space.today()[k] - r.lo) / (r.hi - r.lo), 0.0, 1.0);
+  }
+  double f = 0.0;
+  try {
+    opt.optimize(u, f);
+  } catch (const nlopt::forced_stop&) {
+  } catch (const std::runtime_error&) {  // NLopt's roundoff limit: the best point stands
+  }
+}
+
 }  // namespace
 
 GlobalResult global_layout_search(const LayoutProxy& proxy, const LayoutSpace& space,
@@ -108,59 +246,23 @@ GlobalResult global_layout_search(const LayoutProxy& proxy, const LayoutSpace& s
     result.first = GlobalResult::Candidate{result.best, result.best_value};
   const auto dims = static_cast<unsigned>(s.free.size());
   if (dims > 0 && !s.exhausted()) {
-    if (options.method == GlobalMethod::Grid) {
-      // Points per axis as even as possible with their product within the budget left (one
-      // axis at a time gets one more); cell centres, so that an odd count holds the centre.
-      const long left = options.evaluations - result.evaluations;
-      std::vector<int> count(dims, 1);
-      for (unsigned i = 0;; i = (i + 1) % dims) {
-        double product = 1.0;
-        for (unsigned j = 0; j < dims; ++j) product *= count[j] + (j == i ? 1 : 0);
-        if (product > static_cast<double>(left)) break;
-        ++count[i];
-      }
-      result.grid_points.assign(count.begin(), count.end());
-      std::vector<int> index(dims, 0);
-      std::vector<double> u(dims);
-      for (bool more = true; more && !s.exhausted();) {
-        for (unsigned i = 0; i < dims; ++i) u[i] = (index[i] + 0.5) / count[i];
-        s.evaluate(s.layout(u.data()));
-        more = false;
-        for (unsigned i = 0; i < dims; ++i) {
-          if (++index[i] < count[i]) {
-            more = true;
-            break;
-          }
-          index[i] = 0;
-        }
-      }
-    } else {
-      const nlopt::algorithm algorithm = options.method == GlobalMethod::DirectL
-                                             ? nlopt::GN_DIRECT_L
-                                         : options.method == GlobalMethod::Crs2 ? nlopt::GN_CRS2_LM
-                                                                                : nlopt::GN_ISRES;
-      nlopt::opt opt(algorithm, dims);
-      s.opt = &opt;
-      nlopt::srand(options.seed);
-      opt.set_lower_bounds(std::vector<double>(dims, 0.0));
-      opt.set_upper_bounds(std::vector<double>(dims, 1.0));
-      opt.set_min_objective(nlopt_objective, &s);
-      opt.set_maxeval(static_cast<int>(options.evaluations - result.evaluations));
-      const double left = stop.remaining_seconds();
-      if (std::isfinite(left)) opt.set_maxtime(std::max(left, 1e-3));
-      // CRS2 and ISRES start around x; DIRECT-L ignores it.
-      std::vector<double> u(dims);
-      for (unsigned i = 0; i < dims; ++i) {
-        const auto& r = space.ranges()[static_cast<std::size_t>(s.free[i])];
-        u[i] = std::clamp(
-            (space.today()[static_cast<std::size_t>(s.free[i])] - r.lo) / (r.hi - r.lo), 0.0, 1.0);
-      }
-      double f = 0.0;
-      try {
-        opt.optimize(u, f);
-      } catch (const nlopt::forced_stop&) {
-      } catch (const std::runtime_error&) {  // NLopt's roundoff limit: the best point stands
-      }
+    const long left = options.evaluations - result.evaluations;
+    switch (options.method) {
+      case GlobalMethod::Grid:
+        box_grid(s, dims, left);
+        break;
+      case GlobalMethod::ReachGrid:
+        reach_grid(s, dims, left);
+        break;
+      case GlobalMethod::Random:
+        random_samples(s, dims, options.seed);
+        break;
+      case GlobalMethod::None:
+        break;
+      case GlobalMethod::DirectL:
+      case GlobalMethod::Crs2:
+      case GlobalMethod::Isres:
+        nlopt_search(s, options, dims);
     }
   }
   result.status = stop.status_if_stopped(SolveStatus::Feasible);

@@ -32,10 +32,9 @@ double reach_excess(const ArmModel& arm, const Vec2& base, double mount, const V
          angle_distance(q2, arm.limits[1].lo.value(), arm.limits[1].hi.value());
 }
 
-}  // namespace
-
-double layout_violation(const Instance& today, const LayoutSpace& space,
-                        const std::vector<double>& x) {
+// layout_violation; with `first_only`, returned as soon as it is positive (the reach check).
+double violation(const Instance& today, const LayoutSpace& space, const std::vector<double>& x,
+                 bool first_only) {
   const Placement p = space.placement(x);
   double total = 0.0;
   for (const Task& t : today.tasks()) {
@@ -45,11 +44,23 @@ double layout_violation(const Instance& today, const LayoutSpace& space,
       if (t.allowed[a])
         best = std::min(best, reach_excess(today.arm(a), p.base[a], p.mount[a].value(), point));
     total += best;
+    if (first_only && total > 0.0) return total;
   }
   const double sep = today.arm(0).base_radius.value() + today.arm(1).base_radius.value() +
                      2.0 * today.safety_margin().value();
   total += std::max(0.0, (sep - (p.base[0] - p.base[1]).norm()) / sep);
   return total;
+}
+
+}  // namespace
+
+double layout_violation(const Instance& today, const LayoutSpace& space,
+                        const std::vector<double>& x) {
+  return violation(today, space, x, false);
+}
+
+bool layout_reaches(const Instance& today, const LayoutSpace& space, const std::vector<double>& x) {
+  return violation(today, space, x, true) <= 0.0;
 }
 
 int unservable_tasks(const Instance& cell) {

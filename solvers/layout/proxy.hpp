@@ -35,6 +35,10 @@ struct ProxyValue {
 // 1) plus angle distance to the limits (rad), plus the base overlap as a fraction.
 double layout_violation(const Instance& today, const LayoutSpace& space,
                         const std::vector<double>& x);
+// The reach check: layout_violation(x) == 0, stopping at the first task out of reach. Cheap
+// (no cell is built, no heuristic run), so the baselines use it to skip layouts before the
+// proxy; a layout that passes may still be infeasible (homes, the other base, limits).
+bool layout_reaches(const Instance& today, const LayoutSpace& space, const std::vector<double>& x);
 
 // Tasks of `cell` that no serving arm can hold without hitting the other arm's base disc
 // (with the margin): no plan can serve them.
@@ -56,6 +60,10 @@ class LayoutProxy {
   // The value the global stage minimizes: the proxy, or the penalty when infeasible.
   [[nodiscard]] double penalized(const ProxyValue& v) const {
     return v.feasible ? v.value : penalty_ + v.violation;
+  }
+  // The reach check (layout_reaches) on today's cell: not an evaluation.
+  [[nodiscard]] bool reaches(const std::vector<double>& x) const {
+    return layout_reaches(*instance_, *space_, x);
   }
   [[nodiscard]] double today_value() const { return today_.value; }
   [[nodiscard]] const ProxyValue& today() const { return today_; }

@@ -49,6 +49,9 @@ RunRow row_of(const json& r, const Sweep& sweep, const Job& job) {
     row.today_makespan = number(today, "makespan");
     row.today_lower = number(today, "lower_bound");
     if (r.contains("cell")) row.cell = text_of(r["cell"], "fingerprint");
+    if (r.contains("counters") && r["counters"].is_object() && r["counters"].contains("global") &&
+        r["counters"]["global"].is_object())
+      row.feasible = number(r["counters"]["global"], "feasible");
   }
   row.host = text_of(r, "host");
   row.commit = text_of(r, "git_commit");
@@ -269,6 +272,7 @@ Report build_report(const std::string& dir, const Sweep& sweep, const ReportOpti
       ms.method = m.name;
       ms.kind = m.kind;
       std::vector<double> values, uppers, gaps, reach, walls, todays, reductions, lowers;
+      std::vector<double> feasibles;
       std::vector<double> upper_at, lower_at, first_at;
       std::vector<std::pair<std::string, int>> status_counts;
       for (const RunRow& row : rep.runs) {
@@ -299,6 +303,7 @@ Report build_report(const std::string& dir, const Sweep& sweep, const ReportOpti
         if (m.kind == RunKind::Layout && row.makespan && row.lower_bound && *row.lower_bound > 0)
           gaps.push_back((*row.makespan - *row.lower_bound) / *row.lower_bound);
         if (m.kind == RunKind::Layout && row.lower_bound) lowers.push_back(*row.lower_bound);
+        if (m.kind == RunKind::Layout && row.feasible) feasibles.push_back(*row.feasible);
         if (m.kind == RunKind::Layout && row.today_makespan && row.makespan) {
           todays.push_back(*row.today_makespan);
           reductions.push_back(1.0 - *row.makespan / *row.today_makespan);
@@ -322,6 +327,7 @@ Report build_report(const std::string& dir, const Sweep& sweep, const ReportOpti
         ms.worst = m.kind == RunKind::Bound ? *lo : *hi;
       }
       if (!lowers.empty()) ms.lower_mean = mean(lowers);
+      if (!feasibles.empty()) ms.feasible_mean = mean(feasibles);
       if (!todays.empty()) {
         ms.today_mean = mean(todays);
         ms.reduction_mean = mean(reductions);
@@ -445,16 +451,18 @@ std::string markdown_report(const Report& rep, const MarkdownParts& parts) {
     out +=
         "Layout runs: today's cell and the written cell (verified makespans, means over the "
         "seeds), the reduction 1 - new / today (mean, range), the written cell's own proven bound "
-        "and gap (mean).\n\n"
+        "and gap (mean), and how many of the global stage's evaluations were at feasible "
+        "layouts (mean, today's included).\n\n"
         "| instance | method | runs | today | new | reduction (range) | new: LB | new: gap | "
-        "wall |\n| --- | --- | --- | --- | --- | --- | --- | --- | --- |\n";
+        "feasible | wall |\n| --- | --- | --- | --- | --- | --- | --- | --- | --- | --- |\n";
     for (const MethodSummary& m : rep.summary) {
       if (m.kind != RunKind::Layout) continue;
       const std::string red =
           pct(m.reduction_mean) + range_cell(m.reduction_worst, m.reduction_best);
       const std::string runs_text = runs_cell(m);
-      out += md_row({m.instance, m.method, runs_text, fmt(m.today_mean), fmt(m.mean), red,
-                     fmt(m.lower_mean), pct(m.gap_mean), secs(m.mean_wall)});
+      out +=
+          md_row({m.instance, m.method, runs_text, fmt(m.today_mean), fmt(m.mean), red,
+                  fmt(m.lower_mean), pct(m.gap_mean), fmt(m.feasible_mean, 0), secs(m.mean_wall)});
     }
   }
   if (parts.runs) {

@@ -34,6 +34,7 @@ struct RunRow {
   // today's cell is the sweep's instance.
   std::string cell;
   std::optional<double> today_makespan, today_lower;
+  std::optional<double> feasible;  // layout runs: the global stage's feasible evaluations
 };
 
 struct InstanceSummary {
@@ -57,7 +58,8 @@ struct MethodSummary {  // one instance x method
   std::optional<double> best_known;          // the instance's, from the spec
   // Layout runs: today's mean makespan, and the written cell's reduction 1 - new / today.
   std::optional<double> today_mean, reduction_mean, reduction_best, reduction_worst;
-  std::optional<double> lower_mean;  // layout runs: the written cells' proven bounds
+  std::optional<double> lower_mean;     // layout runs: the written cells' proven bounds
+  std::optional<double> feasible_mean;  // layout runs: the global stage's feasible evaluations
   std::optional<double> gap_mean, gap_best, gap_worst;  // to the instance's best bound
   // Time to within 1 % of the instance's best makespan: the mean over the runs that got there.
   std::optional<double> time_to_1pct;

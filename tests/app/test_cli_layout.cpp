@@ -76,6 +76,8 @@ TEST_CASE("layout: bad specs, infeasible regions and open paths are one-line err
       {"--vary arms", 2, "--vary: expected bases or board"},
       {"--spec " + dir, 1, "duet: error: " + dir + ": cannot read: a folder, not a file"},
       {"--evaluations 0", 2, "--evaluations"},
+      {"--global none --local none", 2, "duet: usage: --local: none with --global none"},
+      {"--method grid --global random", 2, "duet: usage: --global: random with --method grid"},
   };
   for (const Case& c : cases) {
     INFO(c.args);

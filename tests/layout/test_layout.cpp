@@ -241,7 +241,8 @@ TEST_CASE("global stage: starts from today, never worse by the proxy, determinis
   const Instance today = paper102();
   const LayoutSpace space(today, LayoutVary::Bases);
   const LayoutProxy proxy(today, space, {1, 100});
-  for (const GlobalMethod m : {GlobalMethod::DirectL, GlobalMethod::Crs2, GlobalMethod::Grid}) {
+  for (const GlobalMethod m : {GlobalMethod::DirectL, GlobalMethod::Crs2, GlobalMethod::Grid,
+                               GlobalMethod::ReachGrid, GlobalMethod::Random, GlobalMethod::None}) {
     INFO(to_string(m));
     GlobalOptions o;
     o.method = m;
@@ -254,7 +255,105 @@ TEST_CASE("global stage: starts from today, never worse by the proxy, determinis
     CHECK(a.best_value.value <= proxy.today_value());
     CHECK(space.contains(a.best));
     if (m == GlobalMethod::Grid) CHECK(a.grid_points == std::vector<int>(6, 2));  // 3 * 2^5 > 69
+    if (m == GlobalMethod::None) CHECK(a.evaluations == 1);
+    if (m == GlobalMethod::None) CHECK(a.best == space.today());
   }
+}
+
+TEST_CASE("global baselines: random and reach-grid spend the budget on reachable layouts",
+          "[layout]") {
+  // The plain grid's points lose some task's reach (issue "a baseline that cannot win"): on
+  // paper102 only today's layout is feasible. The baselines skip the layouts the cheap reach
+  // check refuses, so the same budget finds hundreds of feasible ones. Feasibility does not
+  // depend on the proxy's iterations: a short proxy keeps the test cheap.
+  const Instance today = paper102();
+  const LayoutSpace space(today, LayoutVary::Bases);
+  const LayoutProxy proxy(today, space, {1, 2});
+  auto search = [&](GlobalMethod m, std::uint64_t seed) {
+    GlobalOptions o;
+    o.method = m;
+    o.seed = seed;
+    return global_layout_search(proxy, space, o, Termination::never());
+  };
+  const GlobalResult grid = search(GlobalMethod::Grid, 1);
+  CHECK(grid.evaluations == 487);
+  CHECK(grid.feasible == 1);
+  CHECK(grid.rejected == 0);
+
+  const GlobalResult random = search(GlobalMethod::Random, 1);
+  INFO("random: " << random.feasible << " feasible, " << random.rejected << " refused");
+  CHECK(random.evaluations == 600);  // exactly the budget, today's included
+  CHECK(random.feasible > FEASIBLE_RANDOM);
+  CHECK(random.rejected > 0);
+  const GlobalResult again = search(GlobalMethod::Random, 1);
+  CHECK(again.best == random.best);
+  CHECK(again.feasible == random.feasible);
+  CHECK(again.rejected == random.rejected);
+  CHECK(search(GlobalMethod::Random, 2).best != random.best);
+
+  const GlobalResult reach = search(GlobalMethod::ReachGrid, 1);
+  INFO("reach-grid: " << reach.feasible << " feasible of " << reach.evaluations);
+  CHECK(reach.evaluations <= 600);
+  CHECK(reach.evaluations > EVALUATED_REACH);
+  CHECK(reach.feasible > FEASIBLE_REACH);
+  double points = 1.0;
+  for (int c : reach.grid_points) points *= c;
+  CHECK(points - static_cast<double>(reach.rejected) ==
+        static_cast<double>(reach.evaluations - 1));  // every point that passed, and today's
+  for (const auto& c : reach.top) CHECK(space.contains(c.layout));
+}
+
+TEST_CASE("design_layout: the local stage alone starts from today's layout, never worse",
+          "[layout]") {
+  const Instance today = random_cell(14, 1, 0.3);
+  const LayoutSpace space(today, LayoutVary::Bases);
+  LayoutOptions o;
+  o.global = GlobalMethod::None;
+  o.solve_time = 1.0;
+  o.rounds = 3;
+  const LayoutResult r = design_layout(today, space, o, {});
+  CHECK(r.global.method == GlobalMethod::None);
+  CHECK(r.global.evaluations == 1);  // today's layout only
+  REQUIRE_FALSE(r.rounds.empty());
+  // One start, today's; its first round starts at most at today's proxy (the same tours, or
+  // shorter ones from a longer heuristic run), and no round ends above its start.
+  for (const LayoutRound& lr : r.rounds) {
+    CHECK(lr.start == 0);
+    CHECK(lr.after_sequence <= lr.before);
+  }
+  CHECK(r.rounds.front().before <= r.today.proxy * (1.0 + 1e-12));
+  if (r.candidate.layout != space.today()) CHECK(r.candidate.busy <= r.rounds.front().before);
+  REQUIRE(r.today.solve);
+  REQUIRE(r.chosen_report().solve);
+  CHECK(r.chosen_report().solve->makespan() <= r.today.solve->makespan());
+}
+
+TEST_CASE("layout options: stages that do not fit the method are errors naming the option",
+          "[layout][fast]") {
+  auto option_of = [](LayoutMethod method, GlobalMethod global, LocalMethod local) {
+    LayoutOptions o;
+    o.method = method;
+    o.global = global;
+    o.local = local;
+    try {
+      o.validate();
+    } catch (const UsageError& e) {
+      return e.option();
+    }
+    return std::string("no error");
+  };
+  using G = GlobalMethod;
+  using L = LocalMethod;
+  CHECK(option_of(LayoutMethod::Grid, G::DirectL, L::Ipopt) == "no error");
+  CHECK(option_of(LayoutMethod::Grid, G::Grid, L::None) == "no error");
+  CHECK(option_of(LayoutMethod::Grid, G::Random, L::Ipopt) == "--global");
+  CHECK(option_of(LayoutMethod::Grid, G::DirectL, L::Slsqp) == "--local");
+  CHECK(option_of(LayoutMethod::Nlopt, G::None, L::None) == "--local");
+  CHECK(option_of(LayoutMethod::Nlopt, G::None, L::Ipopt) == "no error");
+  CHECK(option_of(LayoutMethod::Nlopt, G::Random, L::None) == "no error");
+  LayoutOptions o;
+  o.global = G::ReachGrid;
+  CHECK(o.to_json()["global"] == "reach-grid");
 }
 
 TEST_CASE("design_layout: an infeasible region is a one-line error naming the region",
