@@ -414,6 +414,12 @@ nlohmann::json layout_json(const LayoutSpace& space, const LayoutResult& r) {
   j["global"] = {{"method", to_string(r.global.method)}, {"evaluations", r.global.evaluations},
                  {"feasible", r.global.feasible},        {"rejected", r.global.rejected},
                  {"seconds", r.global.seconds},          {"grid_points", r.global.grid_points}};
+  if (!r.global.box.empty()) {
+    nlohmann::json box = nlohmann::json::object();
+    for (std::size_t k = 0; k < r.global.box.size(); ++k)
+      box[space.names()[k]] = {r.global.box[k].lo, r.global.box[k].hi};
+    j["global"]["box"] = box;
+  }
   j["rounds"] = rounds;
   j["history"] = history;
   j["seconds"] = r.seconds;

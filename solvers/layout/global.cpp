@@ -34,11 +34,12 @@ namespace {
 
 using Clock = std::chrono::steady_clock;
 
-// Random sampling gives up after this many draws per evaluation of the budget (a region whose
-// reachable part is that small is no place for a sampling baseline).
-constexpr long kDrawsPerEvaluation = 10000;
+// Random sampling gives up after this many draws per evaluation of the budget.
+constexpr long kDrawsPerEvaluation = 1000;
 // The reach grid's finest grid, in points before the reach check.
-constexpr double kMaxReachGridPoints = 2e6;
+constexpr double kMaxReachGridPoints = 2e5;
+// Points scanned along each free axis for the reach box.
+constexpr int kScanPoints = 1001;
 
 // The free variables (lo < hi) of the space, scaled to [0, 1]; fixed ones stay at lo.
 struct Search {
@@ -109,6 +110,58 @@ double nlopt_objective(unsigned, const double* u, double*, void* data) {
   return s.evaluate(s.layout(u));
 }
 
+// Today's layout (the region's point nearest to it), scaled.
+std::vector<double> scaled_today(const Search& s) {
+  std::vector<double> u(s.free.size());
+  for (std::size_t i = 0; i < u.size(); ++i) {
+    const auto k = static_cast<std::size_t>(s.free[i]);
+    const auto& r = s.space->ranges()[k];
+    u[i] = std::clamp((s.space->today()[k] - r.lo) / (r.hi - r.lo), 0.0, 1.0);
+  }
+  return u;
+}
+
+// Where the baselines look, in the scaled variables: over the whole region the reach check
+// passes rarely (on paper102 one draw in 80 000). For each free axis, the values at which
+// today's layout with only that variable changed passes the reach check (scanned at
+// kScanPoints even points), widened by one step on each side; an axis without one keeps [0, 1].
+struct ReachBox {
+  std::vector<double> lo, hi;
+  // The point at v in [0, 1]^dims of the box.
+  [[nodiscard]] std::vector<double> at(const std::vector<double>& v) const {
+    std::vector<double> u(v.size());
+    for (std::size_t i = 0; i < v.size(); ++i) u[i] = lo[i] + v[i] * (hi[i] - lo[i]);
+    return u;
+  }
+};
+
+ReachBox reach_box(const Search& s) {
+  const std::vector<double> today = scaled_today(s);
+  ReachBox box{std::vector<double>(today.size(), 0.0), std::vector<double>(today.size(), 1.0)};
+  const double step = 1.0 / (kScanPoints - 1);
+  for (std::size_t i = 0; i < today.size(); ++i) {
+    std::vector<double> u = today;
+    double first = 2.0, last = -1.0;
+    for (int j = 0; j < kScanPoints; ++j) {
+      u[i] = j * step;
+      if (!s.proxy->reaches(s.layout(u.data()))) continue;
+      first = std::min(first, u[i]);
+      last = u[i];
+    }
+    if (last < 0.0) continue;
+    box.lo[i] = std::max(0.0, first - step);
+    box.hi[i] = std::min(1.0, last + step);
+  }
+  // The box in user units, every variable (fixed ones as they are), for the report.
+  s.result->box = s.space->ranges();
+  for (std::size_t i = 0; i < today.size(); ++i) {
+    LayoutRange& r = s.result->box[static_cast<std::size_t>(s.free[i])];
+    const double lo = r.lo, width = r.hi - r.lo;
+    r = {lo + box.lo[i] * width, lo + box.hi[i] * width};
+  }
+  return box;
+}
+
 double product(const std::vector<int>& count) {
   double p = 1.0;
   for (int c : count) p *= c;
@@ -152,30 +205,31 @@ void box_grid(Search& s, unsigned dims, long left) {
   });
 }
 
-// The layouts of grid `count` that pass the reach check, in grid order; stops after
-// `cap` + 1 of them (or on the stop).
-std::vector<std::vector<double>> reachable_points(const Search& s, const std::vector<int>& count,
-                                                  long cap) {
+// The layouts of grid `count` over `box` that pass the reach check, in grid order; stops
+// after `cap` + 1 of them (or on the stop).
+std::vector<std::vector<double>> reachable_points(const Search& s, const ReachBox& box,
+                                                  const std::vector<int>& count, long cap) {
   std::vector<std::vector<double>> out;
-  for_each_grid_point(count, [&](const std::vector<double>& u) {
-    std::vector<double> x = s.layout(u.data());
+  for_each_grid_point(count, [&](const std::vector<double>& v) {
+    std::vector<double> x = s.layout(box.at(v).data());
     if (s.proxy->reaches(x)) out.push_back(std::move(x));
     return static_cast<long>(out.size()) <= cap && !s.stop->should_stop();
   });
   return out;
 }
 
-// The grid over the reachable layouts: points per axis grown as for the plain grid, as long as
-// the points that pass the reach check stay within the budget left; those points are
-// evaluated, the others refused without an evaluation.
+// The grid over the reach box: points per axis grown as for the plain grid, as long as the
+// points that pass the reach check stay within the budget left; those points are evaluated,
+// the others refused without an evaluation.
 void reach_grid(Search& s, unsigned dims, long left) {
+  const ReachBox box = reach_box(s);
   std::vector<int> count(dims, 1);
-  std::vector<std::vector<double>> points = reachable_points(s, count, left);
+  std::vector<std::vector<double>> points = reachable_points(s, box, count, left);
   for (unsigned i = 0; !s.stop->should_stop(); i = (i + 1) % dims) {
     std::vector<int> more = count;
     ++more[i];
     if (product(more) > kMaxReachGridPoints) break;
-    std::vector<std::vector<double>> next = reachable_points(s, more, left);
+    std::vector<std::vector<double>> next = reachable_points(s, box, more, left);
     if (static_cast<long>(next.size()) > left) break;
     count = std::move(more);
     points = std::move(next);
@@ -188,14 +242,16 @@ void reach_grid(Search& s, unsigned dims, long left) {
   }
 }
 
-// Uniform draws over the box; a draw that fails the reach check is refused before the proxy.
+// Uniform draws over the reach box; a draw that fails the reach check is refused before the
+// proxy.
 void random_samples(Search& s, unsigned dims, std::uint64_t seed) {
+  const ReachBox box = reach_box(s);
   Rng rng(derive_seed(seed, "layout random"));
-  std::vector<double> u(dims);
+  std::vector<double> v(dims);
   const long draws = kDrawsPerEvaluation * s.budget;
   for (long k = 0; k < draws && !s.exhausted(); ++k) {
-    for (double& v : u) v = rng.uniform();
-    std::vector<double> x = s.layout(u.data());
+    for (double& c : v) c = rng.uniform();
+    std::vector<double> x = s.layout(box.at(v).data());
     if (s.proxy->reaches(x))
       s.evaluate(x);
     else
@@ -216,14 +272,7 @@ void nlopt_search(Search& s, const GlobalOptions& options, unsigned dims) {
   opt.set_maxeval(static_cast<int>(options.evaluations - s.result->evaluations));
   const double left = s.stop->remaining_seconds();
   if (std::isfinite(left)) opt.set_maxtime(std::max(left, 1e-3));
-  // CRS2 and ISRES start around x; DIRECT-L ignores it.
-  const LayoutSpace& space = *s.space;
-  std::vector<double> u(dims);
-  for (unsigned i = 0; i < dims; ++i) {
-    const auto k = static_cast<std::size_t>(s.free[i]);
-    const auto& r = space.ranges()[k];
-    u[i] = std::clamp((space.today()[k] - r.lo) / (r.hi - r.lo), 0.0, 1.0);
-  }
+  std::vector<double> u = scaled_today(s);  // CRS2 and ISRES start around it; DIRECT-L ignores it
   double f = 0.0;
   try {
     opt.optimize(u, f);

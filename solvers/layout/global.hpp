@@ -4,10 +4,12 @@
 // mutation, or ISRES; constraints through the proxy's penalty), or by a baseline with (at
 // most) the same number of evaluations (papers/layout.md section 4):
 //   grid:       a plain grid over the whole box (its points mostly lose some task's reach);
-//   reach-grid: the points of the finest grid whose points that pass the reach check
+//   reach-grid: the finest grid over the reach box whose points that pass the reach check
 //               (layout_reaches, cheap, no evaluation) fit the budget: those points;
-//   random:     uniform draws over the box, each draw that fails the reach check refused
-//               before the proxy (not an evaluation), until the budget is spent;
+//   random:     uniform draws over the reach box, each draw that fails the reach check
+//               refused before the proxy (not an evaluation), until the budget is spent;
+// The reach box: per free axis, the range of values at which today's layout with only that
+// variable changed passes the reach check (over the whole box it passes rarely).
 //   none:       today's layout alone (the local stage's ablation).
 // All start with today's layout (or the region's nearest point to it), so none returns worse
 // than that by the proxy. Deterministic: DIRECT-L and the grids have no randomness; random
@@ -54,6 +56,7 @@ struct GlobalResult {
   std::vector<std::pair<double, double>> history;
   SolveStatus status = SolveStatus::Feasible;  // TimeLimit / Interrupted when `stop` cut it
   std::vector<int> grid_points;                // grids only: points per free axis
+  std::vector<LayoutRange> box;  // reach-grid, random: the reach box (user units, every variable)
 };
 
 GlobalResult global_layout_search(const LayoutProxy& proxy, const LayoutSpace& space,

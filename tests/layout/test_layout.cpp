@@ -283,7 +283,7 @@ TEST_CASE("global baselines: random and reach-grid spend the budget on reachable
   const GlobalResult random = search(GlobalMethod::Random, 1);
   INFO("random: " << random.feasible << " feasible, " << random.rejected << " refused");
   CHECK(random.evaluations == 600);  // exactly the budget, today's included
-  CHECK(random.feasible > FEASIBLE_RANDOM);
+  CHECK(random.feasible > 100);
   CHECK(random.rejected > 0);
   const GlobalResult again = search(GlobalMethod::Random, 1);
   CHECK(again.best == random.best);
@@ -294,13 +294,20 @@ TEST_CASE("global baselines: random and reach-grid spend the budget on reachable
   const GlobalResult reach = search(GlobalMethod::ReachGrid, 1);
   INFO("reach-grid: " << reach.feasible << " feasible of " << reach.evaluations);
   CHECK(reach.evaluations <= 600);
-  CHECK(reach.evaluations > EVALUATED_REACH);
-  CHECK(reach.feasible > FEASIBLE_REACH);
+  CHECK(reach.evaluations > 100);
+  CHECK(reach.feasible > 100);
   double points = 1.0;
   for (int c : reach.grid_points) points *= c;
   CHECK(points - static_cast<double>(reach.rejected) ==
         static_cast<double>(reach.evaluations - 1));  // every point that passed, and today's
   for (const auto& c : reach.top) CHECK(space.contains(c.layout));
+  // The reach box lies in the region and holds today's layout.
+  REQUIRE(reach.box.size() == space.ranges().size());
+  for (std::size_t k = 0; k < reach.box.size(); ++k) {
+    CHECK(space.ranges()[k].lo <= reach.box[k].lo);
+    CHECK(reach.box[k].hi <= space.ranges()[k].hi);
+    CHECK(reach.box[k].contains(space.today()[k]));
+  }
 }
 
 TEST_CASE("design_layout: the local stage alone starts from today's layout, never worse",
