@@ -92,9 +92,10 @@ OptionTable LayoutOptions::table() {
               "stage (--global grid --local none)")
       .choice("global", choice_of(kGlobals, global),
               "global stage: NLopt's DIRECT-L, CRS2 (local mutation) or ISRES; or a baseline "
-              "with the same evaluations: grid (the whole box), reach-grid (the grid points "
-              "that pass the reach check), random (uniform draws that pass it); or none "
-              "(today's layout alone: the local stage's ablation)")
+              "with the same evaluations: grid (the whole box), reach-grid (a grid over the reach "
+              "box, its points that pass the reach check), random (uniform draws over the "
+              "reach box that pass it); or none (today's layout alone: the local stage's "
+              "ablation)")
       .choice("local", choice_of(kLocals, local),
               "local stage: Ipopt or NLopt's SLSQP on the fixed-sequence NLP, or none")
       .integer("evaluations", evaluations, "proxy evaluations of the global stage", 1, 1e9)

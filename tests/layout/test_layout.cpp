@@ -269,10 +269,11 @@ TEST_CASE("global baselines: random and reach-grid spend the budget on reachable
   const Instance today = paper102();
   const LayoutSpace space(today, LayoutVary::Bases);
   const LayoutProxy proxy(today, space, {1, 2});
-  auto search = [&](GlobalMethod m, std::uint64_t seed) {
+  auto search = [&](GlobalMethod m, std::uint64_t seed, long evaluations = 600) {
     GlobalOptions o;
     o.method = m;
     o.seed = seed;
+    o.evaluations = evaluations;
     return global_layout_search(proxy, space, o, Termination::never());
   };
   const GlobalResult grid = search(GlobalMethod::Grid, 1);
@@ -283,19 +284,22 @@ TEST_CASE("global baselines: random and reach-grid spend the budget on reachable
   const GlobalResult random = search(GlobalMethod::Random, 1);
   INFO("random: " << random.feasible << " feasible, " << random.rejected << " refused");
   CHECK(random.evaluations == 600);  // exactly the budget, today's included
-  CHECK(random.feasible > 100);
+  CHECK(random.feasible > 500);      // 600 measured: the reach check refused 900 draws
   CHECK(random.rejected > 0);
-  const GlobalResult again = search(GlobalMethod::Random, 1);
-  CHECK(again.best == random.best);
-  CHECK(again.feasible == random.feasible);
-  CHECK(again.rejected == random.rejected);
-  CHECK(search(GlobalMethod::Random, 2).best != random.best);
+  // Deterministic for a seed (on a smaller budget, to stay cheap), another seed draws others.
+  const GlobalResult a = search(GlobalMethod::Random, 1, 100),
+                     b = search(GlobalMethod::Random, 1, 100);
+  CHECK(a.evaluations == 100);
+  CHECK(a.best == b.best);
+  CHECK(a.feasible == b.feasible);
+  CHECK(a.rejected == b.rejected);
+  CHECK(search(GlobalMethod::Random, 2, 100).best != a.best);
 
   const GlobalResult reach = search(GlobalMethod::ReachGrid, 1);
   INFO("reach-grid: " << reach.feasible << " feasible of " << reach.evaluations);
   CHECK(reach.evaluations <= 600);
-  CHECK(reach.evaluations > 100);
-  CHECK(reach.feasible > 100);
+  CHECK(reach.evaluations > 400);  // 505 measured, all feasible: a 4 x 3^5 grid, 468 refused
+  CHECK(reach.feasible > 400);
   double points = 1.0;
   for (int c : reach.grid_points) points *= c;
   CHECK(points - static_cast<double>(reach.rejected) ==
