@@ -1,13 +1,14 @@
 #!/usr/bin/env bash
 # Builds the libFuzzer targets (tests/fuzz/, clang++ with ASan and UBSan) in build-fuzz/ and runs
 # each for SECONDS:   scripts/fuzz.sh TARGET|all SECONDS
-# Targets: instance plan timed_event tsplib cache. Each run starts from its seed corpus
-# tests/fuzz/corpus/TARGET/ (never written) and keeps what it learns in build-fuzz/corpus/TARGET/;
-# crashes, timeouts and out-of-memory inputs are kept in $FUZZ_FINDINGS/TARGET/ (default
-# build-fuzz/findings/). A finding is any crash, sanitizer report, exception other than an
-# InputError, input slower than $FUZZ_TIMEOUT s (default 2), allocation above 512 MB or RSS
-# above 2 GB (tests/fuzz/fuzz_common.hpp). Prints per target: executions, executions per
-# second, coverage (libFuzzer's edge counter "cov" and feature counter "ft") and findings.
+# Targets: instance plan timed_event multi_chain tsplib cache. Each run starts from its seed
+# corpus tests/fuzz/corpus/TARGET/ (never written) and keeps what it learns in
+# build-fuzz/corpus/TARGET/; crashes, timeouts and out-of-memory inputs are kept in
+# $FUZZ_FINDINGS/TARGET/ (default build-fuzz/findings/). A finding is any crash, sanitizer
+# report, exception other than an InputError, input slower than $FUZZ_TIMEOUT s (default 2),
+# allocation above 512 MB or RSS above 2 GB (tests/fuzz/fuzz_common.hpp). Prints per target:
+# executions, executions per second, coverage (libFuzzer's edge counter "cov" and feature
+# counter "ft") and findings.
 # Exit status 1 when any target found something.
 # FUZZ_KEEP_GOING=1 runs libFuzzer in fork mode and keeps going after a finding (to survey);
 # DUET_FUZZ_MESSAGES=0 stops treating long or control-byte error messages as findings;
@@ -15,7 +16,7 @@
 # these (known, awaiting a fix). Both are for surveys, not for the 10-minute acceptance runs.
 set -euo pipefail
 cd "$(dirname "$0")/.."
-all_targets=(instance plan timed_event tsplib cache)
+all_targets=(instance plan timed_event multi_chain tsplib cache)
 if (($# != 2)) || ! [[ $2 =~ ^[0-9]+$ ]]; then
   echo "usage: scripts/fuzz.sh TARGET|all SECONDS   (targets: ${all_targets[*]})" >&2
   exit 2

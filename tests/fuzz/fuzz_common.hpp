@@ -1,8 +1,10 @@
 #pragma once
-// What the fuzz targets count as a finding (tests/fuzz/README via scripts/fuzz.sh): the
-// parsers may reject an input only with an InputError (model/errors.hpp) whose message is one
-// printable line of sane length; any other exception, a sanitizer report, a timeout or a huge
-// allocation is a bug. A finding aborts, so libFuzzer keeps the input as crash-*.
+// What the fuzz targets count as a finding (README, "Fuzzing"): the parsers may reject an input
+// only with an InputError (model/errors.hpp) whose message is one printable line of sane
+// length; any other exception, a sanitizer report, a timeout or a huge allocation is a bug.
+// The per-input checks (tests/fuzz/fuzz_checks.hpp) throw a Finding; the libFuzzer main
+// (fuzz_main.cpp) prints it and aborts, so libFuzzer keeps the input as crash-*, and the replay
+// test (tests/fuzz_replay/) reports it as a failure naming the corpus file.
 #include <algorithm>
 #include <cstdio>
 #include <cstdlib>
@@ -26,6 +28,12 @@ inline constexpr std::size_t kMaxMessage = 1000;
 // awaits its fix. Thrown by finding(), caught by run().
 struct Known {};
 
+// A finding: what is wrong, as one line (control bytes as \xNN, cut at 400 bytes). Not a
+// std::exception, so that no handler of the code under test can take it for its own error.
+struct Finding {
+  std::string what;
+};
+
 inline bool is_known(const std::string& what) {
   const char* env = std::getenv("DUET_FUZZ_KNOWN");
   if (!env || !*env) return false;
@@ -40,7 +48,7 @@ inline bool is_known(const std::string& what) {
 
 [[noreturn]] inline void finding(const std::string& what) {
   if (is_known(what)) throw Known{};
-  std::string shown;  // one line: control bytes as \xNN, cut at 400 bytes
+  std::string shown;
   for (const char c : what.substr(0, 400)) {
     const auto u = static_cast<unsigned char>(c);
     if (u < 0x20 || u == 0x7f) {
@@ -51,11 +59,10 @@ inline bool is_known(const std::string& what) {
       shown += c;
     }
   }
-  std::fprintf(stderr, "duet fuzz finding: %s\n", shown.c_str());
-  std::abort();
+  throw Finding{shown};
 }
 
-// The body of every target: returns 0 (libFuzzer's "keep going") unless a finding aborts.
+// The body of every check: returns 0 (libFuzzer's "keep going") unless a Finding is thrown.
 template <class F>
 int run(F&& f) {
   try {
@@ -75,9 +82,10 @@ inline bool check_messages() {
   return on;
 }
 
-inline void check_message(const InputError& e) {
+// A message a user sees (an error, a rejected cache file's reason): one printable line of at
+// most kMaxMessage bytes.
+inline void check_message_text(const std::string& m) {
   if (!check_messages()) return;
-  const std::string m = e.what();
   if (m.size() > kMaxMessage)
     finding("error message of " + std::to_string(m.size()) + " bytes: " + m.substr(0, 200));
   for (const char c : m) {
@@ -85,7 +93,12 @@ inline void check_message(const InputError& e) {
     if (u < 0x20 || u == 0x7f)
       finding("error message with control byte " + std::to_string(u) + ": " + m);
   }
-  if (e.field().empty()) finding("error message names no field: " + m);
+}
+
+inline void check_message(const InputError& e) {
+  check_message_text(e.what());
+  if (check_messages() && e.field().empty())
+    finding(std::string("error message names no field: ") + e.what());
 }
 
 // Runs `f`; an InputError is an expected rejection, anything else a finding.
@@ -94,6 +107,8 @@ void expect_input_errors(F&& f) {
   try {
     f();
   } catch (const Known&) {
+    throw;
+  } catch (const Finding&) {
     throw;
   } catch (const InputError& e) {
     check_message(e);
@@ -111,6 +126,8 @@ void expect_no_error(const char* what, F&& f) {
     f();
   } catch (const Known&) {
     throw;
+  } catch (const Finding&) {
+    throw;
   } catch (const std::exception& e) {
     finding(std::string(what) + ": " + typeid(e).name() + ": " + e.what());
   } catch (...) {
@@ -124,7 +141,8 @@ inline bool has_duplicate_keys(std::string_view text) {
   std::vector<std::set<std::string>> open;
   bool duplicate = false;
   using Event = nlohmann::json::parse_event_t;
-  (void)nlohmann::json::parse(
+  // (g++ does not take a (void) cast for the parser's warn_unused_result.)
+  [[maybe_unused]] const auto whole = nlohmann::json::parse(
       text,
       [&](int, Event event, nlohmann::json& parsed) {
         if (event == Event::object_start) open.emplace_back();

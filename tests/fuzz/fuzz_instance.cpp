@@ -9,11 +9,12 @@
 #include <string>
 
 #include "model/instance.hpp"
+#include "tests/fuzz/fuzz_checks.hpp"
 #include "tests/fuzz/fuzz_common.hpp"
 
 using namespace duet;
 
-extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
+int duet::fuzz::check_instance_input(const std::uint8_t* data, std::size_t size) {
   return fuzz::run([&] {
     const std::string text(reinterpret_cast<const char*>(data), size);
     fuzz::expect_input_errors([&] {

@@ -15,6 +15,7 @@
 #include "model/instance.hpp"
 #include "model/plan_file.hpp"
 #include "model/verify.hpp"
+#include "tests/fuzz/fuzz_checks.hpp"
 #include "tests/fuzz/fuzz_common.hpp"
 
 using namespace duet;
@@ -48,7 +49,7 @@ Fixture& fixture() {
 
 }  // namespace
 
-extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
+int duet::fuzz::check_plan_input(const std::uint8_t* data, std::size_t size) {
   return fuzz::run([&] {
     Fixture& f = fixture();
     {

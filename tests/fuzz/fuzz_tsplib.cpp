@@ -8,11 +8,12 @@
 #include <string>
 
 #include "model/tsplib.hpp"
+#include "tests/fuzz/fuzz_checks.hpp"
 #include "tests/fuzz/fuzz_common.hpp"
 
 using namespace duet;
 
-extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
+int duet::fuzz::check_tsplib_input(const std::uint8_t* data, std::size_t size) {
   return fuzz::run([&] {
     const std::string text(reinterpret_cast<const char*>(data), size);
     fuzz::expect_input_errors([&] {
