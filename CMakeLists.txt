@@ -60,9 +60,8 @@ add_subdirectory(model)
 add_subdirectory(solvers)
 add_subdirectory(bench)
 add_subdirectory(app)
+include(CTest)  # BUILD_TESTING (default ON): the tests and every tool they run are required
 add_subdirectory(scripts/recheck)  # mtsp_glpk: the independent GLPK re-check of B&C optima
-
-include(CTest)
 if(BUILD_TESTING)
   find_package(Catch2 2 REQUIRED)
   add_subdirectory(tests)

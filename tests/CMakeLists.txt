@@ -1,3 +1,26 @@
+# Every tool a test runs is found here, at configure time: a missing one stops configuration
+# (with -DBUILD_TESTING=OFF nothing is checked), so that no test can pass or be skipped for
+# want of its tool. scripts/setup.sh installs them all.
+function(duet_require_tool var tool package why)
+  find_program(${var} NAMES ${tool} PATHS /usr/sbin /sbin)
+  if(NOT ${var})
+    message(FATAL_ERROR "The tests need `${tool}` (${why}): install the Debian package ${package} "
+                        "(bash scripts/setup.sh), or configure with -DBUILD_TESTING=OFF")
+  endif()
+endfunction()
+duet_require_tool(DUET_PYTHON3 python3 python3
+                  "scripts/check_mtsplib.py and scripts/recheck/test_mtsp_glpk.py")
+duet_require_tool(DUET_PARALLEL parallel parallel "duet sweep local in the [sweep] tests")
+duet_require_tool(DUET_TIMEOUT timeout coreutils "the CLI tests' signals and limits")
+# The [slurm] test: scripts/slurm_local.sh starts munged, slurmctld and slurmd; the test submits
+# with sbatch and watches and stops the job with squeue and scancel.
+foreach(tool sbatch squeue scancel sinfo slurmctld slurmd)
+  string(TOUPPER "DUET_${tool}" var)
+  duet_require_tool(${var} ${tool} slurm-wlm "the [slurm] test, scripts/slurm_local.sh")
+endforeach()
+duet_require_tool(DUET_MUNGED munged munge "the [slurm] test, scripts/slurm_local.sh")
+duet_require_tool(DUET_RUNUSER runuser util-linux "scripts/slurm_local.sh starts munged with it")
+
 # One Catch2 binary; each area's tests carry its tag, and CTest runs one entry per tag
 # so that `ctest -j2` uses both cores.
 file(GLOB_RECURSE DUET_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*/*.cpp)
@@ -13,35 +36,36 @@ if(DUET_SANITIZE)
     endif()
   endforeach()
 endif()
-add_executable(duet_tests main.cpp ${DUET_TEST_SOURCES})
+# The fuzz targets' per-input checks (fuzz/fuzz_NAME.cpp), which fuzz_replay/ runs on the
+# committed corpora in both builds.
+file(GLOB DUET_FUZZ_CHECKS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/fuzz/fuzz_*.cpp)
+add_executable(duet_tests main.cpp ${DUET_TEST_SOURCES} ${DUET_FUZZ_CHECKS})
 target_include_directories(duet_tests PRIVATE ${DUET_ROOT})
 target_link_libraries(duet_tests PRIVATE duet_model duet_plot duet_timing duet_paper duet_bounds duet_search duet_pipeline duet_layout duet_sweep duet_bench_support Catch2::Catch2)
+# The independent re-check (scripts/recheck): required whenever the tests are built.
 target_compile_definitions(duet_tests PRIVATE
-  DUET_SOURCE_DIR="${DUET_ROOT}" DUET_BINARY="$<TARGET_FILE:duet>")
-add_dependencies(duet_tests duet)
-if(TARGET mtsp_glpk)  # the independent re-check (scripts/recheck), where GLPK is installed
-  target_compile_definitions(duet_tests PRIVATE DUET_MTSP_GLPK="$<TARGET_FILE:mtsp_glpk>")
-  add_dependencies(duet_tests mtsp_glpk)
-endif()
+  DUET_SOURCE_DIR="${DUET_ROOT}" DUET_BINARY="$<TARGET_FILE:duet>"
+  DUET_MTSP_GLPK="$<TARGET_FILE:mtsp_glpk>" DUET_PYTHON3="${DUET_PYTHON3}")
+add_dependencies(duet_tests duet mtsp_glpk)
 
+# Every entry fails when its filter matches no test (-w NoTests: Catch2 v2 exits 0 otherwise).
 if(DUET_SANITIZE)
   # The sanitizer build (build-asan) runs only the tests tagged [fast]: the parsers, timing on
-  # small problems and its cross-checks, the verifier, the CLI's error paths; not the long
-  # search and pipeline runs. A sanitizer report aborts (so a CLI test sees a signal, not an
-  # exit code it may expect).
+  # small problems and its cross-checks, the verifier, the CLI's error paths, the committed fuzz
+  # corpora; not the long search and pipeline runs. A sanitizer report aborts (so a CLI test
+  # sees a signal, not an exit code it may expect).
   foreach(tag model timing paper bounds search layout sweep app)
-    add_test(NAME fast-${tag} COMMAND duet_tests "[fast][${tag}]")
+    add_test(NAME fast-${tag} COMMAND duet_tests "[fast][${tag}]" -w NoTests)
     set_tests_properties(fast-${tag} PROPERTIES ENVIRONMENT
       "ASAN_OPTIONS=abort_on_error=1:detect_leaks=1;UBSAN_OPTIONS=abort_on_error=1:print_stacktrace=1")
   endforeach()
 else()
   foreach(tag model timing paper bounds search pipeline layout sweep app slurm)
-    add_test(NAME ${tag} COMMAND duet_tests "[${tag}]")
+    add_test(NAME ${tag} COMMAND duet_tests "[${tag}]" -w NoTests)
   endforeach()
-  if(TARGET mtsp_glpk)  # GLPK re-check against a Python enumeration, eil51, bad input
-    add_test(NAME recheck COMMAND python3 ${DUET_ROOT}/scripts/recheck/test_mtsp_glpk.py
-                                  $<TARGET_FILE:mtsp_glpk> ${DUET_ROOT})
-  endif()
+  # GLPK re-check against a Python enumeration, eil51, bad input
+  add_test(NAME recheck COMMAND ${DUET_PYTHON3} ${DUET_ROOT}/scripts/recheck/test_mtsp_glpk.py
+                                $<TARGET_FILE:mtsp_glpk> ${DUET_ROOT})
 endif()
 
 if(DUET_FUZZ)

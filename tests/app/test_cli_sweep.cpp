@@ -218,9 +218,10 @@ void eil51_bound_sweep(const std::string& dir, const json& vehicles, int seconds
 // scripts/check_mtsplib.py on dir/d (with `flags`): its exit code and output.
 std::pair<int, std::string> check_mtsplib(const std::string& dir, const std::string& flags = "") {
   const std::string out = dir + "/check.txt";
-  const int code = std::system(("python3 " + source_path("scripts/check_mtsplib.py") + " " + dir +
-                                "/d" + flags + " >" + out + " 2>&1")
-                                   .c_str());
+  const int code =
+      std::system((std::string(DUET_PYTHON3) + " " + source_path("scripts/check_mtsplib.py") + " " +
+                   dir + "/d" + flags + " >" + out + " 2>&1")
+                      .c_str());
   return {WEXITSTATUS(code), read_text(out)};
 }
 }  // namespace
@@ -248,7 +249,6 @@ TEST_CASE("sweep: TSPLIB bound records re-checked without duet (scripts/check_mt
   CHECK(bad_text.find("MISMATCH") != std::string::npos);
 }
 
-#ifdef DUET_MTSP_GLPK
 TEST_CASE("sweep: a branch-and-cut optimum re-checked by GLPK (check_mtsplib.py --glpk)",
           "[sweep]") {
   const std::string dir = duet::test::temp_dir("sweep-glpk");
@@ -274,4 +274,3 @@ TEST_CASE("sweep: a branch-and-cut optimum re-checked by GLPK (check_mtsplib.py 
   CHECK(bad_text.find("MISMATCH") != std::string::npos);
   CHECK(bad_text.find("NOT RE-CHECKED") != std::string::npos);
 }
-#endif
