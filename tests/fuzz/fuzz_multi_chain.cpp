@@ -105,17 +105,7 @@ void solve_and_check(const MultiChainProblem& p) {
 }  // namespace
 
 int duet::fuzz::check_multi_chain_input(const std::uint8_t* data, std::size_t size) {
-  return fuzz::run([&] {
-    const std::string_view text(reinterpret_cast<const char*>(data), size);
-    fuzz::expect_input_errors([&] {
-      const MultiChainProblem p = parse_multi_chain_problem(text);
-      fuzz::expect_no_error("accepted problem", [&] {
-        fuzz::check_no_duplicate_keys(text);
-        const std::string dumped = p.to_json().dump();
-        if (!(parse_multi_chain_problem(dumped) == p))
-          fuzz::finding("to_json does not read back as the same problem: " + dumped.substr(0, 200));
-        solve_and_check(p);
-      });
-    });
-  });
+  return fuzz::check_problem_input(
+      data, size, [](std::string_view text) { return parse_multi_chain_problem(text); },
+      solve_and_check);
 }

@@ -44,16 +44,7 @@ void solve_and_check(const TimedEventProblem& p) {
 }  // namespace
 
 int duet::fuzz::check_timed_event_input(const std::uint8_t* data, std::size_t size) {
-  return fuzz::run([&] {
-    const std::string_view text(reinterpret_cast<const char*>(data), size);
-    fuzz::expect_input_errors([&] {
-      const TimedEventProblem p = parse_timed_event_problem(text);
-      fuzz::expect_no_error("accepted problem", [&] {
-        fuzz::check_no_duplicate_keys(text);
-        if (!(TimedEventProblem::from_json(p.to_json()) == p))
-          fuzz::finding("to_json does not read back as the same problem");
-        solve_and_check(p);
-      });
-    });
-  });
+  return fuzz::check_problem_input(
+      data, size, [](std::string_view text) { return parse_timed_event_problem(text); },
+      solve_and_check);
 }

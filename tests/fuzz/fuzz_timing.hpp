@@ -5,8 +5,11 @@
 // method. `Problem` is TimedEventProblem or MultiChainProblem, `Schedule` its schedule type.
 #include <algorithm>
 #include <cmath>
+#include <cstddef>
+#include <cstdint>
 #include <nlohmann/json.hpp>
 #include <string>
+#include <string_view>
 
 #include "model/errors.hpp"
 #include "model/status.hpp"
@@ -78,6 +81,27 @@ void check_reference(const Problem& p, const Schedule& exact, const Schedule& re
   const double tol = 1e-9 * std::max(1.0, std::abs(ref.makespan));
   if (!(std::abs(exact.makespan - ref.makespan) <= tol))
     finding("exact makespan " + num(exact.makespan) + ", brute force " + num(ref.makespan) + on(p));
+}
+
+// The check of both targets: `parse` (text to problem) may reject the input only with an
+// InputError; an accepted problem repeats no key, reads back from its JSON text as the same
+// problem, and passes `solve_and_check`.
+template <class Parse, class SolveAndCheck>
+int check_problem_input(const std::uint8_t* data, std::size_t size, Parse&& parse,
+                        SolveAndCheck&& solve_and_check) {
+  return run([&] {
+    const std::string_view text(reinterpret_cast<const char*>(data), size);
+    expect_input_errors([&] {
+      const auto p = parse(text);
+      expect_no_error("accepted problem", [&] {
+        check_no_duplicate_keys(text);
+        const std::string dumped = p.to_json().dump();
+        if (!(parse(dumped) == p))
+          finding("to_json does not read back as the same problem: " + dumped.substr(0, 200));
+        solve_and_check(p);
+      });
+    });
+  });
 }
 
 }  // namespace duet::fuzz
