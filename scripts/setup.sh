@@ -15,6 +15,7 @@ packages=(
   slurm-wlm munge             # duet sweep slurm: sbatch arrays; the tests' one-node cluster (scripts/slurm_local.sh)
   python3                     # scripts/check_mtsplib.py (and its test), scripts/bench_relation.sh
   libglpk-dev                 # scripts/recheck/mtsp_glpk: GLPK re-checks branch-and-cut optima
+  git                         # the docs check (scripts/check_docs.py): table stamps against history
 )
 missing=()
 for p in "${packages[@]}"; do
