@@ -158,6 +158,12 @@ def main():
         print(f"check_docs.py: {root} is not a git checkout (the stamps name commits; "
               "run it in a clone)", file=sys.stderr)
         return 2
+    shallow = subprocess.run(["git", "-C", root, "rev-parse", "--is-shallow-repository"],
+                             capture_output=True, text=True).stdout.strip()
+    if shallow == "true":
+        print(f"check_docs.py: {root} is a shallow clone: a stamp's commit and the code's last "
+              "change need the history (git fetch --unshallow, or a full clone)", file=sys.stderr)
+        return 2
     manifest_path = a.manifest or os.path.join(root, "papers", "tables.json")
     try:
         with open(manifest_path, encoding="utf-8") as f:
