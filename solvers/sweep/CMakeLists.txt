@@ -7,7 +7,10 @@ set(DUET_GIT_COMMIT "unknown")
 if(GIT_FOUND AND EXISTS ${DUET_ROOT}/.git)
   execute_process(COMMAND ${GIT_EXECUTABLE} rev-parse --short=12 HEAD WORKING_DIRECTORY ${DUET_ROOT}
                   OUTPUT_VARIABLE DUET_GIT_COMMIT OUTPUT_STRIP_TRAILING_WHITESPACE ERROR_QUIET)
-  execute_process(COMMAND ${GIT_EXECUTABLE} status --porcelain --untracked-files=no
+  # The documents do not change the build: edits to them (a table just regenerated) leave it
+  # clean, as scripts/regenerate_docs.sh allows them.
+  execute_process(COMMAND ${GIT_EXECUTABLE} status --porcelain --untracked-files=no -- .
+                          ":(exclude)*.md" ":(exclude)papers/tables.json"
                   WORKING_DIRECTORY ${DUET_ROOT} OUTPUT_VARIABLE dirty ERROR_QUIET)
   if(dirty)
     string(APPEND DUET_GIT_COMMIT "-dirty")
