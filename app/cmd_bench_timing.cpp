@@ -81,7 +81,7 @@ MilpComparison compare_with_milp(CoordinationSolver& solver,
     const TimedEventSchedule e = solver.solve(p);
     c.exact_s += 1e-6 * us_per_solve(solver, {p});
     TimingMilpOptions o;
-    o.time_limit = milp_time_limit;
+    o.stop = Termination::after_seconds(milp_time_limit);
     const auto t1 = Clock::now();
     const auto mi = solve_timed_event_milp(p, o);
     c.milp_s += std::chrono::duration<double>(Clock::now() - t1).count();
@@ -212,9 +212,8 @@ void run_cell_k(const BenchFlags& f, const Instance& instance) {
       po.lower_bound = 0.0;
       const MultiChainSchedule fast = solve_multi_chain_priority(p, po);
       const auto t2 = Clock::now();
-      MultiChainOptions mo;
-      mo.time_limit = f.milp_time_limit;
-      const MultiChainSchedule exact = solver.solve(p, mo);
+      const MultiChainSchedule exact =
+          solver.solve(p, Termination::after_seconds(f.milp_time_limit));
       const auto t3 = Clock::now();
       for (int k = 0; k < p.size(); ++k) ops += p.ops(k) / static_cast<double>(p.size());
       for (const ChainPair& pair : p.pairs())
@@ -332,10 +331,8 @@ void run_multi_chain(const BenchFlags& f) {
           bench::random_cell_like_multi_chain(rng, row.chains, row.ops, row.threshold);
       for (const auto& pr : p.pairs())
         conflicts += static_cast<double>(pr.problem.conflicts().size());
-      MultiChainOptions o;
-      o.time_limit = 10.0;
       const auto t0 = Clock::now();
-      const MultiChainSchedule s = solver.solve(p, o);
+      const MultiChainSchedule s = solver.solve(p, Termination::after_seconds(10.0));
       const double dt = std::chrono::duration<double>(Clock::now() - t0).count();
       total_s += dt;
       max_s = std::max(max_s, dt);

@@ -32,19 +32,15 @@ void print_times(const char* arm, const std::vector<double>& t) {
   std::printf("\n");
 }
 
-void run_chains(const CoordinateFlags& f, const MultiChainProblem& p,
-                Termination::Clock::time_point start, const Termination& stop) {
+void run_chains(const CoordinateFlags& f, const MultiChainProblem& p, const Termination& stop) {
   MultiChainSchedule s;
   if (f.method == "exact") {
-    MultiChainOptions o;
-    o.stop = stop || Termination::interrupted();
-    s = solve_multi_chain_exact(p, o);
+    s = solve_multi_chain_exact(p, stop || Termination::interrupted());
   } else if (f.method == "priority") {
     s = solve_multi_chain_priority(p);
   } else {
     TimingMilpOptions o;
-    o.time_limit =
-        f.time_limit - std::chrono::duration<double>(Termination::Clock::now() - start).count();
+    o.stop = stop;  // the command's deadline, counted from its start
     s = solve_multi_chain_milp(p, o);
   }
   if (f.json) {
@@ -70,14 +66,13 @@ void run_chains(const CoordinateFlags& f, const MultiChainProblem& p,
 
 void run(const CoordinateFlags& f) {
   // The limit counts from here, reading the problem included.
-  const auto start = Termination::Clock::now();
   const Termination stop = Termination::after_seconds(f.time_limit);
   // A K-chain file has "chains"; a two-chain file ("A", "B") is read as before, messages and all.
   std::optional<TimedEventProblem> two;
   if (read_text_file(f.problem).find("\"chains\"") != std::string::npos) {
     const MultiChainProblem chains = read_multi_chain_problem(f.problem);
     if (chains.size() > 2) {
-      run_chains(f, chains, start, stop);
+      run_chains(f, chains, stop);
       return;
     }
     two = chains.pairs().empty() ? TimedEventProblem(chains.chain(0), chains.chain(1), {})
@@ -91,8 +86,7 @@ void run(const CoordinateFlags& f) {
     s = solve_timed_event_exact(p, &stop);
   } else {
     TimingMilpOptions o;
-    o.time_limit =
-        f.time_limit - std::chrono::duration<double>(Termination::Clock::now() - start).count();
+    o.stop = stop;  // the command's deadline, counted from its start
     s = solve_timed_event_milp(p, o);
   }
   if (f.json) {

@@ -72,7 +72,7 @@ void run(const LayoutFlags& f) {
   const CellReport& chosen = r.chosen_report();
   if (!f.plan.empty()) {
     if (chosen.solve)
-      write_plan_file(*r.chosen, chosen.solve->file, f.plan);
+      write_plan_file(*r.chosen, *chosen.solve->file, f.plan);
     else
       std::cerr << "duet layout: no verified plan of the written cell: --plan not written\n";
   }
@@ -86,8 +86,8 @@ void run(const LayoutFlags& f) {
     }
     write_file_atomic(
         f.figure,
-        plot::layout_figure(today, r.today.solve ? &r.today.solve->file.plan : nullptr, *r.chosen,
-                            chosen.solve ? &chosen.solve->file.plan : nullptr, series));
+        plot::layout_figure(today, r.today.solve ? &r.today.solve->file->plan : nullptr, *r.chosen,
+                            chosen.solve ? &chosen.solve->file->plan : nullptr, series));
   }
   if (f.json) {
     nlohmann::json j = layout_json(space, r);

@@ -33,6 +33,7 @@ void run(const ReproduceFlags& f) {
   const std::string dir = f.out_dir.empty() ? "out/" + file_name_part(instance.name()) : f.out_dir;
   check_writable(dir + "/reproduce.md");  // before the runs, not after them
   const ReproduceResult r = reproduce(instance, rel, f.options, control);
+  if (!r.complete) throw NoSolution(r.message, r.status);
 
   write_plan_file(instance, r.best_sync, dir + "/best_sync.json");
   write_plan_file(instance, r.best_paper_file, dir + "/best_paper.json");

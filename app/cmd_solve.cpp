@@ -31,28 +31,29 @@ void run(const SolveFlags& f) {
   }
   const Instance instance = Instance::load(f.instance);
   check_method_applies(instance, f.options.method);
-  const LoadedCell loaded = load_cell(instance, f.relation);
-  std::optional<SolveResult> solved;
-  try {
-    solved = solve(instance, *loaded.conflicts, f.options, control);
-  } catch (const NoSolution& e) {
+  RelationOptions relation = f.relation;
+  relation.time_limit = f.options.effective_time_limit();  // a cold dense build must fit it
+  const LoadedCell loaded = load_cell(instance, relation);
+  if (control.progress)
+    for (const PairLoad& p : loaded.pairs)
+      if (!p.on_demand_reason.empty())
+        *control.progress << "relation of arms " << p.arms.first << " and " << p.arms.second << ": "
+                          << p.on_demand_reason << " (not cached; `duet info " << f.instance
+                          << "` builds and caches it)\n";
+  const SolveResult r = solve(instance, *loaded.conflicts, f.options, control);
+  if (!r.has_plan()) {
     // Scripts reading --json still get a status (time_limit: no plan within the limit).
-    if (f.json)
-      print_json({{"method", std::string(to_string(f.options.method))},
-                  {"status", std::string(to_string(e.status()))},
-                  {"makespan", nullptr},
-                  {"error", e.what()}});
-    throw;
+    if (f.json) print_json(summary_json(r));
+    throw NoSolution(r.message, r.status);  // exit 3, or 5 after a signal
   }
-  const SolveResult& r = *solved;
-  if (!f.out.empty()) write_plan_file(instance, r.file, f.out);
+  if (!f.out.empty()) write_plan_file(instance, *r.file, f.out);
   if (f.json) {
     nlohmann::json summary = summary_json(r);
     summary["out"] = f.out;
     print_json(summary);
     return;
   }
-  std::cout << to_string(r.method) << ": makespan " << r.makespan() << " s (" << r.file.timing;
+  std::cout << to_string(r.method) << ": makespan " << r.makespan() << " s (" << r.file->timing;
   if (r.ga) std::cout << "; best GA plan " << r.ga->makespans[0] << " s";
   std::cout << "; " << to_string(r.status) << ")" << (f.out.empty() ? "" : ", written to " + f.out)
             << "\n";

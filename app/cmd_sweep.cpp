@@ -85,7 +85,7 @@ std::string shell_quote(const std::string& s) {
   return out + "'";
 }
 
-// After a runner: every job's record checked; throws NoSolution when some job has none.
+// After a runner: every job's record checked; throws RunFailure when some job has none.
 void check_records(const std::string& dir, const Sweep& sweep, const std::string& runner) {
   int ok = 0, failed = 0, interrupted = 0;
   std::vector<std::string> missing;
@@ -106,10 +106,10 @@ void check_records(const std::string& dir, const Sweep& sweep, const std::string
             << " interrupted, " << failed << " failed (error records), " << missing.size()
             << " without a record\n";
   if (!missing.empty())
-    throw NoSolution("sweep: " + std::to_string(missing.size()) + " jobs have no valid record, " +
+    throw RunFailure("sweep: " + std::to_string(missing.size()) + " jobs have no valid record, " +
                      "first " + missing.front() + "; run the sweep again to resume");
   if (failed)
-    throw NoSolution("sweep: " + std::to_string(failed) + " jobs failed, first " + first_failure +
+    throw RunFailure("sweep: " + std::to_string(failed) + " jobs failed, first " + first_failure +
                      " (their records hold the errors; they run again on a resume)");
 }
 
@@ -189,7 +189,7 @@ int run(const RunFlagsCli& f, std::chrono::steady_clock::time_point start) {
       std::_Exit(code);  // the record is written; the parent owns everything else
     }
     const int code = wait_child(pid, 1);  // a stop reaches the running job
-    if (code == 5 || result == 0) result = code;
+    if (code == duet::code(ExitCode::Interrupted) || result == 0) result = code;
   }
   return result;
 }
@@ -217,7 +217,8 @@ void local(const LocalFlags& f) {
       std::vector<std::string> args{exe, "sweep", "run", dir, "--job", job.id};
       args.insert(args.end(), extra.begin(), extra.end());
       const int code = run_program(args, "sweep local");
-      if (code == 5 || code == 128 + SIGINT || code == 128 + SIGTERM)
+      if (code == duet::code(ExitCode::Interrupted) || code == 128 + SIGINT ||
+          code == 128 + SIGTERM)
         break;  // stopped: resume later
     }
     check_records(dir, s, "sweep local (sequential)");
@@ -371,7 +372,7 @@ void slurm(const SlurmFlags& f) {
     // the records tell about.
     const int code = run_program(cmd, "sweep slurm");  // --wait: until the array ends
     if (code != 0 && !f.wait)
-      throw NoSolution("sweep slurm: sbatch exited with " + std::to_string(code) +
+      throw RunFailure("sweep slurm: sbatch exited with " + std::to_string(code) +
                        " (nothing submitted by this call)");
   }
   if (f.wait) check_records(dir, s, "sweep slurm");
@@ -506,7 +507,7 @@ void report(const ReportFlags& f) {
     int failed = 0;
     for (const RunRow& r : rep.runs) failed += r.status == "error";
     if ((!rep.missing.empty() || failed) && !f.allow_missing)
-      throw NoSolution("sweep report: " + std::to_string(rep.missing.size()) +
+      throw RunFailure("sweep report: " + std::to_string(rep.missing.size()) +
                        " jobs missing and " + std::to_string(failed) + " failed: " + f.update +
                        " not updated (--allow-missing to update anyway)");
     // The stamp names the command that made the table (default: this one), the records' one

@@ -1,10 +1,11 @@
 // duet: plan, time and bound two-arm task sequences. A thin shell over the libraries:
 // every subcommand lives in its own app/cmd_*.cpp and registers itself.
 //
-// Exit codes (README): 0 ok (also a solve or bound stopped by its time limit: status
-// time_limit), 1 input error, 2 usage error, 3 no solution, 4 internal error, 5 interrupted:
-// SIGINT or SIGTERM arrived, and the command stopped early after writing what it had (solve:
-// its best plan, bound: its report, both with status interrupted; nothing half-written).
+// Exit codes (duet::ExitCode in model/errors.hpp, README): 0 ok (also a solve or bound stopped
+// by its time limit: status time_limit), 1 input error, 2 usage error, 3 no solution, 4 internal
+// error, 5 interrupted: SIGINT or SIGTERM arrived, and the command stopped early after writing
+// what it had (solve: its best plan, bound: its report, both with status interrupted; nothing
+// half-written), 6 a program duet ran, or a sweep's jobs, failed.
 #include <algorithm>
 #include <csignal>
 #include <cstdio>
@@ -13,11 +14,12 @@
 #include <new>
 
 #include "app/command.hpp"
+#include "model/errors.hpp"
 #include "model/printable.hpp"
 #include "solvers/core/termination.hpp"
 
 namespace {
-constexpr int kExitInterrupted = 5;
+using duet::ExitCode;
 
 // The handler stays installed: `timeout` and batch schedulers signal the command and its
 // process group, so one stop request can arrive twice.
@@ -74,30 +76,33 @@ int main(int argc, char** argv) {
     return app.exit(e);
   } catch (const CLI::ParseError& e) {
     std::cerr << "duet: usage: " << one_line(e.what()) << " (see --help)\n";
-    return 2;
+    return code(ExitCode::UsageError);
   } catch (const duet::UsageError& e) {
     std::cerr << "duet: usage: " << one_line(e.what()) << "\n";
-    return 2;
+    return code(ExitCode::UsageError);
   } catch (const duet::InputError& e) {
     std::cerr << "duet: error: " << one_line(e.what()) << "\n";
-    return 1;
+    return code(ExitCode::InputError);
   } catch (const duet::NoSolution& e) {
     if (interrupted()) {  // stopped before anything was found: nothing was written
       std::cerr << "duet: interrupted: " << one_line(e.what()) << "\n";
-      return kExitInterrupted;
+      return code(ExitCode::Interrupted);
     }
     std::cerr << "duet: " << one_line(e.what()) << "\n";
-    return 3;
+    return code(ExitCode::NoSolution);
+  } catch (const duet::RunFailure& e) {
+    std::cerr << "duet: failed: " << one_line(e.what()) << "\n";
+    return code(ExitCode::RunFailure);
   } catch (const std::bad_alloc&) {
     std::cerr << "duet: internal error: out of memory\n";
-    return 4;
+    return code(ExitCode::Internal);
   } catch (const std::exception& e) {
     std::cerr << "duet: internal error: " << one_line(e.what()) << "\n";
-    return 4;
+    return code(ExitCode::Internal);
   }
   if (interrupted()) {
     std::cerr << "duet: interrupted by a signal: stopped early with the best result so far\n";
-    return kExitInterrupted;
+    return code(ExitCode::Interrupted);
   }
-  return 0;
+  return code(ExitCode::Ok);
 }

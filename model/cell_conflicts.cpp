@@ -24,13 +24,24 @@ CellConflicts::CellConflicts(const Instance& instance, const ConflictOptions& op
 
 CellConflicts::CellConflicts(const Instance& instance,
                              std::vector<std::unique_ptr<ConflictRelation>> pairs)
-    : arms_(instance.num_arms()), relations_(std::move(pairs)) {
+    : arms_(instance.num_arms()) {
+  for (auto& r : pairs) relations_.emplace_back(std::move(r));
   const auto want = pairs_of(arms_);
   if (relations_.size() != want.size())
     throw std::logic_error("cell conflicts: one relation per pair of arms expected");
   for (std::size_t p = 0; p < want.size(); ++p)
     if (!relations_[p] || !(relations_[p]->arms() == want[p]))
       throw std::logic_error("cell conflicts: relations out of pair order");
+}
+
+CellConflicts CellConflicts::view(const Instance& instance, const ConflictRelation& relation) {
+  if (instance.num_arms() != 2 || !(relation.arms() == ArmPair{0, 1}))
+    throw std::logic_error("cell conflicts: a view is of a two-arm cell's one relation");
+  CellConflicts c;
+  c.arms_ = 2;
+  // Aliasing constructor: points at the caller's relation, owns nothing.
+  c.relations_.emplace_back(std::shared_ptr<const ConflictRelation>(), &relation);
+  return c;
 }
 
 std::vector<ArmPair> CellConflicts::pairs() const {

@@ -20,6 +20,9 @@ class CellConflicts {
   CellConflicts(const Instance& instance, const ConflictOptions& options);
   // From relations made elsewhere (the disk cache): one per pair, in pair_index order.
   CellConflicts(const Instance& instance, std::vector<std::unique_ptr<ConflictRelation>> pairs);
+  // A two-arm cell's conflicts over a relation made elsewhere, not copied: `relation` must
+  // outlive the view. Lets every method take CellConflicts, whatever built the relation.
+  static CellConflicts view(const Instance& instance, const ConflictRelation& relation);
 
   [[nodiscard]] int arms() const { return arms_; }
   // Pairs a < b in the order (0,1), (0,2), ..., (0,K-1), (1,2), ...
@@ -43,8 +46,9 @@ class CellConflicts {
   [[nodiscard]] std::uint64_t pair_tests() const;
 
  private:
+  CellConflicts() = default;
   int arms_ = 0;
-  std::vector<std::unique_ptr<ConflictRelation>> relations_;
+  std::vector<std::shared_ptr<const ConflictRelation>> relations_;  // owned, or a view's alias
 };
 
 }  // namespace duet

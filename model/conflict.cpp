@@ -9,6 +9,7 @@
 #include <thread>
 
 #include "model/hash.hpp"
+#include "model/rng.hpp"
 
 namespace duet {
 namespace {
@@ -287,6 +288,34 @@ bool ConflictRelation::compute(ArmState a, ArmState b) const {
   return sweeps_conflict(instance_->arm(arm_[0]), sweep_on_demand(0, a), instance_->arm(arm_[1]),
                          sweep_on_demand(1, b), instance_->safety_margin().value(),
                          options_.tolerance_mm);
+}
+
+double ConflictRelation::estimate_dense_seconds(const Instance& instance, ArmPair pair,
+                                                const ConflictOptions& options, int samples) {
+  ConflictOptions lazy = options;
+  lazy.dense_limit = 0;  // sweeps made at first use, nothing precomputed
+  const ConflictRelation rel(instance, pair, lazy);
+  Rng rng(0x5eed);  // the same states every time: only the clock varies
+  auto draw = [&](int side) {
+    const int n = static_cast<int>(instance.nodes(rel.arm_[side]).size());
+    const int u = rng.index(n), v = rng.index(n);
+    return ArmState{std::min(u, v), std::max(u, v)};
+  };
+  std::vector<ArmState> a, b;
+  for (int k = 0; k < samples; ++k) a.push_back(draw(0)), b.push_back(draw(1));
+  const auto t0 = std::chrono::steady_clock::now();
+  std::uint64_t hits = 0;
+  for (const ArmState sa : a)
+    for (const ArmState sb : b) hits += rel.conflict_unmemoized(sa, sb) ? 1 : 0;
+  const double seconds =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  (void)hits;
+  const Layout l = layout(instance, pair, options);
+  const int threads = options.threads > 0
+                          ? options.threads
+                          : static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
+  const double pairs = static_cast<double>(l.states[0]) * static_cast<double>(l.states[1]);
+  return seconds / (static_cast<double>(samples) * samples) * pairs / threads;
 }
 
 bool ConflictRelation::conflict_unmemoized(ArmState a, ArmState b) const {

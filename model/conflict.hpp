@@ -130,6 +130,15 @@ class ConflictRelation {
     return layout(instance, ArmPair{0, 1}, options);
   }
 
+  // Roughly how many seconds the dense build of the pair would take on this machine: `samples`
+  // x `samples` pair tests between random states of the two sides (their sweeps included) timed
+  // on one thread and scaled to every pair of states over options.threads. Tens of milliseconds;
+  // it errs high (the samples' sweeps weigh more than in a full build). For the choice between
+  // a dense build and an on-demand relation when a command's time limit is short.
+  [[nodiscard]] static double estimate_dense_seconds(const Instance& instance, ArmPair pair,
+                                                     const ConflictOptions& options,
+                                                     int samples = 80);
+
   // The dense relation from bits stored earlier (the disk cache, which checks them against
   // cache_key): `load_seconds` becomes build_seconds(). Throws std::invalid_argument unless the
   // layout is dense and `bits` has layout().words() words.

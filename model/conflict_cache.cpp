@@ -1,6 +1,7 @@
 #include "model/conflict_cache.hpp"
 
 #include <chrono>
+#include <cstdio>
 #include <cstdlib>
 #include <cstring>
 #include <filesystem>
@@ -112,8 +113,27 @@ LoadedRelation load_or_build_relation(const Instance& instance, ArmPair pair,
   LoadedRelation out;
   const auto start = std::chrono::steady_clock::now();
   const ConflictRelation::Layout layout = ConflictRelation::layout(instance, pair, options);
+  // A dense build that does not fit the budget: on demand (the same answers, nothing cached).
+  auto fits_budget = [&] {
+    if (!(cache.dense_build_budget < std::numeric_limits<double>::infinity())) return true;
+    const double estimate = ConflictRelation::estimate_dense_seconds(instance, pair, options);
+    if (estimate <= cache.dense_build_budget) return true;
+    char why[160];
+    std::snprintf(why, sizeof why,
+                  "on demand: a dense build would take about %.1f s of the %.1f s it may have",
+                  estimate, cache.dense_build_budget);
+    out.on_demand_reason = why;
+    return false;
+  };
+  auto on_demand = [&] {
+    ConflictOptions lazy = options;
+    lazy.dense_limit = 0;
+    return std::make_unique<ConflictRelation>(instance, pair, lazy);
+  };
   if (!layout.dense || cache.directory.empty()) {
-    out.relation = std::make_unique<ConflictRelation>(instance, pair, options);
+    out.relation = layout.dense && !fits_budget()
+                       ? on_demand()
+                       : std::make_unique<ConflictRelation>(instance, pair, options);
     return out;
   }
   const std::uint64_t key = ConflictRelation::cache_key(instance, pair, options);
@@ -129,6 +149,10 @@ LoadedRelation load_or_build_relation(const Instance& instance, ArmPair pair,
   }
   out.cache = problem == "missing" ? CacheOutcome::Miss : CacheOutcome::Rebuilt;
   if (problem != "missing") out.cache_problem = problem;
+  if (!fits_budget()) {
+    out.relation = on_demand();
+    return out;
+  }
   out.relation = std::make_unique<ConflictRelation>(instance, pair, options);
   write_cache(out.cache_file, *out.relation, key);
   return out;
@@ -149,6 +173,7 @@ LoadedCell load_or_build_cell(const Instance& instance, const ConflictOptions& o
                               const CacheOptions& cache) {
   LoadedCell out;
   std::vector<std::unique_ptr<ConflictRelation>> relations;
+  CacheOptions left = cache;  // the dense-build budget shrinks with every pair built
   for (const ArmPair pair : pairs_of(instance.num_arms())) {
     PairLoad load;
     load.arms = pair;
@@ -156,10 +181,14 @@ LoadedCell load_or_build_cell(const Instance& instance, const ConflictOptions& o
     // a pair that cannot meet costs nothing.
     load.can_meet = instance.num_arms() == 2 || shadows_can_meet(instance, pair, options);
     if (load.can_meet) {
-      LoadedRelation r = load_or_build_relation(instance, pair, options, cache);
+      LoadedRelation r = load_or_build_relation(instance, pair, options, left);
       load.cache = r.cache;
       load.cache_file = r.cache_file;
       load.cache_problem = r.cache_problem;
+      load.on_demand_reason = r.on_demand_reason;
+      if (r.cache != CacheOutcome::Hit)
+        left.dense_build_budget =
+            std::max(0.0, left.dense_build_budget - r.relation->build_seconds());
       relations.push_back(std::move(r.relation));
     } else {
       relations.push_back(ConflictRelation::disjoint(instance, pair, options));
@@ -174,6 +203,7 @@ LoadedCell load_cell(const Instance& instance, const RelationOptions& options) {
   validate_options(options);
   CacheOptions cache;
   if (!options.no_cache) cache.directory = options.cache_dir;
+  cache.dense_build_budget = RelationOptions::kDenseBuildShare * options.time_limit;
   return load_or_build_cell(instance, options.conflict, cache);
 }
 
@@ -181,6 +211,7 @@ LoadedRelation load_relation(const Instance& instance, const RelationOptions& op
   validate_options(options);
   CacheOptions cache;
   if (!options.no_cache) cache.directory = options.cache_dir;
+  cache.dense_build_budget = RelationOptions::kDenseBuildShare * options.time_limit;
   return load_or_build_relation(instance, options.conflict, cache);
 }
 

@@ -4,6 +4,7 @@
 // payload checksum all match; anything else (stale, truncated, corrupted) is rebuilt.
 #include <cstdint>
 #include <istream>
+#include <limits>
 #include <memory>
 #include <optional>
 #include <string>
@@ -16,6 +17,11 @@ namespace duet {
 
 struct CacheOptions {
   std::string directory;  // empty: no cache
+  // Seconds a command can give to building dense relations that are not in the cache (+inf: any
+  // time). A pair whose dense build is estimated (ConflictRelation::estimate_dense_seconds) to
+  // take longer than what is left of it is made on demand instead, which starts at once and
+  // answers the same (each pair computed at first use, then memoized), and is not cached.
+  double dense_build_budget = std::numeric_limits<double>::infinity();
 };
 
 // Default cache folder: $DUET_CACHE_DIR, else $XDG_CACHE_HOME/duet, else ~/.cache/duet, else
@@ -42,6 +48,8 @@ struct LoadedRelation {
   CacheOutcome cache = CacheOutcome::Disabled;
   std::string cache_file;
   std::string cache_problem;  // why a present cache file was rejected
+  // Why a relation that could be dense is on demand (the estimate against the budget), or "".
+  std::string on_demand_reason;
 };
 
 // Loads the dense relation of a pair from the cache or builds (and stores) it. On-demand
@@ -62,6 +70,7 @@ struct PairLoad {
   CacheOutcome cache = CacheOutcome::Disabled;
   std::string cache_file;
   std::string cache_problem;
+  std::string on_demand_reason;
 };
 struct LoadedCell {
   std::unique_ptr<CellConflicts> conflicts;
@@ -78,6 +87,10 @@ struct RelationOptions {
   ConflictOptions conflict;
   std::string cache_dir = default_cache_directory();
   bool no_cache = false;
+  // Not an option: the command's own time limit (+inf: none). Relations missing from the cache
+  // are built dense within kDenseBuildShare of it (CacheOptions::dense_build_budget).
+  double time_limit = std::numeric_limits<double>::infinity();
+  static constexpr double kDenseBuildShare = 0.2;
   OptionTable table() {
     return OptionTable("relation")
         .number("tolerance", conflict.tolerance_mm,

@@ -1,10 +1,13 @@
 #pragma once
-// The errors a user can see, one class per exit code (README, "Exit codes"):
+// The errors a user can see, one class per exit code (ExitCode below; README, "Exit codes"):
 //   InputError (exit 1)  a file or value the user gave is invalid; field() names what
 //                        (an instance key, a plan entry, a TSPLIB line, a path);
 //   UsageError (exit 2)  the command line or an option value is wrong (option() names it);
-//   NoSolution (exit 3)  the input is valid and no solution exists or none was found (also
-//                        none within the time limit);
+//   NoSolution (exit 3)  the input is valid and the command has no solution to give: none
+//                        exists, none was found, or none within the time limit. Solvers do not
+//                        throw it: they return their status with or without a solution
+//                        (status.hpp); a command throws it when its result holds none;
+//   RunFailure (exit 6)  a program duet started, or jobs it ran, failed (sbatch, a sweep's jobs);
 // anything else is an internal error (exit 4): a bug, or the machine ran out of memory.
 // Exit 5 is no error: a command that catches SIGINT/SIGTERM was stopped by one (app/main.cpp).
 #include <stdexcept>
@@ -50,8 +53,8 @@ class UsageError : public std::invalid_argument {
   std::string option_;
 };
 
-// `status`: Infeasible (none exists, or none was found by a search that ended on its own),
-// TimeLimit or Interrupted (a stop came before any solution).
+// `status`: Infeasible (none exists), NotFound (none was found by a method that ended on its
+// own), TimeLimit or Interrupted (a stop came before any solution).
 class NoSolution : public std::runtime_error {
  public:
   explicit NoSolution(const std::string& message, SolveStatus status = SolveStatus::Infeasible)
@@ -61,5 +64,30 @@ class NoSolution : public std::runtime_error {
  private:
   SolveStatus status_;
 };
+
+class RunFailure : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
+
+// The exit code of every duet command (README, "Exit codes").
+enum class ExitCode : int {
+  Ok = 0,           // done; also a solve stopped by its time limit with a plan
+  InputError = 1,   // InputError
+  UsageError = 2,   // UsageError, CLI11's parse errors
+  NoSolution = 3,   // NoSolution
+  Internal = 4,     // any other exception: a bug, or out of memory
+  Interrupted = 5,  // SIGINT or SIGTERM stopped the command after it wrote what it had
+  RunFailure = 6,   // RunFailure
+};
+constexpr int code(ExitCode e) {
+  return static_cast<int>(e);
+}
+
+// How a command whose result has status `s` and no solution ends: Interrupted for a signal,
+// NoSolution otherwise.
+constexpr ExitCode exit_code_without_solution(SolveStatus s) {
+  return s == SolveStatus::Interrupted ? ExitCode::Interrupted : ExitCode::NoSolution;
+}
 
 }  // namespace duet

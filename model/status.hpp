@@ -1,6 +1,7 @@
 #pragma once
-// How every solve ended (HiGHS style). Errors are not a status: they are thrown
-// (model/errors.hpp).
+// How every solve ended (HiGHS style): a value returned with the result, whether or not the
+// result holds a solution. Errors (bad input, bad options, bugs) are not a status: they are
+// thrown (model/errors.hpp).
 #include <string_view>
 
 namespace duet {
@@ -13,6 +14,8 @@ enum class SolveStatus {
                    // GA that ran its --generations ended on its own: Feasible
   Interrupted,     // stopped by SIGINT or SIGTERM (the best solution, if any, is returned)
   Infeasible,      // proven to have no feasible solution
+  NotFound,        // no solution found by a method that ended on its own, and no proof that
+                   // none exists (a heuristic's starts all deadlock, a GA found no plan)
 };
 
 constexpr std::string_view to_string(SolveStatus s) {
@@ -29,6 +32,8 @@ constexpr std::string_view to_string(SolveStatus s) {
       return "interrupted";
     case SolveStatus::Infeasible:
       return "infeasible";
+    case SolveStatus::NotFound:
+      return "not_found";
   }
   return "feasible";
 }

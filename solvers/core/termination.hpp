@@ -4,7 +4,11 @@
 // (`reason()`), so that a solver reports TimeLimit, IterationLimit or Interrupted as its
 // status. Provided: wall-clock deadlines, iteration limits and the process-wide interrupt
 // flag (set by the CLI on SIGINT and SIGTERM). A condition also knows its earliest wall-clock
-// deadline, so that solvers with their own clocks (CLP, CBC) can be given the time that is left.
+// deadline, so that solvers with their own clocks (CLP, CBC) can be given the time that is left,
+// and its smallest iteration limit, which the solver that counts the iterations enforces (the
+// K-chain branch and bound counts nodes, the memetic search children) and reports as
+// IterationLimit. Every limit of every solver is one of these: no solver takes a loose limit
+// field.
 #include <algorithm>
 #include <atomic>
 #include <chrono>
@@ -47,6 +51,13 @@ class Termination {
     t.deadline_ = deadline;
     return t;
   }
+  // Stops the solver it is given to after `n` of its iterations (what an iteration is, each
+  // solver says: nodes, children); it never fires when polled.
+  static Termination after_iterations(std::uint64_t n) {
+    Termination t;
+    t.iterations_ = n;
+    return t;
+  }
   static Termination interrupted() {
     return Termination([] {
       return interrupt_flag().load(std::memory_order_relaxed) ? StopReason::Interrupted
@@ -64,6 +75,11 @@ class Termination {
   [[nodiscard]] double remaining_seconds() const {
     if (!deadline_) return std::numeric_limits<double>::infinity();
     return std::max(0.0, std::chrono::duration<double>(*deadline_ - Clock::now()).count());
+  }
+
+  // The smallest iteration limit of the combined conditions (the largest integer without one).
+  [[nodiscard]] std::uint64_t iteration_limit() const {
+    return iterations_.value_or(std::numeric_limits<std::uint64_t>::max());
   }
 
   // The status of a solve that this condition stopped (`fallback` when it did not stop).
@@ -94,6 +110,8 @@ class Termination {
       t.deadline_ = std::min(*a.deadline_, *b.deadline_);
     else
       t.deadline_ = a.deadline_ ? a.deadline_ : b.deadline_;
+    if (a.iterations_ || b.iterations_)
+      t.iterations_ = std::min(a.iteration_limit(), b.iteration_limit());
     return t;
   }
 
@@ -101,6 +119,7 @@ class Termination {
   using Fn = std::function<StopReason()>;
   std::shared_ptr<Fn> fn_;
   std::optional<Clock::time_point> deadline_;
+  std::optional<std::uint64_t> iterations_;
 };
 
 }  // namespace duet

@@ -178,13 +178,12 @@ LayoutResult design_layout(const Instance& today, const LayoutSpace& space,
       report.solve_kind = "memetic";
     }
     const double started = seconds_since(t0);
-    try {
-      report.solve = solve(cell, relation, so, c);
-      for (const auto& [s, v] : report.solve->history)
-        r.history.push_back({started + s, &report == &r.today ? "today" : "candidate", v});
-    } catch (const NoSolution&) {
-      report.solve.reset();
-    }
+    SolveResult solved = solve(cell, relation, so, c);
+    report.solve.reset();  // a report holds a verified plan, or no solve
+    if (!solved.has_plan()) return;
+    report.solve = std::move(solved);
+    for (const auto& [s, v] : report.solve->history)
+      r.history.push_back({started + s, &report == &r.today ? "today" : "candidate", v});
   };
 
   check_region_reach(today, space);

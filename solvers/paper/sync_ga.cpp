@@ -334,7 +334,7 @@ class Ga {
       res.best.push_back(plan);
       res.makespans.push_back(key.first);
     }
-    const SolveStatus ended = res.best.empty() ? SolveStatus::Infeasible : SolveStatus::Feasible;
+    const SolveStatus ended = res.best.empty() ? SolveStatus::NotFound : SolveStatus::Feasible;
     res.status = abandoned ? first_stop.status_if_stopped(SolveStatus::TimeLimit)
                  : stopped ? stop.status_if_stopped(SolveStatus::TimeLimit)
                            : ended;

@@ -42,8 +42,9 @@ struct SyncGaOptions {
 };
 
 struct SyncGaResult {
-  // Feasible (its generations done), TimeLimit or Interrupted (stopped early), Infeasible
-  SolveStatus status = SolveStatus::Infeasible;
+  // Feasible (its generations done), TimeLimit or Interrupted (stopped early), NotFound (its
+  // generations done without a conflict-free plan: no proof that none exists)
+  SolveStatus status = SolveStatus::NotFound;
   std::vector<SyncPlan> best;     // distinct, feasible, best first
   std::vector<double> makespans;  // of `best`
   long generations = 0;
@@ -57,7 +58,7 @@ struct SyncGaResult {
 // `progress` (may be null) receives a line every few generations. `stop` ends the run (every
 // construction under way included) once the first individual exists; `first_stop` abandons
 // even that one (a caller's hard limit or a signal; on a large cell one alignment takes
-// minutes). A run that found no feasible plan returns `best` empty: status Infeasible, or
+// minutes). A run that found no feasible plan returns `best` empty: status NotFound, or
 // first_stop's reason when it fired first.
 SyncGaResult run_sync_ga(const SyncEvaluator& eval, const SyncGaOptions& options,
                          const Termination& stop, std::ostream* progress,

@@ -11,19 +11,20 @@ namespace {
 // Function-local statics: the tables are read by option tables built at any time.
 const std::vector<MethodSpec>& specs() {
   static const std::vector<MethodSpec> table = {
-      {Method::Memetic,
+      {Method::Memetic, "memetic",
        "search on the exact makespan from the relaxation's tours (and, with two arms, the GA's "
        "plans)",
        2, kMaxArms, NeedsClosedTours::BeyondTwoArms, true, true,
        "exact-async (K arms: branch-and-bound when the re-timing is cut short)"},
-      {Method::SyncGa, "the seed's synchronized GA, its best plan in synchronized steps", 2, 2,
-       NeedsClosedTours::Never, false, false, "sync"},
-      {Method::Paper, "the GA's N best plans through the seed's partially asynchronous heuristic",
-       2, 2, NeedsClosedTours::Never, false, false, "paper-async"},
-      {Method::Exact, "the GA's N best plans' sequences, each timed optimally", 2, 2,
+      {Method::SyncGa, "sync-ga", "the seed's synchronized GA, its best plan in synchronized steps",
+       2, 2, NeedsClosedTours::Never, false, false, "sync"},
+      {Method::Paper, "paper",
+       "the GA's N best plans through the seed's partially asynchronous heuristic", 2, 2,
+       NeedsClosedTours::Never, false, false, "paper-async"},
+      {Method::Exact, "exact", "the GA's N best plans' sequences, each timed optimally", 2, 2,
        NeedsClosedTours::Never, false, false, "exact-async"},
-      {Method::Relaxation, "the collision-free relaxation's tours, timed exactly", 2, kMaxArms,
-       NeedsClosedTours::Always, false, false,
+      {Method::Relaxation, "relaxation", "the collision-free relaxation's tours, timed exactly", 2,
+       kMaxArms, NeedsClosedTours::Always, false, false,
        "exact-async (K arms: branch-and-bound when the re-timing is cut short)"},
   };
   return table;
@@ -32,19 +33,7 @@ const std::vector<MethodSpec>& specs() {
 }  // namespace
 
 std::string_view to_string(Method m) {
-  switch (m) {
-    case Method::Memetic:
-      return "memetic";
-    case Method::SyncGa:
-      return "sync-ga";
-    case Method::Paper:
-      return "paper";
-    case Method::Exact:
-      return "exact";
-    case Method::Relaxation:
-      return "relaxation";
-  }
-  return "?";
+  return method_spec(m).name;
 }
 
 const std::vector<std::string>& method_names() {

@@ -2,8 +2,8 @@
 // The solve methods and what each needs and gives (as OMPL's PlannerSpecs do for planners): one
 // table answers "can this method solve this cell" for every caller, `solve()`, the sweeps and
 // the CLI, with one line naming the option when it cannot. `duet solve --list-methods` prints
-// the table. A new method adds an enum value, a row here and its lane in solve.cpp (two arms)
-// or cell_solve.cpp (three or more).
+// the table. A new method adds an enum value, a row here and its member in solve.cpp's Solver
+// (one lane for every number of arms).
 #include <optional>
 #include <string>
 #include <string_view>
@@ -27,6 +27,7 @@ enum class NeedsClosedTours {
 
 struct MethodSpec {
   Method method;
+  std::string_view name;  // --method's value, the plan file's meta "method"
   std::string_view summary;
   int min_arms = 2;
   int max_arms = kMaxArms;

@@ -72,6 +72,13 @@ ReproduceResult reproduce(const Instance& instance, const ConflictRelation& rela
   r.ga = run_ga_start(eval, go, options.plans,
                       Termination::after_seconds(options.ga_time_limit) || control.stop,
                       control.progress, control.stop);
+  r.status = r.ga.status;
+  if (r.ga.best.empty()) {  // the tables need plans: the outcome says why there are none
+    r.message =
+        "no conflict-free synchronized plan found (" + std::string(to_string(r.ga.status)) + ")";
+    return r;
+  }
+  const CellConflicts cell = CellConflicts::view(instance, relation);
   const std::vector<PaperResult> paper = paper_timings(eval, r.ga.best);
   const std::vector<TimedEventSchedule> timed = exact_timings(instance, relation, r.ga.best);
   const nlohmann::json meta = {
@@ -82,10 +89,10 @@ ReproduceResult reproduce(const Instance& instance, const ConflictRelation& rela
     nlohmann::json m = meta;
     m["ga_rank"] = i + 1;
     PlanFile sync =
-        verified_plan(instance, relation, plan, sync_schedule(eval, r.ga.best[i]), "sync", m);
-    PlanFile heur = verified_plan(instance, relation, plan, paper[i].schedule, "paper-async", m);
+        verified_plan(instance, cell, plan, sync_schedule(eval, r.ga.best[i]), "sync", m);
+    PlanFile heur = verified_plan(instance, cell, plan, paper[i].schedule, "paper-async", m);
     PlanFile exact = verified_plan(
-        instance, relation, plan,
+        instance, cell, plan,
         schedule_from_starts(instance, plan, timed[i].start_a, timed[i].start_b), "exact-async", m);
     const ReproduceRow row{static_cast<int>(i + 1),
                            r.ga.makespans[i],
@@ -112,23 +119,31 @@ ReproduceResult reproduce(const Instance& instance, const ConflictRelation& rela
   so.relaxation = options.relaxation;
   so.memetic = options.memetic;
   so.time_relaxation_tours = true;
+  ExactPlanTimer timer(instance, relation);
   MemeticStage stage = run_memetic_stage(
-      instance, relation, r.ga.best, so, control.stop, [&] { return control.stop; },
+      timer, r.ga.best, so, control.stop, [&] { return control.stop; },
       [&] { return Termination::after_seconds(options.memetic_time) || control.stop; }, nullptr);
   r.bound = stage.bound.value_or(BoundReport{});
   const double lb = r.bound.lower_bound;
   r.relaxation_runs = so.relaxation.runs;
   r.tours_exact = stage.relaxation_exact;
   r.memetic = std::move(stage.result);
-  r.memetic_timing = stage.timing;
+  if (!r.memetic.has_plan()) {  // stopped before the search timed a start plan
+    r.status = r.memetic.status;
+    r.message = "the memetic search was stopped before it timed a plan";
+    return r;
+  }
+  r.memetic_timing.status = stage.timing.status;
+  r.memetic_timing.makespan = stage.timing.makespan;
+  r.memetic_timing.start_a = stage.timing.start.at(0);
+  r.memetic_timing.start_b = stage.timing.start.at(1);
   nlohmann::json m = meta;
   m["method"] = "memetic";
   m["lower_bound"] = lb;
-  r.best_memetic =
-      verified_plan(instance, relation, r.memetic.best,
-                    schedule_from_starts(instance, r.memetic.best, r.memetic_timing.start_a,
-                                         r.memetic_timing.start_b),
-                    "exact-async", m);
+  r.best_memetic = verified_plan(instance, cell, r.memetic.best,
+                                 schedule_from_starts(instance, r.memetic.best, stage.timing.start),
+                                 "exact-async", m);
+  r.complete = true;
   r.seconds =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - control.start).count();
   return r;

@@ -37,7 +37,13 @@ struct ReproduceRow {
   bool exceptional = false;
 };
 
+// The outcome: `complete` when every table and plan below is filled; otherwise `status` says
+// why not (the GA found no plan, or a stop came before the search timed one) and `message`
+// says it in a line.
 struct ReproduceResult {
+  bool complete = false;
+  SolveStatus status = SolveStatus::Feasible;  // the GA's
+  std::string message;
   std::vector<ReproduceRow> rows;  // by GA rank
   std::size_t best_paper = 0, best_exact = 0;
   int exceptional_plans = 0;

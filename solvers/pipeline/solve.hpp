@@ -1,17 +1,25 @@
 #pragma once
-// Solving a cell as one library call: `solve(instance, relation, options, control)` runs one
-// method from start to verified plan. Everything that composes the solvers lives here once:
-// the time budget split, the best-of-N loops of the paper heuristic and the exact timing, the
-// memetic search's start plans and its bound (stages.hpp). `duet solve` and `duet reproduce`
-// only parse, call and print; whatever solves cells in a loop calls this too.
+// Solving a cell of any number of arms as one library call: `solve(instance, conflicts,
+// options, control)` runs one method from start to verified plan and returns the outcome as a
+// value: a status and a plan, or a status and why there is none. Everything that composes the
+// solvers lives here once: the time budget split, the best-of-N loops of the paper heuristic and
+// the exact timing, the memetic search's start plans and its bound (stages.hpp). `duet solve`,
+// `duet layout` and sweeps only parse, call and print.
 //
-// Methods (papers/model.md 4b-4d for the timings):
-//   sync-ga     the synchronized GA's best plan, timed in synchronized steps;
+// Methods (methods.hpp says which cells each takes; papers/model.md 4b-4d for the timings):
+//   sync-ga     the synchronized GA's best plan, timed in synchronized steps (two arms);
 //   paper       the GA's N best plans, each through the seed paper's partially asynchronous
-//               heuristic; the shortest is kept;
-//   exact       the GA's N best plans' sequences, each timed optimally (exact-async);
-//   relaxation  the collision-free relaxation's tours (routing heuristic), timed exactly;
-//   memetic     the memetic search on the exact makespan from both kinds of start plan.
+//               heuristic; the shortest is kept (two arms);
+//   exact       the GA's N best plans' sequences, each timed optimally (exact-async; two arms);
+//   relaxation  the collision-free relaxation's tours (routing heuristic), each timed by the
+//               cell's plan timer (plan_timer.hpp);
+//   memetic     the memetic search on that makespan from the relaxation's tours (and, on two
+//               arms, the GA's plans).
+// One lane for every cell: the plan timer is the coordination diagram on two arms and the
+// K-chain branch and bound within a node budget beyond; where it did not prove its timing, the
+// chosen plan is re-timed by the branch and bound without the budget, within a reserve of the
+// limit (kExactShare of it, at most kExactCap seconds), and its plan file says
+// "branch-and-bound" unless that proves the optimum ("exact-async").
 #include <chrono>
 #include <cstdint>
 #include <iosfwd>
@@ -83,11 +91,21 @@ struct PhaseTime {
   double seconds = 0.0;
 };
 
+// The outcome of a solve: always a status; a verified plan whenever one was found. Without one,
+// the status says why (TimeLimit or Interrupted: the stop came first; NotFound: the method
+// ended without one; Infeasible: none exists) and `message` says it in a line.
 struct SolveResult {
   SolveStatus status = SolveStatus::Feasible;
   Method method = Method::Memetic;
-  PlanFile file;  // the plan, its verified schedule, the timing kind and the meta block
-  [[nodiscard]] double makespan() const { return file.schedule.makespan; }
+  // The plan, its verified schedule, the timing kind and the meta block (written once, from
+  // this result, when the plan is).
+  std::optional<PlanFile> file;
+  std::string message;  // why there is no plan (empty with one)
+  [[nodiscard]] bool has_plan() const { return file.has_value(); }
+  // +infinity without a plan.
+  [[nodiscard]] double makespan() const {
+    return file ? file->schedule.makespan : std::numeric_limits<double>::infinity();
+  }
   std::optional<double> lower_bound;  // proven, where computed (memetic on closed tours)
   // Which bound it is: the collision-free relaxation's method that proved it ("lp",
   // "lagrangian", "round_trip", ...; bounds.hpp), within the solve's bound budget.
@@ -105,15 +123,14 @@ struct SolveResult {
   double seconds = 0.0;
 };
 
-// Throws NoSolution when the method finds no collision-free plan, UsageError for options
-// that do not apply (check_method_applies, methods.hpp: e.g. --method relaxation on open paths).
-SolveResult solve(const Instance& instance, const ConflictRelation& relation,
-                  const SolveOptions& options, const SolveControl& control = {});
-
-// Any number of arms: two-arm cells go to the solve above (their one relation), cells of three or
-// more arms to the K-arm methods (memetic and relaxation on the priority timing, the best plan
-// re-timed exactly: cell_solve.cpp); what a method refuses is its row in methods.hpp.
+// Limits and signals end a solve with its status, never with an exception. Throws UsageError
+// for options that do not apply (check_method_applies, methods.hpp: e.g. --method relaxation on
+// open paths, sync-ga beyond two arms) or are out of range, std::logic_error for a bug (a
+// schedule that fails the verifier).
 SolveResult solve(const Instance& instance, const CellConflicts& conflicts,
+                  const SolveOptions& options, const SolveControl& control = {});
+// A two-arm cell whose relation was built elsewhere (CellConflicts::view).
+SolveResult solve(const Instance& instance, const ConflictRelation& relation,
                   const SolveOptions& options, const SolveControl& control = {});
 
 // The machine-readable summary of a solve (`duet solve --json`): method,

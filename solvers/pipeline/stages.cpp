@@ -21,12 +21,7 @@ SyncGaResult run_ga_start(const SyncEvaluator& eval, SyncGaOptions options, int 
                           const Termination& stop, std::ostream* progress,
                           const Termination& first_stop) {
   options.keep_best = keep_best;
-  SyncGaResult ga = run_sync_ga(eval, options, stop, progress, first_stop);
-  if (ga.best.empty())
-    throw NoSolution(std::string("no conflict-free synchronized plan found (") +
-                         std::string(to_string(ga.status)) + ")",
-                     ga.status);
-  return ga;
+  return run_sync_ga(eval, options, stop, progress, first_stop);
 }
 
 std::vector<PaperResult> paper_timings(const SyncEvaluator& eval,
@@ -76,13 +71,13 @@ std::optional<BoundReport> relaxation_bound(const Instance& instance, const Boun
   return compute_bounds(relaxation_of(instance), options, stop);
 }
 
-MemeticStage run_memetic_stage(const Instance& instance, const ConflictRelation& relation,
-                               const std::vector<SyncPlan>& ga_plans,
+MemeticStage run_memetic_stage(PlanTimer& timer, const std::vector<SyncPlan>& ga_plans,
                                const MemeticStageOptions& options, const Termination& bound_stop,
                                const std::function<Termination()>& start_stop,
                                const std::function<Termination()>& search_stop,
                                std::ostream* progress) {
   using Clock = std::chrono::steady_clock;
+  const Instance& instance = timer.instance();
   MemeticStage out;
   auto mark = Clock::now();
   auto phase = [&](const char* name) {
@@ -102,55 +97,18 @@ MemeticStage run_memetic_stage(const Instance& instance, const ConflictRelation&
   const StartPlans start = start_plans(instance, ga_plans, so, start_stop());
   out.relaxation_plans = start.relaxation_count;
   phase("relaxation_starts");
-  // What the relaxation's tours give once collisions count (timed apart from the search, so
-  // that the search's count of exact timings is its own).
-  ExactPlanTimer tours(instance, relation);
+  // What the relaxation's tours give once collisions count (the search counts its own timings).
   out.relaxation_exact = std::numeric_limits<double>::infinity();
   for (std::size_t k = 0; options.time_relaxation_tours && k < start.relaxation_count; ++k)
-    out.relaxation_exact = std::min(out.relaxation_exact, tours.makespan(start.plans[k]));
-  ExactPlanTimer timer(instance, relation);
+    out.relaxation_exact = std::min(out.relaxation_exact, timer.makespan(start.plans[k]));
   MemeticOptions mo = options.memetic;
   mo.seed = derive_seed(options.seed, kSearchSeed);
   mo.lower_bound = lb;
   out.search_start = Clock::now();
   out.result = run_memetic(timer, start.plans, mo, search_stop(), progress);
-  out.timing = timer.schedule(out.result.best);
+  if (out.result.has_plan()) out.timing = timer.timing(out.result.best);
   phase("search");
   return out;
-}
-
-SolveRun::SolveRun(const SolveOptions& options, const SolveControl& control)
-    : opt_(options), ctl_(control), limit_(options.effective_time_limit()) {
-  meta_ = {{"method", std::string(to_string(options.method))},
-           {"seed", options.seed},
-           {"settings", options.settings()}};
-  meta_["settings"]["time_limit"] =
-      std::isfinite(limit_) ? nlohmann::json(limit_) : nlohmann::json(nullptr);
-  res_.method = options.method;
-  mark_ = elapsed();  // phases count from the solve's start, not the caller's clock
-  if (mark_ > 0) res_.phases.push_back({"load", mark_});
-}
-
-double SolveRun::elapsed() const {
-  return std::chrono::duration<double>(std::chrono::steady_clock::now() - ctl_.start).count();
-}
-
-Termination SolveRun::within(double seconds) const {
-  return Termination::after_seconds(seconds) || ctl_.stop;
-}
-
-void SolveRun::phase(const std::string& name) {
-  const double now = elapsed();
-  res_.phases.push_back({name, now - mark_});
-  mark_ = now;
-}
-
-PlanFile verified_plan(const Instance& instance, const ConflictRelation& relation, const Plan& plan,
-                       const Schedule& schedule, const std::string& timing, nlohmann::json meta) {
-  const VerifyReport rep = verify_schedule(instance, relation, plan, schedule);
-  if (!rep.ok())
-    throw std::logic_error("a " + timing + " schedule failed verification: " + rep.errors.front());
-  return {plan, schedule, timing, std::move(meta)};
 }
 
 PlanFile verified_plan(const Instance& instance, const CellConflicts& conflicts, const Plan& plan,

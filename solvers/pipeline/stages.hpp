@@ -1,7 +1,8 @@
 #pragma once
 // The stages that solve() and reproduce() compose, each written once: the GA start, the
 // best-of-N timings of the GA's plans, the memetic search's start plans and lower bound,
-// and the verified plan file.
+// and the verified plan file. Each returns its outcome as a value (a status, and a plan or
+// none); none throws for a limit or a signal.
 #include <chrono>
 #include <functional>
 #include <optional>
@@ -9,6 +10,7 @@
 #include <string_view>
 #include <vector>
 
+#include "model/cell_conflicts.hpp"
 #include "model/conflict.hpp"
 #include "model/plan_file.hpp"
 #include "model/timed_event.hpp"
@@ -17,6 +19,7 @@
 #include "solvers/paper/sync_ga.hpp"
 #include "solvers/pipeline/solve.hpp"
 #include "solvers/search/memetic.hpp"
+#include "solvers/search/plan_timer.hpp"
 #include "solvers/search/seeding.hpp"
 
 namespace duet {
@@ -27,9 +30,8 @@ inline constexpr std::string_view kRelaxationSeed = "relaxation";
 inline constexpr std::string_view kBoundSeed = "bound";
 inline constexpr std::string_view kSearchSeed = "search";
 
-// The synchronized GA keeping its `keep_best` best distinct plans; throws NoSolution when it
-// found none (with the status of the stop that ended it, if one did). `first_stop` abandons
-// even the first plan (run_sync_ga).
+// The synchronized GA keeping its `keep_best` best distinct plans (`best` empty when it found
+// none: its status says why). `first_stop` abandons even the first plan (run_sync_ga).
 SyncGaResult run_ga_start(const SyncEvaluator& eval, SyncGaOptions options, int keep_best,
                           const Termination& stop, std::ostream* progress,
                           const Termination& first_stop = Termination::never());
@@ -59,9 +61,10 @@ StartPlans start_plans(const Instance& instance, const std::vector<SyncPlan>& ga
 std::optional<BoundReport> relaxation_bound(const Instance& instance, const BoundOptions& options,
                                             const Termination& stop);
 
-// The memetic search from the relaxation's tours and the GA's plans, with the relaxation's
-// proven bound for the gap and an early stop: the bound, then the start plans, then the
-// search. Each stop condition is made when its phase begins (a budget counts from there).
+// The memetic search from the relaxation's tours and the GA's plans (none beyond two arms), on
+// the makespan of `timer` (any number of arms, plan_timer.hpp), with the relaxation's proven
+// bound for the gap and an early stop: the bound, then the start plans, then the search. Each
+// stop condition is made when its phase begins (a budget counts from there).
 struct MemeticStageOptions {
   std::uint64_t seed = 1;  // the user's: each part derives its own
   BoundOptions bound;
@@ -75,43 +78,19 @@ struct MemeticStage {
   std::optional<BoundReport> bound;  // none for open paths
   std::size_t relaxation_plans = 0;  // how many start plans came from the relaxation
   double relaxation_exact = 0.0;     // their best exact makespan (+inf: all deadlock or untimed)
-  MemeticResult result;
-  TimedEventSchedule timing;  // of result.best
+  MemeticResult result;              // without a plan when none was timed (its status says why)
+  MultiChainSchedule timing;         // of result.best, by the timer (when result.has_plan())
   std::vector<PhaseTime> phases;
   std::chrono::steady_clock::time_point search_start;  // result.history counts from here
 };
-MemeticStage run_memetic_stage(const Instance& instance, const ConflictRelation& relation,
-                               const std::vector<SyncPlan>& ga_plans,
+MemeticStage run_memetic_stage(PlanTimer& timer, const std::vector<SyncPlan>& ga_plans,
                                const MemeticStageOptions& options, const Termination& bound_stop,
                                const std::function<Termination()>& start_stop,
                                const std::function<Termination()>& search_stop,
                                std::ostream* progress);
 
-// What a solve keeps while it runs, for the two-arm methods (solve.cpp) and the K-arm ones
-// (cell_solve.cpp) alike: the clock from SolveControl::start, the limit in force, the phase
-// marks, the plan file's meta block (method, seed, settings) and the result being filled.
-class SolveRun {
- protected:
-  SolveRun(const SolveOptions& options, const SolveControl& control);
-  [[nodiscard]] double elapsed() const;
-  // The caller's stop, or `seconds` from now.
-  [[nodiscard]] Termination within(double seconds) const;
-  // Records how long the phase since the last mark took.
-  void phase(const std::string& name);
-
-  const SolveOptions& opt_;
-  const SolveControl& ctl_;
-  double limit_ = 0.0;
-  double mark_ = 0.0;
-  nlohmann::json meta_;
-  SolveResult res_;
-};
-
-// Verifies the schedule (throws std::logic_error naming the first violation: a bug, since
-// every solver's schedule must pass) and returns the plan file.
-PlanFile verified_plan(const Instance& instance, const ConflictRelation& relation, const Plan& plan,
-                       const Schedule& schedule, const std::string& timing, nlohmann::json meta);
-// The same for a cell of any number of arms, against every pair's relation.
+// Verifies the schedule against every pair's relation (throws std::logic_error naming the first
+// violation: a bug, since every solver's schedule must pass) and returns the plan file.
 PlanFile verified_plan(const Instance& instance, const CellConflicts& conflicts, const Plan& plan,
                        const Schedule& schedule, const std::string& timing, nlohmann::json meta);
 

@@ -127,6 +127,8 @@ class Memetic {
   MemeticResult run(const std::vector<Plan>& initial, const Termination& given_stop,
                     std::ostream* progress) {
     best_.makespan = std::numeric_limits<double>::infinity();
+    // The timer may have timed plans for its caller before: the search counts its own.
+    evaluations0_ = timer_.evaluations();
     // Every initial plan is timed; the best `population` of them start (so the result is
     // never worse than the best initial plan).
     std::vector<Member> pop;
@@ -134,12 +136,7 @@ class Memetic {
     for (const Plan& p : initial) {
       // Large cells: one timing takes a second or more. Stopped before a single start plan
       // had a timing, the search has nothing to return.
-      if (given_stop.should_stop()) {
-        if (pop.empty())
-          throw NoSolution("memetic: stopped before a start plan was timed",
-                           given_stop.status_if_stopped(SolveStatus::TimeLimit));
-        break;
-      }
+      if (given_stop.should_stop()) break;
       // Under a deadline, the next timing only if one more (and the final one) fits.
       if (!pop.empty() && given_stop.remaining_seconds() < 3.0 * longest_timing) break;
       const auto t = std::chrono::steady_clock::now();
@@ -151,9 +148,13 @@ class Memetic {
       time_busy(m);
       pop.push_back(std::move(m));
     }
-    if (pop.empty())
-      throw NoSolution("memetic: no feasible initial plan",
-                       given_stop.status_if_stopped(SolveStatus::Infeasible));
+    if (pop.empty()) {  // no plan: stopped first, or every start plan deadlocks
+      MemeticResult none;
+      none.status = given_stop.status_if_stopped(SolveStatus::NotFound);
+      none.evaluations = timer_.evaluations() - evaluations0_;
+      none.seconds = elapsed();
+      return none;
+    }
     // Under a deadline the search ends early enough for the caller's exact timing of the best
     // plan (twice the longest initial timing: on a large cell one takes a second or more).
     Termination stop = given_stop;
@@ -183,10 +184,12 @@ class Memetic {
       improve(m, stop);
       note(m);
     }
+    // Children are the search's iterations: the condition's iteration limit counts them.
+    const std::uint64_t children = given_stop.iteration_limit();
     long gen = 0;
     double last_report = 0.0;
     bool stopped = false;
-    for (; gen < opt_.generations && !bound_met(); ++gen) {
+    for (; static_cast<std::uint64_t>(gen) < children && !bound_met(); ++gen) {
       if ((stopped = stop.should_stop())) break;
       Member child;
       const bool mutation = rng_.chance(opt_.mutation_rate);
@@ -228,15 +231,15 @@ class Memetic {
     r.best = best_.plan;
     r.makespan = best_.makespan;
     r.generations = gen;
-    r.evaluations = timer_.evaluations();
+    r.evaluations = timer_.evaluations() - evaluations0_;
     r.skipped = skipped_;
     r.seconds = elapsed();
     r.seconds_to_best = history_.empty() ? 0.0 : history_.back().first;
     r.history = history_;
-    r.status = bound_met()               ? SolveStatus::Optimal
-               : stopped                 ? stop.status_if_stopped(SolveStatus::TimeLimit)
-               : gen >= opt_.generations ? SolveStatus::IterationLimit
-                                         : SolveStatus::Feasible;
+    r.status = bound_met() ? SolveStatus::Optimal
+               : stopped   ? stop.status_if_stopped(SolveStatus::TimeLimit)
+               : static_cast<std::uint64_t>(gen) >= children ? SolveStatus::IterationLimit
+                                                             : SolveStatus::Feasible;
     r.operators = stats_;
     r.operators.push_back(ruin_stats_);
     return r;
@@ -249,7 +252,8 @@ class Memetic {
       os << "  bound " << opt_.lower_bound << "  gap "
          << 100.0 * (best_.makespan - opt_.lower_bound) / opt_.lower_bound << " %";
     os << "  "
-       << static_cast<long>(static_cast<double>(timer_.evaluations()) / std::max(1e-9, elapsed()))
+       << static_cast<long>(static_cast<double>(timer_.evaluations() - evaluations0_) /
+                            std::max(1e-9, elapsed()))
        << " timings/s\n";
   }
 
@@ -270,6 +274,7 @@ class Memetic {
   OperatorStats ruin_stats_;
   Member best_;
   std::uint64_t skipped_ = 0;
+  std::uint64_t evaluations0_ = 0;  // the timer's count when the search began
   std::vector<std::pair<double, double>> history_;
   std::chrono::steady_clock::time_point t0_ = std::chrono::steady_clock::now();
 };

@@ -25,7 +25,6 @@ namespace duet {
 struct MemeticOptions {
   std::uint64_t seed = 1;
   int population = 12;
-  long generations = 100000;        // children; the usual limit is the time
   int local_search_moves = 400;     // tried moves per child (timed or skipped)
   double lower_bound = 0.0;         // a proven bound, for progress and early stop
   int late_acceptance_length = 40;  // a move may be as bad as the cost this many moves before
@@ -41,7 +40,8 @@ struct MemeticOptions {
   int fill_perturbation_moves = 5;  // random moves applied to each copy
   int stop_check_interval = 32;     // local-search moves between polls of the stop condition
 
-  // seed, generations and lower_bound are set by the caller (the pipeline).
+  // seed and lower_bound are set by the caller (the pipeline); the limit on children is the
+  // stop condition's iteration limit (Termination::after_iterations).
   OptionTable table() {
     return OptionTable("memetic")
         .integer("memetic_population", population, "memetic: population size", 1, 100000)
@@ -77,10 +77,13 @@ struct MemeticOptions {
 
 struct MemeticResult {
   // Optimal when the bound is met; TimeLimit or Interrupted when stopped; IterationLimit when
-  // the children limit (generations) ended it.
+  // the stop condition's iteration limit on children ended it. Without a plan (has_plan()
+  // false): TimeLimit or Interrupted when the stop came before any start plan was timed,
+  // NotFound when every start plan deadlocks (other sequences may not).
   SolveStatus status = SolveStatus::Feasible;
   Plan best;
   double makespan = std::numeric_limits<double>::infinity();
+  [[nodiscard]] bool has_plan() const { return makespan < std::numeric_limits<double>::infinity(); }
   long generations = 0;
   std::uint64_t evaluations = 0;  // exact timings
   std::uint64_t skipped = 0;      // moves pruned by the busy-time bound
@@ -93,10 +96,10 @@ struct MemeticResult {
   std::vector<OperatorStats> operators;
 };
 
-// `initial`: feasible plans to start from (e.g. the GA's best, exactly timed); at least one.
-// Throws NoSolution when none has a collision-free timing (status Infeasible) or when `stop`
-// fires before one was timed (its status). Under a deadline the search ends twice the longest
-// start-plan timing early, leaving time for the caller's timing of the best plan.
+// `initial`: plans to start from (e.g. the GA's best, exactly timed). Without any that has a
+// collision-free timing, or stopped before one was timed, the result has no plan and says why
+// (its status). Under a deadline the search ends twice the longest start-plan timing early,
+// leaving time for the caller's timing of the best plan.
 MemeticResult run_memetic(PlanTimer& timer, const std::vector<Plan>& initial,
                           const MemeticOptions& options, const Termination& stop,
                           std::ostream* progress);

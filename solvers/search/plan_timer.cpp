@@ -31,22 +31,38 @@ TimedEventSchedule ExactPlanTimer::schedule(const Plan& plan) {
   return solver_.solve(builder_.build(plan));
 }
 
+MultiChainSchedule ExactPlanTimer::timing(const Plan& plan) {
+  const TimedEventSchedule t = schedule(plan);
+  MultiChainSchedule out;
+  out.status = t.status;
+  out.makespan = t.makespan;
+  if (t.has_schedule()) out.start = {t.start_a, t.start_b};
+  return out;
+}
+
 CellPlanTimer::CellPlanTimer(const Instance& instance, const CellConflicts& conflicts)
-    : PlanTimer(instance), conflicts_(&conflicts) {}
+    : PlanTimer(instance),
+      conflicts_(&conflicts),
+      node_budget_(Termination::after_iterations(kNodeBudget)) {}
 
 double CellPlanTimer::makespan(const Plan& plan, double cutoff) {
-  const MultiChainSchedule s = schedule(plan);
+  const MultiChainSchedule s = timing(plan);
   return s.has_schedule() && s.makespan <= cutoff ? s.makespan
                                                   : std::numeric_limits<double>::infinity();
 }
 
-MultiChainSchedule CellPlanTimer::schedule(const Plan& plan) {
+MultiChainSchedule CellPlanTimer::timing(const Plan& plan) {
   ++evaluations_;
-  MultiChainOptions options;
-  options.node_limit = node_budget_;
-  MultiChainSchedule s = solver_.solve(problem(plan), options);
+  MultiChainSchedule s = solver_.solve(problem(plan), node_budget_);
   if (s.status == SolveStatus::IterationLimit) ++unproven_;
   return s;
+}
+
+std::unique_ptr<PlanTimer> make_plan_timer(const Instance& instance,
+                                           const CellConflicts& conflicts) {
+  if (instance.num_arms() == 2)
+    return std::make_unique<ExactPlanTimer>(instance, conflicts.two_arm());
+  return std::make_unique<CellPlanTimer>(instance, conflicts);
 }
 
 }  // namespace duet

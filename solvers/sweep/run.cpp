@@ -88,15 +88,19 @@ void run_solve(const std::string& dir, const Sweep& sweep, const Job& job, const
   const Instance instance = Instance::load(path);
   check_fingerprint(inst, instance.fingerprint(), path);
   check_method_applies(instance, setup.solve.method);
-  const LoadedCell loaded = load_cell(instance, setup.relation);
+  RelationOptions relation = setup.relation;
+  relation.time_limit = setup.solve.effective_time_limit();  // a cold dense build must fit it
+  const LoadedCell loaded = load_cell(instance, relation);
   SolveControl control;
   control.stop = stop;
   control.start = start;
   control.progress = flags.progress;
   const SolveResult result = solve(instance, *loaded.conflicts, setup.solve, control);
+  // A job without a plan is the record of a solve without one (its status, and why).
+  if (!result.has_plan()) throw NoSolution(result.message, result.status);
   // The pipeline verified its plan; the record's flag is the verifier's word, asked again here.
   const VerifyReport check =
-      verify_schedule(instance, *loaded.conflicts, result.file.plan, result.file.schedule);
+      verify_schedule(instance, *loaded.conflicts, result.file->plan, result.file->schedule);
   const json s = summary_json(result);
   r["status"] = s["status"];
   r["makespan"] = result.makespan();
@@ -117,7 +121,7 @@ void run_solve(const std::string& dir, const Sweep& sweep, const Job& job, const
   counters["relation_cache"] = to_string(loaded.cache());
   r["counters"] = counters;
   if (sweep.record_plans) {
-    write_plan_file(instance, result.file, plan_path(dir, job));
+    write_plan_file(instance, *result.file, plan_path(dir, job));
     r["plan"] = plan_file_name(job);
   }
 }
@@ -192,7 +196,7 @@ void run_layout(const std::string& dir, const Sweep& sweep, const Job& job, cons
   control.progress = flags.progress;
   const LayoutResult result = design_layout(today, space, setup.layout, setup.conflict, control);
   const CellReport& chosen = result.chosen_report();
-  if (!result.chosen || !chosen.solve)
+  if (!result.chosen || !chosen.solve || !chosen.solve->has_plan())
     throw NoSolution("layout: no verified plan of the written cell", result.status);
   const Instance& cell = *result.chosen;
   // The written cell's plan, verified again on a relation built here for that cell.
@@ -200,8 +204,8 @@ void run_layout(const std::string& dir, const Sweep& sweep, const Job& job, cons
   rel.conflict = setup.conflict;
   rel.cache_dir = dir + "/cache";
   const LoadedRelation loaded = load_relation(cell, rel);
-  const VerifyReport check =
-      verify_schedule(cell, *loaded.relation, chosen.solve->file.plan, chosen.solve->file.schedule);
+  const VerifyReport check = verify_schedule(cell, *loaded.relation, chosen.solve->file->plan,
+                                             chosen.solve->file->schedule);
   const json report = layout_json(space, result);
   r["status"] = report["status"];
   r["makespan"] = chosen.solve->makespan();
@@ -220,7 +224,7 @@ void run_layout(const std::string& dir, const Sweep& sweep, const Job& job, cons
   // The cell first, then its plan: the record (written last) names both.
   write_file_atomic(cell_path(dir, job), cell.to_json().dump(2) + "\n");
   r["cell"] = {{"file", cell_file_name(job)}, {"fingerprint", to_hex(cell.fingerprint())}};
-  write_plan_file(cell, chosen.solve->file, plan_path(dir, job));
+  write_plan_file(cell, *chosen.solve->file, plan_path(dir, job));
   r["plan"] = plan_file_name(job);
 }
 
@@ -276,29 +280,29 @@ RunOutcome run_job(const std::string& dir, const Sweep& sweep, const Job& job,
            "the result fails the independent check: " +
                (result.contains("verify_error") ? result["verify_error"].get<std::string>()
                                                 : std::string("tours re-evaluated differ")));
-      out.exit_code = 4;
+      out.exit_code = code(ExitCode::Internal);
     } else {
       r = std::move(result);
       r["interrupted"] = r["status"] == "interrupted";
-      out.exit_code = r["interrupted"] == true ? 5 : 0;
+      out.exit_code = code(r["interrupted"] == true ? ExitCode::Interrupted : ExitCode::Ok);
     }
   } catch (const NoSolution& e) {
     fail("no_solution", e.what());
     r["no_solution_status"] = std::string(to_string(e.status()));
     r["interrupted"] = e.status() == SolveStatus::Interrupted;
-    out.exit_code = e.status() == SolveStatus::Interrupted ? 5 : 3;
+    out.exit_code = code(exit_code_without_solution(e.status()));
   } catch (const InputError& e) {
     fail("input", e.what());
-    out.exit_code = 1;
+    out.exit_code = code(ExitCode::InputError);
   } catch (const UsageError& e) {
     fail("usage", e.what());
-    out.exit_code = 2;
+    out.exit_code = code(ExitCode::UsageError);
   } catch (const std::bad_alloc&) {
     fail("internal", "out of memory");
-    out.exit_code = 4;
+    out.exit_code = code(ExitCode::Internal);
   } catch (const std::exception& e) {
     fail("internal", e.what());
-    out.exit_code = 4;
+    out.exit_code = code(ExitCode::Internal);
   }
   rusage usage{};
   getrusage(RUSAGE_SELF, &usage);

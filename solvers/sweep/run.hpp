@@ -30,7 +30,7 @@ struct RunOutcome {
   bool skipped = false;
   std::string reason;  // why the job ran ("no record", "corrupt: ...") or was skipped
   nlohmann::json record;
-  int exit_code = 0;  // as `duet solve` would end: 0, 1 input, 2 usage, 3 no solution, 4, 5
+  int exit_code = 0;  // as `duet solve` would end (ExitCode, model/errors.hpp)
 };
 
 // `start`: when the command started (the record's wall time counts from there). `stop`: the

@@ -52,7 +52,7 @@ ChainsMilpResult solve_chains_milp(const std::vector<const std::vector<double>*>
                                    const std::vector<PairDisjunctions>& pairs, double H,
                                    const TimingMilpOptions& options) {
   // The limit counts from here, the model's construction included.
-  const Termination stop = Termination::after_seconds(options.time_limit) || options.stop;
+  const Termination& stop = options.stop;
   const std::size_t K = chains.size();
   std::vector<int> col_base(K + 1, 0);  // chain k's op i is column col_base[k] + i - 1
   for (std::size_t k = 0; k < K; ++k)

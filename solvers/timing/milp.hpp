@@ -20,9 +20,8 @@
 namespace duet {
 
 struct TimingMilpOptions {
-  double time_limit = std::numeric_limits<double>::infinity();  // seconds, from the call
-  Termination stop;                                             // the caller's condition too
-  int log_level = 0;                                            // CBC's log (0 = silent)
+  Termination stop;   // its deadline becomes CBC's time limit
+  int log_level = 0;  // CBC's log (0 = silent)
 };
 
 // CBC's tolerances are absolute (primal 1e-7, integrality 1e-9) and the big-M values reach the

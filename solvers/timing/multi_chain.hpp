@@ -80,12 +80,6 @@ MultiChainSchedule solve_multi_chain_priority(const MultiChainProblem& problem,
 MultiChainSchedule solve_multi_chain_order(const MultiChainProblem& problem,
                                            const std::vector<int>& order);
 
-struct MultiChainOptions {
-  Termination stop;                                             // polled every few nodes
-  double time_limit = std::numeric_limits<double>::infinity();  // seconds, from the call
-  std::uint64_t node_limit = std::numeric_limits<std::uint64_t>::max();
-};
-
 struct MultiChainStats {
   std::uint64_t nodes = 0;   // branch-and-bound nodes evaluated (0 when none was needed)
   double lower_bound = 0.0;  // pairwise_lower_bound
@@ -93,8 +87,9 @@ struct MultiChainStats {
   int groups = 0;  // groups of chains solved separately (no conflicts between groups)
 };
 
-// Status Optimal, Infeasible (proven), or TimeLimit / Interrupted (stop, time_limit) /
-// IterationLimit (node_limit), each of the last three with the best schedule found if any.
+// Status Optimal, Infeasible (proven), or TimeLimit / Interrupted (`stop` fired, polled every 64
+// nodes) / IterationLimit (more nodes than stop.iteration_limit()), each of the last three with
+// the best schedule found if any.
 // Reuse one solver for many solves: its buffers are kept.
 class MultiChainSolver {
  public:
@@ -103,7 +98,8 @@ class MultiChainSolver {
   MultiChainSolver(MultiChainSolver&&) noexcept;
   MultiChainSolver& operator=(MultiChainSolver&&) noexcept;
 
-  MultiChainSchedule solve(const MultiChainProblem& problem, const MultiChainOptions& options = {});
+  MultiChainSchedule solve(const MultiChainProblem& problem,
+                           const Termination& stop = Termination::never());
   // Of the last solve.
   [[nodiscard]] const MultiChainStats& stats() const { return stats_; }
 
@@ -115,7 +111,7 @@ class MultiChainSolver {
 
 // One solve with a fresh solver; `stats` (optional) receives the statistics.
 MultiChainSchedule solve_multi_chain_exact(const MultiChainProblem& problem,
-                                           const MultiChainOptions& options = {},
+                                           const Termination& stop = Termination::never(),
                                            MultiChainStats* stats = nullptr);
 
 }  // namespace duet

@@ -375,11 +375,9 @@ MultiChainProblem sub_problem(const MultiChainProblem& p, const std::vector<int>
 
 }  // namespace
 
-MultiChainSchedule MultiChainSolver::solve(const MultiChainProblem& p,
-                                           const MultiChainOptions& options) {
+MultiChainSchedule MultiChainSolver::solve(const MultiChainProblem& p, const Termination& stop) {
   stats_ = {};
-  // The limit counts from here.
-  const Termination stop = Termination::after_seconds(options.time_limit) || options.stop;
+  const std::uint64_t node_limit = stop.iteration_limit();
   const int K = p.size();
   MultiChainSchedule result;
   result.start.assign(static_cast<std::size_t>(K), {});
@@ -451,7 +449,7 @@ MultiChainSchedule MultiChainSolver::solve(const MultiChainProblem& p,
     S.lb = lb;
     S.have_best = S.done = S.stopped = false;
     S.nodes = 0;
-    S.node_limit = options.node_limit - std::min(options.node_limit, stats_.nodes);
+    S.node_limit = node_limit - std::min(node_limit, stats_.nodes);
     S.stop = &stop;
     S.best = first.has_schedule() ? first.makespan : kInf;
     S.cutoff = S.best - S.eps_b;
@@ -492,10 +490,9 @@ MultiChainSchedule MultiChainSolver::solve(const MultiChainProblem& p,
 }
 
 MultiChainSchedule solve_multi_chain_exact(const MultiChainProblem& problem,
-                                           const MultiChainOptions& options,
-                                           MultiChainStats* stats) {
+                                           const Termination& stop, MultiChainStats* stats) {
   MultiChainSolver solver;
-  MultiChainSchedule s = solver.solve(problem, options);
+  MultiChainSchedule s = solver.solve(problem, stop);
   if (stats) *stats = solver.stats();
   return s;
 }

@@ -119,8 +119,11 @@ TEST_CASE("solve --json without a plan: exit 3 and a summary with the status", "
                   30);
   CHECK(t.run.exit_code == 3);
   const auto j = nlohmann::json::parse(t.run.out);
-  CHECK(j["status"] == "infeasible");
+  // No tours to time: no plan, and no proof that none exists.
+  CHECK(j["status"] == "not_found");
   CHECK(j["makespan"].is_null());
+  CHECK(j["error"] == "no relaxation tours within the limits");
+  CHECK(t.run.err.find("duet: no relaxation tours within the limits") != std::string::npos);
 }
 
 TEST_CASE("bound --tsplib: --time-limit is honoured on 500 and 2 000 nodes", "[bounds]") {

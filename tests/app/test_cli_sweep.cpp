@@ -194,7 +194,7 @@ TEST_CASE("sweep runners: paths with spaces, a stop passed on, a refused submiss
       std::system(("PATH='" + bin + "':$PATH " + std::string(DUET_BINARY) + " sweep slurm " + q +
                    " --all --submit --time 60 >/dev/null 2>'" + dir + "/sbatch.err'")
                       .c_str());
-  CHECK(WEXITSTATUS(submitted) == 3);
+  CHECK(WEXITSTATUS(submitted) == 6);  // RunFailure
   CHECK(read_text(dir + "/sbatch.err").find("sbatch exited with 1") != std::string::npos);
   const std::string script = read_text(d + "/slurm.sbatch");
   CHECK(script.find("sweep run '" + d + "' --index") != std::string::npos);

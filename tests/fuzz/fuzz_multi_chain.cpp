@@ -60,9 +60,8 @@ void solve_and_check(const MultiChainProblem& p) {
   const int ops = total_ops(p);
   if (ops > kMaxSolveOps || p.size() > kMaxSolveChains) return;
   const std::size_t conflicts = total_conflicts(p);
-  MultiChainOptions o;
-  o.node_limit = kSolveNodes;
-  const MultiChainSchedule s = solve_multi_chain_exact(p, o);
+  const MultiChainSchedule s =
+      solve_multi_chain_exact(p, Termination::after_iterations(kSolveNodes));
   fuzz::check_exact(p, s, true);
   const bool proven = s.status == SolveStatus::Optimal || s.status == SolveStatus::Infeasible;
 

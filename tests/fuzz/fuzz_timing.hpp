@@ -46,7 +46,7 @@ void check_exact(const Problem& p, const Schedule& s, bool limited = false) {
 template <class Problem, class Schedule, class Solve>
 void check_milp(const Problem& p, const Schedule& exact, Solve&& solve) {
   TimingMilpOptions o;
-  o.time_limit = 1.0;
+  o.stop = Termination::after_seconds(1.0);
   Schedule milp;
   try {
     milp = solve(p, o);

@@ -405,8 +405,8 @@ TEST_CASE("design_layout: never worse than today's verified makespan; the cell v
     const Instance back = Instance::from_text(r.chosen->to_json().dump());
     CHECK(back.fingerprint() == r.chosen->fingerprint());
     const ConflictRelation relation(back, {});
-    CHECK(
-        verify_schedule(back, relation, chosen.solve->file.plan, chosen.solve->file.schedule).ok());
+    CHECK(verify_schedule(back, relation, chosen.solve->file->plan, chosen.solve->file->schedule)
+              .ok());
   }
 }
 

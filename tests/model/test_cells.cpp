@@ -1,10 +1,12 @@
 // Cells of K >= 2 arms: parsing, the generators, the per-pair relations (pairs that cannot meet
-// skipped) and the verifier on hand-made three-arm schedules.
+// skipped; built on demand when a cold dense build does not fit the time limit) and the verifier
+// on hand-made three-arm schedules.
 #include <catch2/catch.hpp>
 #include <functional>
 #include <set>
 
 #include "model/cell_conflicts.hpp"
+#include "model/conflict_cache.hpp"
 #include "model/generators.hpp"
 #include "model/instance.hpp"
 #include "model/plan_file.hpp"
@@ -192,6 +194,51 @@ TEST_CASE("per-pair relations: each equals its two-arm cell's, far pairs are ski
   }
   // Two arms whose shadows do meet are never declared apart: paper102's A and B.
   CHECK(shadows_can_meet(paper102(), {0, 1}, options));
+}
+
+TEST_CASE("cold cache under a short limit: relations on demand, the same answers, nothing cached",
+          "[model][cells]") {
+  const Instance& cell = line3();
+  const std::string dir = test::temp_dir("cold-relations");
+  RelationOptions fast;
+  fast.cache_dir = dir;
+  fast.time_limit = 1e-6;  // no dense build fits: every pair that can meet is on demand
+  const LoadedCell cold = load_cell(cell, fast);
+  REQUIRE(cold.pairs.size() == 3);
+  int meeting = 0;
+  for (const PairLoad& p : cold.pairs) {
+    INFO(p.arms.first << "-" << p.arms.second);
+    const ConflictRelation& r = cold.conflicts->pair(p.arms.first, p.arms.second);
+    if (!p.can_meet) continue;  // (0, 2): disjoint, nothing to build
+    ++meeting;
+    CHECK_FALSE(r.dense());
+    CHECK(p.on_demand_reason.rfind("on demand: a dense build would take about ", 0) == 0);
+  }
+  CHECK(meeting == 2);                    // (0, 1) and (1, 2)
+  CHECK(std::filesystem::is_empty(dir));  // an on-demand relation is never cached
+  // Without a limit: dense, cached, and every answer the same.
+  RelationOptions patient;
+  patient.cache_dir = dir;
+  const LoadedCell dense = load_cell(cell, patient);
+  Rng rng(9);
+  for (const PairLoad& p : dense.pairs) {
+    if (!p.can_meet) continue;
+    CHECK(dense.conflicts->pair(p.arms.first, p.arms.second).dense());
+    CHECK(p.on_demand_reason.empty());
+    CHECK(p.cache == CacheOutcome::Miss);
+    for (int k = 0; k < 2000; ++k) {
+      const int na = static_cast<int>(cell.nodes(p.arms.first).size());
+      const int nb = static_cast<int>(cell.nodes(p.arms.second).size());
+      const ArmState sa{rng.index(na), rng.index(na)}, sb{rng.index(nb), rng.index(nb)};
+      CHECK(cold.conflicts->conflict(p.arms.first, sa, p.arms.second, sb) ==
+            dense.conflicts->conflict(p.arms.first, sa, p.arms.second, sb));
+    }
+  }
+  // A cached pair costs nothing, so a short limit loads it dense from the cache.
+  const LoadedCell warm = load_cell(cell, fast);
+  for (const PairLoad& p : warm.pairs)
+    if (p.can_meet) CHECK(p.cache == CacheOutcome::Hit);
+  std::filesystem::remove_all(dir);
 }
 
 TEST_CASE("verifier: hand-made three-arm schedules", "[model][cells][verify]") {

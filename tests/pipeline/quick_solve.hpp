@@ -1,6 +1,7 @@
 #pragma once
 // Small, deterministic solve options and a control that never stops, shared by the library
-// tests of solve() on two arms (test_solve.cpp) and on K arms (test_cell_solve.cpp).
+// tests of solve() on two arms (test_solve.cpp) and on K arms (test_cell_solve.cpp): one library
+// call, one lane.
 #include "solvers/pipeline/solve.hpp"
 
 namespace duet::test {

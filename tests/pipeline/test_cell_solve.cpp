@@ -1,7 +1,7 @@
 // Solving a cell of three or more arms as a library call, `solve(instance, CellConflicts, ...)`
-// (solvers/pipeline/cell_solve.cpp), not only through the binary: both K-arm methods give plans
-// the independent verifier accepts, with a proven bound below them; the same seed gives the same
-// plan file; the seed's two-arm methods and open paths are refused with one line naming the
+// (solvers/pipeline/solve.cpp, the one lane), not only through the binary: both K-arm methods give
+// plans the independent verifier accepts, with a proven bound below them; the same seed gives the
+// same plan file; the seed's two-arm methods and open paths are refused with one line naming the
 // option; a time limit and a stop before any plan are honoured and reported.
 #include <catch2/catch.hpp>
 
@@ -45,18 +45,18 @@ TEST_CASE("cell solve: memetic and relaxation give verified K-arm plans below a 
     INFO(to_string(m));
     const SolveResult r = solve(c.instance, c.conflicts, quick_solve(m), no_progress());
     CHECK(r.method == m);
-    const VerifyReport v = verify_schedule(c.instance, c.conflicts, r.file.plan, r.file.schedule);
+    const VerifyReport v = verify_schedule(c.instance, c.conflicts, r.file->plan, r.file->schedule);
     INFO((v.ok() ? std::string("valid") : v.errors.front()));
     CHECK(v.ok());
-    CHECK_NOTHROW(validate_plan(c.instance, r.file.plan));
-    REQUIRE(r.file.plan.tasks.size() == 3);
+    CHECK_NOTHROW(validate_plan(c.instance, r.file->plan));
+    REQUIRE(r.file->plan.tasks.size() == 3);
     CHECK(std::isfinite(r.makespan()));
     // exact-async only for a timing the branch and bound proved optimal.
-    CHECK((r.file.timing == "exact-async" || r.file.timing == "branch-and-bound"));
-    CHECK(r.file.meta["method"] == std::string(to_string(m)));
+    CHECK((r.file->timing == "exact-async" || r.file->timing == "branch-and-bound"));
+    CHECK(r.file->meta["method"] == std::string(to_string(m)));
     // The timing's own bound (every pair's diagram optimum) is below the makespan.
-    REQUIRE(r.file.meta.contains("timing_lower_bound"));
-    CHECK(r.file.meta["timing_lower_bound"].get<double>() <= r.makespan() + 1e-9);
+    REQUIRE(r.file->meta.contains("timing_lower_bound"));
+    CHECK(r.file->meta["timing_lower_bound"].get<double>() <= r.makespan() + 1e-9);
     if (m == Method::Memetic) {
       REQUIRE(r.search);
       REQUIRE(r.lower_bound);  // the K-vehicle relaxation's proven bound
@@ -74,7 +74,7 @@ TEST_CASE("cell solve: the same seed gives the same plan file", "[pipeline][cell
     INFO(to_string(m));
     const SolveResult a = solve(c.instance, c.conflicts, quick_solve(m, 4), no_progress());
     const SolveResult b = solve(c.instance, c.conflicts, quick_solve(m, 4), no_progress());
-    CHECK(plan_to_json(c.instance, a.file) == plan_to_json(c.instance, b.file));
+    CHECK(plan_to_json(c.instance, *a.file) == plan_to_json(c.instance, *b.file));
   }
 }
 
@@ -120,7 +120,7 @@ TEST_CASE("cell solve: open paths are refused, the K-arm methods starting from c
   }
 }
 
-TEST_CASE("cell solve: a time limit is honoured, a stop before any plan is NoSolution",
+TEST_CASE("cell solve: a time limit is honoured, a stop before any plan is an outcome without one",
           "[pipeline][cells]") {
   const KCell& c = line3();
   SolveOptions o = quick_solve(Method::Memetic);
@@ -132,17 +132,17 @@ TEST_CASE("cell solve: a time limit is honoured, a stop before any plan is NoSol
       std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   CHECK(seconds < 2.0 * 1.05 + 0.5);
   CHECK(r.status == SolveStatus::TimeLimit);
-  CHECK(verify_schedule(c.instance, c.conflicts, r.file.plan, r.file.schedule).ok());
+  CHECK(verify_schedule(c.instance, c.conflicts, r.file->plan, r.file->schedule).ok());
 
   for (const Method m : {Method::Relaxation, Method::Memetic}) {
     INFO(to_string(m));
     SolveControl ctl;
     ctl.stop = Termination([] { return StopReason::Interrupted; });
-    try {
-      (void)solve(c.instance, c.conflicts, quick_solve(m), ctl);
-      FAIL("a plan was built after the stop");
-    } catch (const NoSolution& e) {
-      CHECK(e.status() == SolveStatus::Interrupted);
-    }
+    const SolveResult none = solve(c.instance, c.conflicts, quick_solve(m), ctl);
+    CHECK_FALSE(none.has_plan());
+    CHECK(none.status == SolveStatus::Interrupted);
+    CHECK(none.message == "no plan found before the interrupt");
+    CHECK(std::isinf(none.makespan()));
+    CHECK_FALSE(none.gap());
   }
 }

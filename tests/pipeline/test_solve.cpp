@@ -45,15 +45,15 @@ TEST_CASE("solve: every method returns a verified plan of its timing kind", "[pi
     const SolveResult r =
         solve(c.instance, c.relation, quick_solve(method_from_string(name)), no_progress());
     CHECK(to_string(r.method) == name);
-    CHECK(verify_schedule(c.instance, c.relation, r.file.plan, r.file.schedule).ok());
-    CHECK_NOTHROW(validate_plan(c.instance, r.file.plan));
-    CHECK(r.file.meta["method"] == name);
-    CHECK(r.file.meta["settings"]["method"] == name);
+    CHECK(verify_schedule(c.instance, c.relation, r.file->plan, r.file->schedule).ok());
+    CHECK_NOTHROW(validate_plan(c.instance, r.file->plan));
+    CHECK(r.file->meta["method"] == name);
+    CHECK(r.file->meta["settings"]["method"] == name);
     CHECK(std::isfinite(r.makespan()));
     CHECK_FALSE(r.phases.empty());
     const std::string expected_timing =
         name == "sync-ga" ? "sync" : (name == "paper" ? "paper-async" : "exact-async");
-    CHECK(r.file.timing == expected_timing);
+    CHECK(r.file->timing == expected_timing);
     if (name == "sync-ga") sync_ms = r.makespan();
     if (name == "paper") paper_ms = r.makespan();
     if (name == "exact") exact_ms = r.makespan();
@@ -80,15 +80,15 @@ TEST_CASE("solve: the same seed and limits give the same plan file", "[pipeline]
     INFO(to_string(m));
     const SolveResult a = solve(c.instance, c.relation, quick_solve(m, 3), no_progress());
     const SolveResult b = solve(c.instance, c.relation, quick_solve(m, 3), no_progress());
-    CHECK(plan_to_json(c.instance, a.file) == plan_to_json(c.instance, b.file));
+    CHECK(plan_to_json(c.instance, *a.file) == plan_to_json(c.instance, *b.file));
   }
   // Another seed reaches the parts through derive_seed: the GA's stream changes.
   const SolveResult x =
       solve(c.instance, c.relation, quick_solve(Method::SyncGa, 1), no_progress());
   const SolveResult y =
       solve(c.instance, c.relation, quick_solve(Method::SyncGa, 2), no_progress());
-  CHECK(x.file.meta["seed"] == 1);
-  CHECK(y.file.meta["seed"] == 2);
+  CHECK(x.file->meta["seed"] == 1);
+  CHECK(y.file->meta["seed"] == 2);
   CHECK(derive_seed(1, "ga") != derive_seed(2, "ga"));
   CHECK(derive_seed(1, "ga") != derive_seed(1, "search"));
   CHECK(derive_seed(1, "ga") == derive_seed(1, "ga"));
@@ -105,8 +105,8 @@ TEST_CASE("solve: a time limit is honoured and reported, the best plan kept", "[
       std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   CHECK(seconds < 2.0 * 1.05 + 0.5);
   CHECK(r.status == SolveStatus::TimeLimit);
-  CHECK(r.file.meta["settings"]["time_limit"] == 2.0);
-  CHECK(verify_schedule(c.instance, c.relation, r.file.plan, r.file.schedule).ok());
+  CHECK(r.file->meta["settings"]["time_limit"] == 2.0);
+  CHECK(verify_schedule(c.instance, c.relation, r.file->plan, r.file->schedule).ok());
 }
 
 TEST_CASE("solve: an interrupt stops the search and is reported as interrupted", "[pipeline]") {
@@ -123,8 +123,8 @@ TEST_CASE("solve: an interrupt stops the search and is reported as interrupted",
   const SolveResult r = solve(c.instance, c.relation, o, ctl);
   CHECK(std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count() < 30.0);
   CHECK(r.status == SolveStatus::Interrupted);
-  CHECK(r.file.meta["status"] == "interrupted");
-  CHECK(verify_schedule(c.instance, c.relation, r.file.plan, r.file.schedule).ok());
+  CHECK(r.file->meta["status"] == "interrupted");
+  CHECK(verify_schedule(c.instance, c.relation, r.file->plan, r.file->schedule).ok());
 }
 
 TEST_CASE("solve: memetic times the GA's best plan first; its history counts from the start",
@@ -171,14 +171,14 @@ TEST_CASE("solve: memetic stopped right after the GA returns the GA's best, time
   });
   const SolveResult r = solve(c.instance, c.relation, o, ctl);
   CHECK(r.status == SolveStatus::Interrupted);
-  CHECK(r.file.meta["status"] == "interrupted");
-  CHECK(r.file.timing == "exact-async");
+  CHECK(r.file->meta["status"] == "interrupted");
+  CHECK(r.file->timing == "exact-async");
   CHECK_FALSE(r.search);
   REQUIRE(r.ga);
   ExactPlanTimer timer(c.instance, c.relation);
-  CHECK(r.file.plan == plan_of(c.instance, r.ga->best[0]));
-  CHECK(r.makespan() == Approx(timer.makespan(r.file.plan)).epsilon(1e-12));
-  CHECK(verify_schedule(c.instance, c.relation, r.file.plan, r.file.schedule).ok());
+  CHECK(r.file->plan == plan_of(c.instance, r.ga->best[0]));
+  CHECK(r.makespan() == Approx(timer.makespan(r.file->plan)).epsilon(1e-12));
+  CHECK(verify_schedule(c.instance, c.relation, r.file->plan, r.file->schedule).ok());
   REQUIRE(r.history.size() == 1);
   CHECK(r.history[0].second == r.makespan());
 }
@@ -229,7 +229,7 @@ TEST_CASE("solve: relaxation needs closed tours; open paths solve without a boun
   const SolveResult r =
       solve(open.instance, open.relation, quick_solve(Method::Memetic), no_progress());
   CHECK_FALSE(r.lower_bound);
-  CHECK(verify_schedule(open.instance, open.relation, r.file.plan, r.file.schedule).ok());
+  CHECK(verify_schedule(open.instance, open.relation, r.file->plan, r.file->schedule).ok());
 }
 
 TEST_CASE("reproduce: the tables agree with solve on the same GA plans", "[pipeline]") {
@@ -259,8 +259,9 @@ TEST_CASE("reproduce: the tables agree with solve on the same GA plans", "[pipel
   CHECK(reproduction_csv(r).find("ga_rank,") == 0);
 }
 
-TEST_CASE("solve: a stop before any plan exists is NoSolution with the stop's status",
-          "[pipeline]") {
+TEST_CASE(
+    "solve: a stop before any plan exists is an outcome without a plan, with the stop's status",
+    "[pipeline]") {
   // The GA's first plan used to be built however long it took (minutes on a large cell);
   // now the solve's own limit, or a signal, abandons it.
   const Cell& c = cell();
@@ -271,18 +272,20 @@ TEST_CASE("solve: a stop before any plan exists is NoSolution with the stop's st
       o.time_limit = 0.5;
       SolveControl ctl;
       ctl.stop = Termination([reason] { return reason; });
-      try {
-        (void)solve(c.instance, c.relation, o, ctl);
-        FAIL("a plan was built after the stop");
-      } catch (const NoSolution& e) {
-        if (reason == StopReason::TimeLimit) {
-          CHECK(e.status() == SolveStatus::TimeLimit);
-          CHECK(std::string(e.what()) == "no plan found within the time limit of 0.5 s");
-        } else {
-          CHECK(e.status() == SolveStatus::Interrupted);
-          CHECK(std::string(e.what()) == "no plan found before the interrupt");
-        }
+      const SolveResult r = solve(c.instance, c.relation, o, ctl);
+      CHECK_FALSE(r.has_plan());
+      if (reason == StopReason::TimeLimit) {
+        CHECK(r.status == SolveStatus::TimeLimit);
+        CHECK(r.message == "no plan found within the time limit of 0.5 s");
+      } else {
+        CHECK(r.status == SolveStatus::Interrupted);
+        CHECK(r.message == "no plan found before the interrupt");
       }
+      // The summary says the same: a status, no makespan, the reason.
+      const nlohmann::json j = summary_json(r);
+      CHECK(j["status"] == std::string(to_string(r.status)));
+      CHECK(j["makespan"].is_null());
+      CHECK(j["error"] == r.message);
     }
   }
 }

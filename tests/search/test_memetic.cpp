@@ -28,10 +28,9 @@ struct Setup {
   }
 };
 
-MemeticOptions limited(std::uint64_t seed, long children) {
+MemeticOptions quick(std::uint64_t seed) {
   MemeticOptions o;
   o.seed = seed;
-  o.generations = children;
   o.population = 6;
   o.local_search_moves = 150;
   return o;
@@ -45,8 +44,9 @@ TEST_CASE("memetic: reproducible, never worse than its start, every plan verifie
   ExactPlanTimer t1(s.instance, s.relation), t2(s.instance, s.relation);
   double best_start = std::numeric_limits<double>::infinity();
   for (const Plan& p : s.initial) best_start = std::min(best_start, t1.makespan(p));
-  const MemeticResult x = run_memetic(t1, s.initial, limited(5, 25), Termination::never(), nullptr);
-  const MemeticResult y = run_memetic(t2, s.initial, limited(5, 25), Termination::never(), nullptr);
+  const Termination children = Termination::after_iterations(25);
+  const MemeticResult x = run_memetic(t1, s.initial, quick(5), children, nullptr);
+  const MemeticResult y = run_memetic(t2, s.initial, quick(5), children, nullptr);
   CHECK(x.best == y.best);
   CHECK(x.makespan == y.makespan);
   CHECK(x.status == SolveStatus::IterationLimit);  // the children limit ended it
@@ -73,14 +73,24 @@ TEST_CASE("memetic: a stop keeps the best plan found", "[search]") {
   std::uint64_t polls = 0;
   const Termination stop(
       [&polls] { return ++polls > 40 ? StopReason::TimeLimit : StopReason::None; });
-  const MemeticResult r = run_memetic(timer, s.initial, limited(1, 1000000), stop, nullptr);
+  const MemeticResult r = run_memetic(timer, s.initial, quick(1),
+                                      stop || Termination::after_iterations(1000000), nullptr);
   CHECK(r.status == SolveStatus::TimeLimit);
   CHECK(std::isfinite(r.makespan));
   CHECK_NOTHROW(validate_plan(s.instance, r.best));
 }
 
-TEST_CASE("memetic: no feasible start is an error, not a wrong answer", "[search]") {
+TEST_CASE("memetic: no timed start is an outcome without a plan, saying why", "[search]") {
   const Setup s(random_cell(10, 2, 0.0));
   ExactPlanTimer timer(s.instance, s.relation);
-  CHECK_THROWS_AS(run_memetic(timer, {}, limited(1, 5), Termination::never(), nullptr), NoSolution);
+  const MemeticResult none =
+      run_memetic(timer, {}, quick(1), Termination::after_iterations(5), nullptr);
+  CHECK_FALSE(none.has_plan());
+  CHECK(none.status == SolveStatus::NotFound);
+  // Stopped before the first start plan was timed: the stop's status, and no plan.
+  const MemeticResult cut =
+      run_memetic(timer, s.initial, quick(1), Termination::after_seconds(0.0), nullptr);
+  CHECK_FALSE(cut.has_plan());
+  CHECK(cut.status == SolveStatus::TimeLimit);
+  CHECK(cut.evaluations == 0);
 }

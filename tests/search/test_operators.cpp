@@ -338,9 +338,9 @@ TEST_CASE("memetic: counts each operator's applications and improvements", "[sea
     ExactPlanTimer timer(inst, rel);
     MemeticOptions o;
     o.population = 4;
-    o.generations = 20;
     o.local_search_moves = 100;
-    const MemeticResult r = run_memetic(timer, initial, o, Termination::never(), nullptr);
+    const MemeticResult r =
+        run_memetic(timer, initial, o, Termination::after_iterations(20), nullptr);
     REQUIRE(r.operators.size() == 6);
     std::vector<std::string> names;
     for (const auto& s : r.operators) names.push_back(s.name);

@@ -320,7 +320,7 @@ TEST_CASE("multi-chain: exact agrees with the CBC MILP on small random problems"
     const auto p = bench::random_multi_chain_problem(rng, spec);
     const auto exact = solver.solve(p);
     TimingMilpOptions o;
-    o.time_limit = 30.0;
+    o.stop = Termination::after_seconds(30.0);
     const auto t0 = std::chrono::steady_clock::now();
     const auto milp = solve_multi_chain_milp(p, o);
     milp_s += seconds_since(t0);
@@ -633,22 +633,25 @@ TEST_CASE("multi-chain: limits and stop conditions", "[timing][multichain][fast]
   const auto full = solve_multi_chain_exact(hard, {}, &stats);
   CHECK(stats.lower_bound <= full.makespan + 1e-9);
   CHECK(stats.first_makespan >= full.makespan - 1e-9);
-  MultiChainOptions o;
-  o.node_limit = 3;
-  const auto cut = solve_multi_chain_exact(hard, o, &stats);
+  const auto cut = solve_multi_chain_exact(hard, Termination::after_iterations(3), &stats);
   CHECK(cut.status == SolveStatus::IterationLimit);
   CHECK(stats.nodes <= 4);
   if (cut.has_schedule()) {
     CHECK(!check_schedule(hard, cut));
     CHECK(cut.makespan >= full.makespan - 1e-9);
   }
-  o = {};
-  o.stop = Termination([] { return StopReason::Interrupted; });
-  const auto stopped = solve_multi_chain_exact(hard, o);
+  const auto stopped =
+      solve_multi_chain_exact(hard, Termination([] { return StopReason::Interrupted; }));
   CHECK(stopped.status == SolveStatus::Interrupted);
-  o = {};
-  o.time_limit = 0.0;
-  CHECK(solve_multi_chain_exact(hard, o).status == SolveStatus::TimeLimit);
+  CHECK(solve_multi_chain_exact(hard, Termination::after_seconds(0.0)).status ==
+        SolveStatus::TimeLimit);
+  // Conditions combine: the smaller iteration limit holds, and an interrupt beats it.
+  CHECK(solve_multi_chain_exact(
+            hard, Termination::after_iterations(3) || Termination::after_iterations(1000000))
+            .status == SolveStatus::IterationLimit);
+  CHECK(solve_multi_chain_exact(hard, Termination::after_iterations(3) ||
+                                          Termination([] { return StopReason::Interrupted; }))
+            .status == SolveStatus::Interrupted);
   // The MILP refuses horizons beyond its precision, like the two-chain one.
   TimedEventConflicts c;
   c.op_op = {{1, 1}};
@@ -678,10 +681,8 @@ TEST_CASE("multi-chain: speed on cell-like problems of three chains of 50 operat
       for (const auto& pr : p.pairs()) c += pr.problem.conflicts().size();
       conflicts += c;
       INFO(describe(p));
-      MultiChainOptions o;
-      o.time_limit = 10.0;
       const auto t0 = std::chrono::steady_clock::now();
-      const auto s = solver.solve(p, o);
+      const auto s = solver.solve(p, Termination::after_seconds(10.0));
       const double dt = seconds_since(t0);
       total_s += dt;
       max_s = std::max(max_s, dt);
@@ -695,7 +696,7 @@ TEST_CASE("multi-chain: speed on cell-like problems of three chains of 50 operat
       // CBC agrees where it is fast (a few hundred conflicts: a second or so).
       if (c >= 100 && c <= 400 && milp_checked < 2) {
         TimingMilpOptions mo;
-        mo.time_limit = 60.0;
+        mo.stop = Termination::after_seconds(60.0);
         const auto m = solve_multi_chain_milp(p, mo);
         if (m.status != SolveStatus::TimeLimit) {
           REQUIRE(m.status == SolveStatus::Optimal);

@@ -105,7 +105,7 @@ TEST_CASE("exact solver agrees with the CBC MILP on small random problems", "[ti
     const auto p = bench::random_timing_problem(rng, spec);
     const auto exact = solver.solve(p);
     TimingMilpOptions opt;
-    opt.time_limit = 20.0;
+    opt.stop = Termination::after_seconds(20.0);
     const auto milp = solve_timed_event_milp(p, opt);
     INFO(describe(p));
     REQUIRE(milp.status != SolveStatus::TimeLimit);
