@@ -53,32 +53,46 @@ class Memetic {
     m.busy = m.arm_busy.sum();
   }
 
-  // One random neighbour of p: the arm, then the move, then the move's own draws. Returns
-  // the move's index, or -1 when the drawn move does not apply. `busy` follows as a delta.
-  int neighbour(Plan& p, ArmTimes& busy) {
+  // One random move from p: the arm, then the move, then the move's own draws. Returns the
+  // move's index, or -1 when the drawn move does not apply.
+  int draw(const Plan& p, MoveDraw& move) {
     const int a = rng_.index(p.arms());
     const int k = rng_.index(static_cast<int>(moves_.size()));
-    return moves_[static_cast<std::size_t>(k)]->apply(p, a, busy, rng_) ? k : -1;
+    return moves_[static_cast<std::size_t>(k)]->draw(p, a, rng_, move) ? k : -1;
+  }
+
+  // A random neighbour of p, made in place: `busy` follows as a delta.
+  void neighbour(Plan& p, ArmTimes& busy) {
+    MoveDraw move;
+    const int k = draw(p, move);
+    if (k < 0) return;
+    const LocalMove& m = *moves_[static_cast<std::size_t>(k)];
+    m.evaluate(p, move, busy);
+    m.apply(p, move);
   }
 
   // Late-acceptance hill climbing. A move whose busy-time bound already exceeds the
-  // acceptance threshold is skipped without timing it. `m` ends as the best plan seen.
+  // acceptance threshold is skipped without timing it, evaluated on the current plan without
+  // a copy; the candidate plan is made only for the moves that pass. `m` ends as the best plan
+  // seen.
   void improve(Member& m, const Termination& stop) {
     const double eps = opt_.cost_epsilon;
     Member cur = m;
     timer_.set_base(cur.plan);  // most moves change one arm of it
     LateAcceptance late(opt_.late_acceptance_length, cost(m), eps);
-    Plan cand;  // reused: assigning into its buffers saves allocations on skipped moves
+    Plan cand;  // reused: assigning into its buffers saves allocations
+    MoveDraw move;
     for (int it = 0; it < opt_.local_search_moves; ++it) {
       if (it % opt_.stop_check_interval == 0 && stop.should_stop()) return;
       const Cost now = cost(cur);
       const Cost threshold = late.threshold(it, now);
-      cand = cur.plan;
-      ArmTimes busy = cur.arm_busy;
-      const int k = neighbour(cand, busy);
+      const int k = draw(cur.plan, move);
       if (k < 0) continue;
+      const LocalMove& op = *moves_[static_cast<std::size_t>(k)];
       OperatorStats& stats = stats_[static_cast<std::size_t>(k)];
       ++stats.applied;
+      ArmTimes busy = cur.arm_busy;
+      op.evaluate(cur.plan, move, busy);
       // exact >= busy-time bound. The delta decides alone only when clearly above the
       // limit, so that every decision is the full pass's.
       const double limit = threshold.makespan + eps;
@@ -86,6 +100,8 @@ class Memetic {
         ++skipped_;
         continue;
       }
+      cand = cur.plan;
+      op.apply(cand, move);
       busy = arm_busy(cand);
       if (busy.max() > limit) {
         ++skipped_;
@@ -268,7 +284,7 @@ class Memetic {
   const Instance& inst_;
   MemeticOptions opt_;
   Rng rng_;
-  std::vector<std::unique_ptr<Operator>> moves_;
+  std::vector<std::unique_ptr<LocalMove>> moves_;
   std::unique_ptr<Operator> ruin_;
   std::vector<OperatorStats> stats_;  // parallel to moves_
   OperatorStats ruin_stats_;

@@ -30,7 +30,7 @@ Instance cell(int tasks, std::uint64_t seed, double restricted, bool return_home
   return Instance::from_json(j);
 }
 
-std::unique_ptr<Operator> move_named(const Instance& instance, const std::string& name) {
+std::unique_ptr<LocalMove> move_named(const Instance& instance, const std::string& name) {
   for (auto& m : local_search_moves(instance))
     if (m->name() == name) return std::move(m);
   FAIL("no move " << name);
@@ -94,8 +94,9 @@ bool is_reversal(const Seq& before, const Seq& after) {
 }
 
 // The plan `p` before and after every application of `name` on random plans of `instance`:
-// valid; applied means changed; not applied means untouched; the delta busy times equal
-// the full pass. Returns how many applied.
+// valid; applied means changed; not applied means untouched; evaluate() changes nothing and
+// its busy times equal the full pass of the applied plan; draw, evaluate and apply do what the
+// one-call apply does, draw for draw. Returns how many applied.
 template <class Check>
 int exercise(const Instance& instance, const std::string& name, int rounds, Check check) {
   const auto move = move_named(instance, name);
@@ -108,11 +109,25 @@ int exercise(const Instance& instance, const std::string& name, int rounds, Chec
       const Plan before = p;
       const ArmTimes busy_before = busy;
       const int arm = rng.index(instance.num_arms());
-      if (!move->apply(p, arm, busy, rng)) {
+      // The one-call apply on a copy, from the same draws.
+      Rng twin = rng;
+      Plan one_call = p;
+      ArmTimes one_call_busy = busy;
+      const bool one_call_applied = move->apply(one_call, arm, one_call_busy, twin);
+      MoveDraw drawn;
+      if (!move->draw(p, arm, rng, drawn)) {
+        REQUIRE_FALSE(one_call_applied);
         REQUIRE(p == before);
         REQUIRE(busy == busy_before);
         continue;
       }
+      move->evaluate(p, drawn, busy);
+      REQUIRE(p == before);  // evaluating changes nothing
+      move->apply(p, drawn);
+      REQUIRE(one_call_applied);
+      REQUIRE(p == one_call);
+      REQUIRE(busy == one_call_busy);
+      REQUIRE(rng.next() == twin.next());  // the same draws spent
       ++applied;
       REQUIRE(p != before);
       REQUIRE_NOTHROW(validate_plan(instance, p));

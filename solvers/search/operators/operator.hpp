@@ -1,8 +1,11 @@
 #pragma once
 // The interface of a search move (one move per file in this folder) and its counters.
-// To add a move: write `my_move.cpp` with a class deriving from Operator and a factory
-// `std::unique_ptr<Operator> make_my_move(const Instance&)`, then list the factory in
-// registry.cpp (the list's order is the order the local search draws from).
+// A local-search move (LocalMove, after VROOM's gain/apply and PyVRP's evaluate/apply) is drawn,
+// evaluated and then applied: draw() picks a random instance, evaluate() gives the busy times it
+// would leave without changing the plan, and apply() makes it, so that the search copies a plan
+// only for the moves it times. To add a move: write `my_move.cpp` with a class deriving from
+// LocalMove and a factory `std::unique_ptr<LocalMove> make_my_move(const Instance&)`, then list
+// the factory in registry.cpp (the list's order is the order the local search draws from).
 #include <algorithm>
 #include <array>
 #include <cstdint>
@@ -87,6 +90,35 @@ class Operator {
   // pass up to rounding). Returns false, with plan and busy untouched, when the drawn
   // instance does not apply (the draws are spent all the same).
   virtual bool apply(Plan& plan, int arm, ArmTimes& busy, Rng& rng) const = 0;
+};
+
+// One drawn instance of a local-search move: the arms and positions it changes (each move
+// says which fields it uses).
+struct MoveDraw {
+  int arm = 0;
+  int other = -1;  // the second arm of a move between two arms
+  std::size_t i = 0, j = 0, q = 0;
+};
+
+class LocalMove : public Operator {
+ public:
+  // Draws one random instance on arm `arm` from `rng` into `move`; false when the drawn
+  // instance does not apply (the draws are spent all the same).
+  virtual bool draw(const Plan& plan, int arm, Rng& rng, MoveDraw& move) const = 0;
+  // The busy times the drawn move would leave: `busy` holds the plan's on entry, the moved
+  // plan's on return (as a delta); `plan` is not changed.
+  virtual void evaluate(const Plan& plan, const MoveDraw& move, ArmTimes& busy) const = 0;
+  // Makes the drawn move.
+  virtual void apply(Plan& plan, const MoveDraw& move) const = 0;
+
+  // Draw, evaluate, apply (Operator's contract).
+  bool apply(Plan& plan, int arm, ArmTimes& busy, Rng& rng) const final {
+    MoveDraw move;
+    if (!draw(plan, arm, rng, move)) return false;
+    evaluate(plan, move, busy);
+    apply(plan, move);
+    return true;
+  }
 };
 
 }  // namespace duet

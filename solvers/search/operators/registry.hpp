@@ -10,7 +10,7 @@ namespace duet {
 
 // The local-search moves in the order the search draws them: after drawing the arm, the
 // search draws index(size()) and applies that move. Adding a move changes every seeded run.
-std::vector<std::unique_ptr<Operator>> local_search_moves(const Instance& instance);
+std::vector<std::unique_ptr<LocalMove>> local_search_moves(const Instance& instance);
 
 struct RuinOptions {
   int min_tasks = 2;  // removes min_tasks + uniform [0, max(1, n / divisor)) tasks

@@ -7,24 +7,34 @@
 namespace duet {
 namespace {
 
-class Relocate final : public Operator {
+class Relocate final : public LocalMove {
  public:
   explicit Relocate(const Instance& instance) : instance_(instance) {}
   [[nodiscard]] std::string_view name() const override { return "relocate"; }
+  using LocalMove::apply;
 
-  bool apply(Plan& plan, int arm, ArmTimes& busy, Rng& rng) const override {
-    auto& s = plan.tasks[static_cast<std::size_t>(arm)];
-    const int n = static_cast<int>(s.size());
+  // i: the task's position; j: its position once moved.
+  bool draw(const Plan& plan, int arm, Rng& rng, MoveDraw& m) const override {
+    const int n = static_cast<int>(plan.tasks[static_cast<std::size_t>(arm)].size());
     if (n < 2) return false;
     const int i = rng.index(n), j = rng.index(n);
     if (i == j) return false;
-    const int t = s[static_cast<std::size_t>(i)];
-    double& b = busy[static_cast<std::size_t>(arm)];
-    b -= removal_cost(instance_, arm, s, static_cast<std::size_t>(i));
-    s.erase(s.begin() + i);
-    b += insertion_cost(instance_, arm, s, static_cast<std::size_t>(j), t);
-    s.insert(s.begin() + j, t);
+    m.arm = arm, m.i = static_cast<std::size_t>(i), m.j = static_cast<std::size_t>(j);
     return true;
+  }
+
+  void evaluate(const Plan& plan, const MoveDraw& m, ArmTimes& busy) const override {
+    const auto& s = plan.tasks[static_cast<std::size_t>(m.arm)];
+    double& b = busy[static_cast<std::size_t>(m.arm)];
+    b -= removal_cost(instance_, m.arm, s, m.i);
+    b += insertion_cost(instance_, m.arm, Removed{s, m.i}, m.j, s[m.i]);
+  }
+
+  void apply(Plan& plan, const MoveDraw& m) const override {
+    auto& s = plan.tasks[static_cast<std::size_t>(m.arm)];
+    const int t = s[m.i];
+    s.erase(s.begin() + static_cast<std::ptrdiff_t>(m.i));
+    s.insert(s.begin() + static_cast<std::ptrdiff_t>(m.j), t);
   }
 
  private:
@@ -33,7 +43,7 @@ class Relocate final : public Operator {
 
 }  // namespace
 
-std::unique_ptr<Operator> make_relocate(const Instance& instance) {
+std::unique_ptr<LocalMove> make_relocate(const Instance& instance) {
   return std::make_unique<Relocate>(instance);
 }
 

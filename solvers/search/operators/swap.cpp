@@ -1,7 +1,6 @@
 // Swap: exchange two tasks of the arm.
 #include <algorithm>
 #include <memory>
-#include <utility>
 
 #include "solvers/search/operators/busy_time.hpp"
 #include "solvers/search/operators/operator.hpp"
@@ -9,31 +8,40 @@
 namespace duet {
 namespace {
 
-class Swap final : public Operator {
+class Swap final : public LocalMove {
  public:
   explicit Swap(const Instance& instance) : instance_(instance) {}
   [[nodiscard]] std::string_view name() const override { return "swap"; }
+  using LocalMove::apply;
 
-  bool apply(Plan& plan, int arm, ArmTimes& busy, Rng& rng) const override {
-    auto& s = plan.tasks[static_cast<std::size_t>(arm)];
-    const int n = static_cast<int>(s.size());
+  // i, j: the two positions.
+  bool draw(const Plan& plan, int arm, Rng& rng, MoveDraw& m) const override {
+    const int n = static_cast<int>(plan.tasks[static_cast<std::size_t>(arm)].size());
     if (n < 2) return false;
     const int i = rng.index(n), j = rng.index(n);
     if (i == j) return false;
+    m.arm = arm, m.i = static_cast<std::size_t>(i), m.j = static_cast<std::size_t>(j);
+    return true;
+  }
+
+  void evaluate(const Plan& plan, const MoveDraw& m, ArmTimes& busy) const override {
+    const auto& s = plan.tasks[static_cast<std::size_t>(m.arm)];
     // The edges into and out of both positions; adjacent positions share one.
-    const auto lo = static_cast<std::size_t>(std::min(i, j));
-    const auto hi = static_cast<std::size_t>(std::max(i, j));
-    auto edges = [&] {
-      double e = edge_time(instance_, arm, s, lo) + edge_time(instance_, arm, s, lo + 1) +
-                 edge_time(instance_, arm, s, hi + 1);
-      if (hi > lo + 1) e += edge_time(instance_, arm, s, hi);
+    const std::size_t lo = std::min(m.i, m.j), hi = std::max(m.i, m.j);
+    auto edges = [&](const auto& seq) {
+      double e = edge_time(instance_, m.arm, seq, lo) + edge_time(instance_, m.arm, seq, lo + 1) +
+                 edge_time(instance_, m.arm, seq, hi + 1);
+      if (hi > lo + 1) e += edge_time(instance_, m.arm, seq, hi);
       return e;
     };
-    double& b = busy[static_cast<std::size_t>(arm)];
-    b -= edges();
-    std::swap(s[static_cast<std::size_t>(i)], s[static_cast<std::size_t>(j)]);
-    b += edges();
-    return true;
+    double& b = busy[static_cast<std::size_t>(m.arm)];
+    b -= edges(s);
+    b += edges(Swapped{s, m.i, m.j});
+  }
+
+  void apply(Plan& plan, const MoveDraw& m) const override {
+    auto& s = plan.tasks[static_cast<std::size_t>(m.arm)];
+    std::swap(s[m.i], s[m.j]);
   }
 
  private:
@@ -42,7 +50,7 @@ class Swap final : public Operator {
 
 }  // namespace
 
-std::unique_ptr<Operator> make_swap(const Instance& instance) {
+std::unique_ptr<LocalMove> make_swap(const Instance& instance) {
   return std::make_unique<Swap>(instance);
 }
 
