@@ -61,10 +61,7 @@ const CommandRegistrar reg{
           ->capture_default_str();
       sub->add_flag("--three", f->three, "also 3 vehicles");
       sub->add_option("--seed", f->seed, "heuristic seed")->capture_default_str();
-      sub->callback([f] {
-        stop_on_signals();
-        run(*f);
-      });
+      interruptible(sub, [f] { run(*f); });
     }};
 
 }  // namespace

@@ -116,10 +116,7 @@ const CommandRegistrar reg{
       add_options(sub, f->options.table());
       sub->add_flag("--json", f->json, "machine-readable output");
       sub->add_option("--out", f->out, "write the report and the tours (JSON) to this file");
-      sub->callback([f] {
-        stop_on_signals();
-        run(*f);
-      });
+      interruptible(sub, [f] { run(*f); });
     }};
 
 }  // namespace

@@ -135,10 +135,7 @@ const CommandRegistrar reg{
       add_options(sub, f->options.table());
       add_options(sub, layout_region_table(f->region));
       add_options(sub, layout_conflict_table(f->conflict));
-      sub->callback([f] {
-        stop_on_signals();
-        run(*f);
-      });
+      interruptible(sub, [f] { run(*f); });
     }};
 
 }  // namespace

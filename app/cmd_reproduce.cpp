@@ -73,10 +73,7 @@ const CommandRegistrar reg{
       add_options(sub, f->options.relaxation.table());
       add_options(sub, f->options.memetic.table());
       add_options(sub, f->relation.table());
-      sub->callback([f] {
-        stop_on_signals();
-        run(*f);
-      });
+      interruptible(sub, [f] { run(*f); });
     }};
 
 }  // namespace

@@ -84,10 +84,7 @@ const CommandRegistrar reg{
           "print what each --method plans, needs and proves, and exit");
       for (OptionTable& t : f->options.tables()) add_options(sub, t);
       add_options(sub, f->relation.table());
-      sub->callback([f] {
-        stop_on_signals();
-        run(*f);
-      });
+      interruptible(sub, [f] { run(*f); });
     }};
 
 }  // namespace

@@ -575,10 +575,7 @@ const CommandRegistrar reg{
                     "GNU parallel's host list: run on these machines (shared file system)");
       l->add_flag("--force", lf->force, "run every job again");
       l->add_flag("--rerun-interrupted", lf->rerun_interrupted, "run interrupted jobs again");
-      l->callback([lf] {
-        stop_on_signals();
-        local(*lf);
-      });
+      interruptible(l, [lf] { local(*lf); });
 
       auto sf = std::make_shared<SlurmFlags>();
       auto* sl = sweep->add_subcommand("slurm", "write (and submit) an sbatch job array");
@@ -608,10 +605,7 @@ const CommandRegistrar reg{
           ->capture_default_str();
       sl->add_option("--script", sf->script,
                      "where to write the script (default DIR/slurm.sbatch)");
-      sl->callback([sf] {
-        stop_on_signals();
-        slurm(*sf);
-      });
+      interruptible(sl, [sf] { slurm(*sf); });
 
       auto qf = std::make_shared<ReportFlags>();
       auto* q = sweep->add_subcommand("report", "check every record and write the tables");

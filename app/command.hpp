@@ -21,6 +21,14 @@ std::vector<CommandSpec>& command_registry();
 // stop and write what they have (SIGKILL still ends them at once). Commands that do not call
 // this keep the default signal behaviour.
 void stop_on_signals();
+// Sets the subcommand's action, run with SIGINT and SIGTERM caught (stop_on_signals): for the
+// commands that stop early and write what they have.
+inline void interruptible(CLI::App* sub, std::function<void()> action) {
+  sub->callback([action = std::move(action)] {
+    stop_on_signals();
+    action();
+  });
+}
 
 // The command line as typed, for reports.
 const std::string& command_line();

@@ -199,20 +199,23 @@ LoadedCell load_or_build_cell(const Instance& instance, const ConflictOptions& o
   return out;
 }
 
-LoadedCell load_cell(const Instance& instance, const RelationOptions& options) {
+namespace {
+// The cache a command's relation options ask for, validated.
+CacheOptions cache_of(const RelationOptions& options) {
   validate_options(options);
   CacheOptions cache;
   if (!options.no_cache) cache.directory = options.cache_dir;
   cache.dense_build_budget = RelationOptions::kDenseBuildShare * options.time_limit;
-  return load_or_build_cell(instance, options.conflict, cache);
+  return cache;
+}
+}  // namespace
+
+LoadedCell load_cell(const Instance& instance, const RelationOptions& options) {
+  return load_or_build_cell(instance, options.conflict, cache_of(options));
 }
 
 LoadedRelation load_relation(const Instance& instance, const RelationOptions& options) {
-  validate_options(options);
-  CacheOptions cache;
-  if (!options.no_cache) cache.directory = options.cache_dir;
-  cache.dense_build_budget = RelationOptions::kDenseBuildShare * options.time_limit;
-  return load_or_build_relation(instance, options.conflict, cache);
+  return load_or_build_relation(instance, options.conflict, cache_of(options));
 }
 
 }  // namespace duet

@@ -15,20 +15,25 @@ here=$(cd "$(dirname "$0")/.." && pwd)
 instances=("$here/instances/paper102.json" "$dir/r40.json" "$dir/r40r.json")
 methods=(sync-ga paper exact relaxation memetic)
 status=0
+# Runs `duet ARGS` with both binaries into TAG.old.json and TAG.new.json and compares them.
+compare() {
+  local tag=$1
+  shift
+  "$old" "$@" --out "$dir/$tag.old.json" >/dev/null 2>"$dir/$tag.old.err" || true
+  "$new" "$@" --out "$dir/$tag.new.json" >/dev/null 2>"$dir/$tag.new.err" || true
+  if cmp -s "$dir/$tag.old.json" "$dir/$tag.new.json"; then
+    echo "same      $tag"
+  else
+    echo "DIFFERENT $tag"
+    status=1
+  fi
+}
 for inst in "${instances[@]}"; do
   for m in "${methods[@]}"; do
     for seed in 1 2; do
       args=(solve "$inst" --method "$m" --seed "$seed" --generations 20 --plans 8 --quiet)
       [[ $m == memetic ]] && args+=(--children 150)
-      tag=$(basename "$inst" .json)-$m-$seed
-      "$old" "${args[@]}" --out "$dir/$tag.old.json" >/dev/null 2>"$dir/$tag.old.err" || true
-      "$new" "${args[@]}" --out "$dir/$tag.new.json" >/dev/null 2>"$dir/$tag.new.err" || true
-      if cmp -s "$dir/$tag.old.json" "$dir/$tag.new.json"; then
-        echo "same      $tag"
-      else
-        echo "DIFFERENT $tag"
-        status=1
-      fi
+      compare "$(basename "$inst" .json)-$m-$seed" "${args[@]}"
     done
   done
 done
@@ -41,15 +46,7 @@ for inst in "$dir/line3.json" "$dir/table4.json"; do
     for seed in 1 2; do
       args=(solve "$inst" --method "$m" --seed "$seed" --quiet)
       [[ $m == memetic ]] && args+=(--children 40)
-      tag=$(basename "$inst" .json)-$m-$seed
-      "$old" "${args[@]}" --out "$dir/$tag.old.json" >/dev/null 2>"$dir/$tag.old.err" || true
-      "$new" "${args[@]}" --out "$dir/$tag.new.json" >/dev/null 2>"$dir/$tag.new.err" || true
-      if cmp -s "$dir/$tag.old.json" "$dir/$tag.new.json"; then
-        echo "same      $tag"
-      else
-        echo "DIFFERENT $tag"
-        status=1
-      fi
+      compare "$(basename "$inst" .json)-$m-$seed" "${args[@]}"
     done
   done
 done

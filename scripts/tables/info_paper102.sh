@@ -2,11 +2,7 @@
 # The README's "Measured" table: paper102's reach, its conflict relation built from a cold cache
 # (two threads, then one), loaded from the cache, and its conflict densities (`duet info`).
 # Prints the table's Markdown. Usage: scripts/tables/info_paper102.sh   (about 20 s)
-set -euo pipefail
-cd "$(dirname "$0")/../.."
-duet=${DUET:-./build/app/duet}
-work=$(mktemp -d)
-trap 'rm -rf "$work"' EXIT
+source "$(dirname "$0")/common.sh"
 p=instances/paper102.json
 timed() {  # OUT, duet arguments: wall and CPU seconds of the whole command in OUT.time
   /usr/bin/time -f "%e %U %S" -o "$work/$1.time" "$duet" info "$p" --json --cache-dir "$work/cache" "${@:2}" >"$work/$1.json"

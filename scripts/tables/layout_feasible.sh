@@ -6,11 +6,7 @@
 # with 5 (which layouts they evaluate does not depend on them). Counts, not times: the same on
 # any machine and load. Prints the table's Markdown.
 # Usage: scripts/tables/layout_feasible.sh   (about 10 minutes on one core)
-set -euo pipefail
-cd "$(dirname "$0")/../.."
-duet=${DUET:-./build/app/duet}
-work=$(mktemp -d)
-trap 'rm -rf "$work"' EXIT
+source "$(dirname "$0")/common.sh"
 export DUET_CACHE_DIR=$work/cache
 cells=(paper102 random200-s1 random200-s1-r0.30 random50-s1 random50-s1-r0.30)
 cp instances/paper102.json "$work/paper102.json"

@@ -4,12 +4,8 @@
 # first run builds it, as in a fresh clone), each plan checked by `duet verify`; then
 # `duet bound` with 120 s for the relaxation's own proof. Prints the README's Markdown table.
 # Usage: scripts/tables/main_job.sh [SEEDS]   (default "1 2 3 4 5"; about 7 minutes)
-set -euo pipefail
-cd "$(dirname "$0")/../.."
-duet=${DUET:-./build/app/duet}
+source "$(dirname "$0")/common.sh"
 seeds=${1:-1 2 3 4 5}
-work=$(mktemp -d)
-trap 'rm -rf "$work"' EXIT
 export DUET_CACHE_DIR=$work/cache
 for s in $seeds; do
   "$duet" solve instances/paper102.json --seed "$s" --quiet --json --out "$work/s$s.json" >"$work/s$s.sum"

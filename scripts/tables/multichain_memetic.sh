@@ -3,11 +3,7 @@
 # line and the 4-arm table cell, seeds 1 and 2, two runs at a time (the relations cached
 # beforehand), each plan checked by `duet verify`. Prints the table's Markdown.
 # Usage: scripts/tables/multichain_memetic.sh   (about 5 minutes)
-set -euo pipefail
-cd "$(dirname "$0")/../.."
-duet=${DUET:-./build/app/duet}
-work=$(mktemp -d)
-trap 'rm -rf "$work"' EXIT
+source "$(dirname "$0")/common.sh"
 export DUET_CACHE_DIR=$work/cache
 cells=(line3-150-s1 table4-200-s1)
 for c in "${cells[@]}"; do "$duet" info "instances/$c.json" --json >"$work/$c.info"; done

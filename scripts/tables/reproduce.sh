@@ -4,11 +4,7 @@
 # (Chung and Hwang 2020, Tables 3 and 4 and the text; constants below, they are the paper's, not
 # measured here). Prints the Markdown table.
 # Usage: scripts/tables/reproduce.sh
-set -euo pipefail
-cd "$(dirname "$0")/../.."
-duet=${DUET:-./build/app/duet}
-work=$(mktemp -d)
-trap 'rm -rf "$work"' EXIT
+source "$(dirname "$0")/common.sh"
 "$duet" reproduce instances/paper102.json --out-dir "$work/out" >/dev/null
 python3 - "$work/out/reproduce.md" <<'PY'
 import sys

@@ -41,15 +41,13 @@ struct Timed {
   double seconds = 0.0;
 };
 
-// duet ARGS with a hard stop (SIGKILL after `kill_after` s), so that a build that ignores the
-// limit fails the test instead of hanging the suite.
-Timed run_limited(const std::string& args, int kill_after) {
+// `wrapper` (a `timeout ...` prefix) duet ARGS, timed from outside the process.
+Timed run_wrapped(const std::string& wrapper, const std::string& args, const std::string& tag) {
   const auto t0 = std::chrono::steady_clock::now();
   Timed t;
-  const std::string dir = duet::test::temp_dir("limited");
-  const std::string cmd = "timeout -s KILL " + std::to_string(kill_after) + " " +
-                          std::string(DUET_BINARY) + " " + args + " >" + dir + "/out.txt 2>" + dir +
-                          "/err.txt";
+  const std::string dir = duet::test::temp_dir(tag);
+  const std::string cmd = wrapper + " " + std::string(DUET_BINARY) + " " + args + " >" + dir +
+                          "/out.txt 2>" + dir + "/err.txt";
   const int status = std::system(cmd.c_str());
   t.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   t.run.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
@@ -58,20 +56,16 @@ Timed run_limited(const std::string& args, int kill_after) {
   return t;
 }
 
+// duet ARGS with a hard stop (SIGKILL after `kill_after` s), so that a build that ignores the
+// limit fails the test instead of hanging the suite.
+Timed run_limited(const std::string& args, int kill_after) {
+  return run_wrapped("timeout -s KILL " + std::to_string(kill_after), args, "limited");
+}
+
 // `signal` (INT or TERM) to duet ARGS after `after` seconds; SIGKILL 20 s later if it ignores it.
 Timed run_signalled(const std::string& signal, double after, const std::string& args) {
-  const auto t0 = std::chrono::steady_clock::now();
-  Timed t;
-  const std::string dir = duet::test::temp_dir("signalled");
-  const std::string cmd = "timeout --preserve-status -k 20 -s " + signal + " " +
-                          std::to_string(after) + " " + std::string(DUET_BINARY) + " " + args +
-                          " >" + dir + "/out.txt 2>" + dir + "/err.txt";
-  const int status = std::system(cmd.c_str());
-  t.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-  t.run.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-  t.run.out = read_text(dir + "/out.txt");
-  t.run.err = read_text(dir + "/err.txt");
-  return t;
+  return run_wrapped("timeout --preserve-status -k 20 -s " + signal + " " + std::to_string(after),
+                     args, "signalled");
 }
 
 double allowed(double limit) {

@@ -34,6 +34,7 @@ const KCell& line3() {
 
 using test::no_progress;
 using test::quick_solve;
+using test::two_second_solve;
 
 }  // namespace
 
@@ -123,16 +124,7 @@ TEST_CASE("cell solve: open paths are refused, the K-arm methods starting from c
 TEST_CASE("cell solve: a time limit is honoured, a stop before any plan is an outcome without one",
           "[pipeline][cells]") {
   const KCell& c = line3();
-  SolveOptions o = quick_solve(Method::Memetic);
-  o.children = SolveOptions{}.children;  // only the clock stops it
-  o.time_limit = 2.0;
-  const auto t0 = std::chrono::steady_clock::now();
-  const SolveResult r = solve(c.instance, c.conflicts, o, no_progress());
-  const double seconds =
-      std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-  CHECK(seconds < 2.0 * 1.05 + 0.5);
-  CHECK(r.status == SolveStatus::TimeLimit);
-  CHECK(verify_schedule(c.instance, c.conflicts, r.file->plan, r.file->schedule).ok());
+  (void)two_second_solve(c.instance, c.conflicts);
 
   for (const Method m : {Method::Relaxation, Method::Memetic}) {
     INFO(to_string(m));

@@ -34,6 +34,7 @@ const Cell& cell() {
 
 using test::no_progress;
 using test::quick_solve;
+using test::two_second_solve;
 
 }  // namespace
 
@@ -96,17 +97,8 @@ TEST_CASE("solve: the same seed and limits give the same plan file", "[pipeline]
 
 TEST_CASE("solve: a time limit is honoured and reported, the best plan kept", "[pipeline]") {
   const Cell& c = cell();
-  SolveOptions o = quick_solve(Method::Memetic);
-  o.children = SolveOptions{}.children;  // only the clock stops it
-  o.time_limit = 2.0;
-  const auto t0 = std::chrono::steady_clock::now();
-  const SolveResult r = solve(c.instance, c.relation, o, no_progress());
-  const double seconds =
-      std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-  CHECK(seconds < 2.0 * 1.05 + 0.5);
-  CHECK(r.status == SolveStatus::TimeLimit);
+  const SolveResult r = two_second_solve(c.instance, c.relation);
   CHECK(r.file->meta["settings"]["time_limit"] == 2.0);
-  CHECK(verify_schedule(c.instance, c.relation, r.file->plan, r.file->schedule).ok());
 }
 
 TEST_CASE("solve: an interrupt stops the search and is reported as interrupted", "[pipeline]") {

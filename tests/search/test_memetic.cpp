@@ -15,14 +15,16 @@ struct Setup {
   Instance instance;
   ConflictRelation relation;
   std::vector<Plan> initial;
-  explicit Setup(Instance inst) : instance(std::move(inst)), relation(instance, {}) {
+  // The start plans: the `keep_best` best of a short synchronized GA.
+  explicit Setup(Instance inst, int keep_best = 10, int ga_moves = 500)
+      : instance(std::move(inst)), relation(instance, {}) {
     const SyncEvaluator eval(instance, relation);
     SyncGaOptions o;
     o.generations = 3;
     o.population = 8;
     o.offspring = 8;
-    o.local_search_moves = 500;
-    o.keep_best = 10;
+    o.local_search_moves = ga_moves;
+    o.keep_best = keep_best;
     for (const SyncPlan& sp : run_sync_ga(eval, o, Termination::never(), nullptr).best)
       initial.push_back(plan_of(instance, sp));
   }
@@ -93,4 +95,40 @@ TEST_CASE("memetic: no timed start is an outcome without a plan, saying why", "[
   CHECK_FALSE(cut.has_plan());
   CHECK(cut.status == SolveStatus::TimeLimit);
   CHECK(cut.evaluations == 0);
+}
+
+TEST_CASE("memetic: counts each operator's applications and improvements", "[search]") {
+  for (const double restricted : {0.3, 1.0}) {
+    const Setup setup(random_cell(16, 4, restricted), 6, SyncGaOptions{}.local_search_moves);
+    const std::vector<Plan>& initial = setup.initial;
+    ExactPlanTimer timer(setup.instance, setup.relation);
+    MemeticOptions o;
+    o.population = 4;
+    o.local_search_moves = 100;
+    const MemeticResult r =
+        run_memetic(timer, initial, o, Termination::after_iterations(20), nullptr);
+    REQUIRE(r.operators.size() == 6);
+    std::vector<std::string> names;
+    for (const auto& s : r.operators) names.push_back(s.name);
+    CHECK(names == std::vector<std::string>{"relocate", "swap", "reverse", "hand-over", "exchange",
+                                            "ruin-and-recreate"});
+    std::uint64_t applied = 0, improved = 0;
+    for (const auto& s : r.operators) {
+      CHECK(s.improved <= s.applied);
+      applied += s.applied;
+      improved += s.improved;
+    }
+    const std::uint64_t local = applied - r.operators.back().applied;
+    // Each improved member runs local_search_moves moves; skipped moves were applied.
+    CHECK(local <=
+          static_cast<std::uint64_t>((o.population + r.generations) * o.local_search_moves));
+    CHECK(r.skipped <= local);
+    CHECK(r.operators.back().applied <= static_cast<std::uint64_t>(r.generations));
+    CHECK(local > 0);
+    CHECK(improved > 0);
+    if (restricted == 1.0) {  // no shared task: nothing to hand over or exchange
+      CHECK(r.operators[3].applied == 0);
+      CHECK(r.operators[4].applied == 0);
+    }
+  }
 }

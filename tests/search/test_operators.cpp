@@ -337,50 +337,6 @@ TEST_CASE("ruin and recreate: puts the removed tasks back where they cost least"
   }
 }
 
-TEST_CASE("memetic: counts each operator's applications and improvements", "[search]") {
-  for (const double restricted : {0.3, 1.0}) {
-    const Instance inst = random_cell(16, 4, restricted);
-    const ConflictRelation rel(inst, {});
-    const SyncEvaluator eval(inst, rel);
-    SyncGaOptions go;
-    go.generations = 3;
-    go.population = 8;
-    go.offspring = 8;
-    go.keep_best = 6;
-    std::vector<Plan> initial;
-    for (const SyncPlan& sp : run_sync_ga(eval, go, Termination::never(), nullptr).best)
-      initial.push_back(plan_of(inst, sp));
-    ExactPlanTimer timer(inst, rel);
-    MemeticOptions o;
-    o.population = 4;
-    o.local_search_moves = 100;
-    const MemeticResult r =
-        run_memetic(timer, initial, o, Termination::after_iterations(20), nullptr);
-    REQUIRE(r.operators.size() == 6);
-    std::vector<std::string> names;
-    for (const auto& s : r.operators) names.push_back(s.name);
-    CHECK(names == std::vector<std::string>{"relocate", "swap", "reverse", "hand-over", "exchange",
-                                            "ruin-and-recreate"});
-    std::uint64_t applied = 0, improved = 0;
-    for (const auto& s : r.operators) {
-      CHECK(s.improved <= s.applied);
-      applied += s.applied;
-      improved += s.improved;
-    }
-    const std::uint64_t local = applied - r.operators.back().applied;
-    // Each improved member runs local_search_moves moves; skipped moves were applied.
-    CHECK(local <=
-          static_cast<std::uint64_t>((o.population + r.generations) * o.local_search_moves));
-    CHECK(r.skipped <= local);
-    CHECK(r.operators.back().applied <= static_cast<std::uint64_t>(r.generations));
-    CHECK(local > 0);
-    CHECK(improved > 0);
-    if (restricted == 1.0) {  // no shared task: nothing to hand over or exchange
-      CHECK(r.operators[3].applied == 0);
-      CHECK(r.operators[4].applied == 0);
-    }
-  }
-}
 
 TEST_CASE("every move on a three-arm line: valid plans, exact deltas, tasks between eligible arms",
           "[search][fast][cells]") {

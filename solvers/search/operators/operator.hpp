@@ -100,6 +100,17 @@ struct MoveDraw {
   std::size_t i = 0, j = 0, q = 0;
 };
 
+// Two distinct positions i, j of the arm's sequence drawn uniformly (relocate, swap); false
+// when the arm has fewer than two tasks or the draws coincide.
+inline bool draw_two_positions(const Plan& plan, int arm, Rng& rng, MoveDraw& m) {
+  const int n = static_cast<int>(plan.tasks[static_cast<std::size_t>(arm)].size());
+  if (n < 2) return false;
+  const int i = rng.index(n), j = rng.index(n);
+  if (i == j) return false;
+  m.arm = arm, m.i = static_cast<std::size_t>(i), m.j = static_cast<std::size_t>(j);
+  return true;
+}
+
 class LocalMove : public Operator {
  public:
   // Draws one random instance on arm `arm` from `rng` into `move`; false when the drawn

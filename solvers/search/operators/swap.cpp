@@ -16,12 +16,7 @@ class Swap final : public LocalMove {
 
   // i, j: the two positions.
   bool draw(const Plan& plan, int arm, Rng& rng, MoveDraw& m) const override {
-    const int n = static_cast<int>(plan.tasks[static_cast<std::size_t>(arm)].size());
-    if (n < 2) return false;
-    const int i = rng.index(n), j = rng.index(n);
-    if (i == j) return false;
-    m.arm = arm, m.i = static_cast<std::size_t>(i), m.j = static_cast<std::size_t>(j);
-    return true;
+    return draw_two_positions(plan, arm, rng, m);
   }
 
   void evaluate(const Plan& plan, const MoveDraw& m, ArmTimes& busy) const override {
