@@ -140,30 +140,15 @@ class Memetic {
 
   bool bound_met() const { return best_.makespan <= opt_.lower_bound + opt_.bound_tolerance; }
 
+  // The search in four stages: time the start plans, fill and improve the population, make
+  // children until a limit or the bound, then the result.
   MemeticResult run(const std::vector<Plan>& initial, const Termination& given_stop,
                     std::ostream* progress) {
     best_.makespan = std::numeric_limits<double>::infinity();
     // The timer may have timed plans for its caller before: the search counts its own.
     evaluations0_ = timer_.evaluations();
-    // Every initial plan is timed; the best `population` of them start (so the result is
-    // never worse than the best initial plan).
-    std::vector<Member> pop;
     double longest_timing = 0.0;  // seconds, of one initial plan
-    for (const Plan& p : initial) {
-      // Large cells: one timing takes a second or more. Stopped before a single start plan
-      // had a timing, the search has nothing to return.
-      if (given_stop.should_stop()) break;
-      // Under a deadline, the next timing only if one more (and the final one) fits.
-      if (!pop.empty() && given_stop.remaining_seconds() < 3.0 * longest_timing) break;
-      const auto t = std::chrono::steady_clock::now();
-      Member m{p, timer_.makespan(p), ArmTimes(), 0.0};
-      longest_timing =
-          std::max(longest_timing,
-                   std::chrono::duration<double>(std::chrono::steady_clock::now() - t).count());
-      if (!std::isfinite(m.makespan)) continue;
-      time_busy(m);
-      pop.push_back(std::move(m));
-    }
+    std::vector<Member> pop = timed_starts(initial, given_stop, longest_timing);
     if (pop.empty()) {  // no plan: stopped first, or every start plan deadlocks
       MemeticResult none;
       none.status = given_stop.status_if_stopped(SolveStatus::NotFound);
@@ -179,27 +164,7 @@ class Memetic {
              Termination::at(*deadline -
                              std::chrono::duration_cast<std::chrono::steady_clock::duration>(
                                  std::chrono::duration<double>(2.0 * longest_timing)));
-    std::stable_sort(pop.begin(), pop.end(),
-                     [](const Member& p, const Member& q) { return p.makespan < q.makespan; });
-    if (static_cast<int>(pop.size()) > opt_.population)
-      pop.resize(static_cast<std::size_t>(opt_.population));
-    for (const auto& m : pop) note(m);
-    // Fill the population with perturbed copies, then improve everyone.
-    const auto fill_limit = static_cast<std::size_t>(opt_.fill_attempts) *
-                            static_cast<std::size_t>(std::max(0, opt_.population));
-    for (std::size_t k = 0; static_cast<int>(pop.size()) < opt_.population && k < fill_limit; ++k) {
-      if (stop.should_stop()) break;
-      Member m = pop[k % pop.size()];
-      for (int r = 0; r < opt_.fill_perturbation_moves; ++r) neighbour(m.plan, m.arm_busy);
-      m.makespan = timer_.makespan(m.plan);
-      time_busy(m);
-      if (std::isfinite(m.makespan)) pop.push_back(std::move(m));
-    }
-    for (auto& m : pop) {
-      if (stop.should_stop()) break;
-      improve(m, stop);
-      note(m);
-    }
+    fill_and_improve(pop, stop);
     // Children are the search's iterations: the condition's iteration limit counts them.
     const std::uint64_t children = given_stop.iteration_limit();
     long gen = 0;
@@ -207,36 +172,7 @@ class Memetic {
     bool stopped = false;
     for (; static_cast<std::uint64_t>(gen) < children && !bound_met(); ++gen) {
       if ((stopped = stop.should_stop())) break;
-      Member child;
-      const bool mutation = rng_.chance(opt_.mutation_rate);
-      double parent_makespan = 0.0;
-      if (mutation) {  // a mutation of one member, or a crossover of two
-        const Member& parent = tournament(pop);
-        child.plan = parent.plan;
-        parent_makespan = parent.makespan;
-        child.arm_busy = parent.arm_busy;
-        ruin_->apply(child.plan, 0, child.arm_busy, rng_);
-        if (child.plan != parent.plan) ++ruin_stats_.applied;
-      } else {
-        const Member& x = tournament(pop);
-        const Member& y = tournament(pop);
-        child.plan = order_crossover(inst_, x.plan, y.plan, rng_);
-      }
-      child.makespan = timer_.makespan(child.plan);
-      if (mutation && child.makespan < parent_makespan - opt_.cost_epsilon) ++ruin_stats_.improved;
-      if (!std::isfinite(child.makespan)) continue;  // deadlocked sequences
-      time_busy(child);
-      improve(child, stop);
-      note(child);
-      // Replace the worst member when the child beats it and is new.
-      auto worst = std::max_element(pop.begin(), pop.end(), [](const Member& p, const Member& q) {
-        return p.makespan < q.makespan || (p.makespan == q.makespan && p.busy < q.busy);
-      });
-      const bool duplicate = std::any_of(pop.begin(), pop.end(),
-                                         [&](const Member& p) { return p.plan == child.plan; });
-      if (!duplicate && (child.makespan < worst->makespan ||
-                         (child.makespan == worst->makespan && child.busy < worst->busy)))
-        *worst = std::move(child);
+      generation(pop, stop);
       if (progress && elapsed() - last_report >= opt_.progress_interval) {
         last_report = elapsed();
         report(*progress, gen);
@@ -259,6 +195,87 @@ class Memetic {
     r.operators = stats_;
     r.operators.push_back(ruin_stats_);
     return r;
+  }
+
+  // Every initial plan is timed (its deadlocked ones dropped) while the stop allows; the best
+  // `population` of them start, so the result is never worse than the best initial plan.
+  std::vector<Member> timed_starts(const std::vector<Plan>& initial, const Termination& stop,
+                                   double& longest_timing) {
+    std::vector<Member> pop;
+    for (const Plan& p : initial) {
+      // Large cells: one timing takes a second or more. Stopped before a single start plan
+      // had a timing, the search has nothing to return.
+      if (stop.should_stop()) break;
+      // Under a deadline, the next timing only if one more (and the final one) fits.
+      if (!pop.empty() && stop.remaining_seconds() < 3.0 * longest_timing) break;
+      const auto t = std::chrono::steady_clock::now();
+      Member m{p, timer_.makespan(p), ArmTimes(), 0.0};
+      longest_timing =
+          std::max(longest_timing,
+                   std::chrono::duration<double>(std::chrono::steady_clock::now() - t).count());
+      if (!std::isfinite(m.makespan)) continue;
+      time_busy(m);
+      pop.push_back(std::move(m));
+    }
+    std::stable_sort(pop.begin(), pop.end(),
+                     [](const Member& p, const Member& q) { return p.makespan < q.makespan; });
+    if (static_cast<int>(pop.size()) > opt_.population)
+      pop.resize(static_cast<std::size_t>(opt_.population));
+    for (const auto& m : pop) note(m);
+    return pop;
+  }
+
+  // Fills the population with perturbed copies of the start plans, then improves everyone.
+  void fill_and_improve(std::vector<Member>& pop, const Termination& stop) {
+    const auto fill_limit = static_cast<std::size_t>(opt_.fill_attempts) *
+                            static_cast<std::size_t>(std::max(0, opt_.population));
+    for (std::size_t k = 0; static_cast<int>(pop.size()) < opt_.population && k < fill_limit; ++k) {
+      if (stop.should_stop()) break;
+      Member m = pop[k % pop.size()];
+      for (int r = 0; r < opt_.fill_perturbation_moves; ++r) neighbour(m.plan, m.arm_busy);
+      m.makespan = timer_.makespan(m.plan);
+      time_busy(m);
+      if (std::isfinite(m.makespan)) pop.push_back(std::move(m));
+    }
+    for (auto& m : pop) {
+      if (stop.should_stop()) break;
+      improve(m, stop);
+      note(m);
+    }
+  }
+
+  // One child: a ruin and recreate of one member or a crossover of two, timed, improved by
+  // the local search, and put in place of the worst member when it beats it and is new.
+  void generation(std::vector<Member>& pop, const Termination& stop) {
+    Member child;
+    const bool mutation = rng_.chance(opt_.mutation_rate);
+    double parent_makespan = 0.0;
+    if (mutation) {
+      const Member& parent = tournament(pop);
+      child.plan = parent.plan;
+      parent_makespan = parent.makespan;
+      child.arm_busy = parent.arm_busy;
+      ruin_->apply(child.plan, 0, child.arm_busy, rng_);
+      if (child.plan != parent.plan) ++ruin_stats_.applied;
+    } else {
+      const Member& x = tournament(pop);
+      const Member& y = tournament(pop);
+      child.plan = order_crossover(inst_, x.plan, y.plan, rng_);
+    }
+    child.makespan = timer_.makespan(child.plan);
+    if (mutation && child.makespan < parent_makespan - opt_.cost_epsilon) ++ruin_stats_.improved;
+    if (!std::isfinite(child.makespan)) return;  // deadlocked sequences
+    time_busy(child);
+    improve(child, stop);
+    note(child);
+    auto worst = std::max_element(pop.begin(), pop.end(), [](const Member& p, const Member& q) {
+      return p.makespan < q.makespan || (p.makespan == q.makespan && p.busy < q.busy);
+    });
+    const bool duplicate =
+        std::any_of(pop.begin(), pop.end(), [&](const Member& p) { return p.plan == child.plan; });
+    if (!duplicate && (child.makespan < worst->makespan ||
+                       (child.makespan == worst->makespan && child.busy < worst->busy)))
+      *worst = std::move(child);
   }
 
   void report(std::ostream& os, long gen) const {
