@@ -138,6 +138,253 @@ nlohmann::json LayoutOptions::to_json() const {
   return options_json(*this);
 }
 
+namespace {
+
+// One run of design_layout, stage by stage (the numbers are the stages of layout.hpp): the
+// verified solve of today's cell, the global stage on the proxy, the local stage (NLP on the
+// layout, then sequences) from each start, and the chosen cell's verified solve.
+class LayoutDesign {
+ public:
+  LayoutDesign(const Instance& today, const LayoutSpace& space, const LayoutOptions& options,
+               const ConflictOptions& conflict, const SolveControl& control)
+      : today_(today),
+        space_(space),
+        opt_(options),
+        conflict_(conflict),
+        t0_(control.start),
+        // after_seconds takes +inf (no limit) as "never"; the clock started at control.start.
+        overall_(control.stop ||
+                 Termination::after_seconds(options.time_limit - seconds_since(t0_))),
+        log_(control.progress),
+        proxy_(today, space, {options.seed, options.proxy_iterations}, overall_) {}
+
+  LayoutResult run() {
+    // 1. Today's cell: the incumbent.
+    r_.today.layout = space_.today();
+    r_.today.proxy = proxy_.today_value();
+    if (log_) *log_ << "layout: today's proxy " << r_.today.proxy << " s; solving today's cell\n";
+    verified(today_, r_.today, false);
+    if (log_ && r_.today.solve)
+      *log_ << "layout: today's cell: makespan " << r_.today.solve->makespan() << " s\n";
+    std::vector<double> best = global_stage();
+    double best_proxy = std::numeric_limits<double>::infinity();  // the local stage's busy time
+    if (opt_.local_stage() && r_.global.best_value.feasible && !overall_.should_stop())
+      best_proxy = local_stage(best);
+    choose(best, best_proxy);
+    r_.status = overall_.status_if_stopped(SolveStatus::Feasible);
+    r_.seconds = seconds_since(t0_);
+    return std::move(r_);
+  }
+
+ private:
+  void note(const std::string& series, double value) {
+    r_.history.push_back({seconds_since(t0_), series, value});
+  }
+
+  // A verified solve of `cell` (a fresh relation; the stop applies), or none in the report.
+  void verified(const Instance& cell, CellReport& report, bool after_stop) {
+    const ConflictRelation relation(cell, conflict_);
+    SolveOptions so;
+    so.seed = opt_.seed;
+    SolveControl c;
+    c.start = Clock::now();
+    if (after_stop) {  // a short, exact timing of one relaxation run: seconds, not minutes
+      so.method = Method::Relaxation;
+      so.relaxation.runs = 1;
+      so.relaxation.iterations = opt_.sequence_iterations;
+      // Bounded, as the stop asked for an answer soon; a second signal cannot cut it short.
+      so.time_limit = std::clamp(0.05 * opt_.time_limit, 2.0, 10.0);
+      c.stop = Termination::never();
+      report.solve_kind = "relaxation (after a stop)";
+    } else {
+      so.method = Method::Memetic;
+      so.time_limit = std::max(1e-3, std::min(opt_.solve_time, overall_.remaining_seconds()));
+      c.stop = overall_;
+      report.solve_kind = "memetic";
+    }
+    const double started = seconds_since(t0_);
+    SolveResult solved = solve(cell, relation, so, c);
+    report.solve.reset();  // a report holds a verified plan, or no solve
+    if (!solved.has_plan()) return;
+    report.solve = std::move(solved);
+    for (const auto& [s, v] : report.solve->history)
+      r_.history.push_back({started + s, &report == &r_.today ? "today" : "candidate", v});
+  }
+
+  // 2. The global stage, leaving time for the local stage and the final solve; its best layout.
+  std::vector<double> global_stage() {
+    const double search_time = std::max(0.0, overall_.remaining_seconds() - opt_.solve_time);
+    if (log_ && search_time <= 0.0 && std::isfinite(opt_.time_limit))
+      *log_ << "layout: warning: --time-limit leaves no time for the search after today's solve "
+               "and the final one's reserve (2 x --solve-time)\n";
+    const Termination global_stop =
+        overall_ ||
+        Termination::after_seconds(opt_.local_stage() ? search_time * 2.0 / 3.0 : search_time);
+    GlobalOptions go;
+    go.method = opt_.global_stage();
+    go.evaluations = opt_.evaluations;
+    go.seed = opt_.seed;
+    const double global_start = seconds_since(t0_);
+    r_.global = global_layout_search(proxy_, space_, go, global_stop);
+    for (const auto& [s, v] : r_.global.history)
+      r_.history.push_back({global_start + s, "global", v});
+    if (log_)
+      *log_ << "layout: " << to_string(go.method) << ": " << r_.global.evaluations
+            << " evaluations (" << r_.global.feasible << " feasible"
+            << (r_.global.rejected > 0
+                    ? "; " + std::to_string(r_.global.rejected) + " refused by the reach check"
+                    : std::string())
+            << ") in " << r_.global.seconds << " s, best proxy "
+            << proxy_.penalized(r_.global.best_value) << " s\n";
+    return r_.global.best;
+  }
+
+  // 3. The local stage, from each start: layout with fixed sequences, then sequences with
+  // fixed layout. The NLP is local, and the proxy's best basin need not be the NLP's: the
+  // starts are the global stage's best layouts and today's. Sets `best` to the best layout
+  // found and returns its busy time.
+  double local_stage(std::vector<double>& best) {
+    const Termination local_stop =
+        overall_ ||
+        Termination::after_seconds(std::max(0.0, overall_.remaining_seconds() - opt_.solve_time));
+    std::vector<const GlobalResult::Candidate*> starts;
+    const GlobalResult::Candidate* at_today = r_.global.first ? &*r_.global.first : nullptr;
+    const int others = opt_.local_starts - (at_today ? 1 : 0);
+    for (const GlobalResult::Candidate& c : r_.global.top)
+      if (c.layout != space_.clamp(space_.today()) && static_cast<int>(starts.size()) < others)
+        starts.push_back(&c);
+    if (at_today) starts.push_back(at_today);
+    double best_local = std::numeric_limits<double>::infinity();
+    for (std::size_t k = 0; k < starts.size() && !local_stop.should_stop(); ++k) {
+      std::vector<double> x = starts[k]->layout;
+      const double current = local_from(static_cast<int>(k), *starts[k], x, local_stop);
+      if (current < best_local) {
+        best_local = current;
+        best = x;
+        note("local", current);
+      }
+    }
+    return best_local;
+  }
+
+  // The rounds from one start (its layout in `x`, moved in place); returns the busy time.
+  double local_from(int k, const GlobalResult::Candidate& start, std::vector<double>& x,
+                    const Termination& stop) {
+    Instance cell = apply_layout(today_, space_, x);
+    std::vector<std::vector<int>> tours = start.value.tours;
+    double current = tours_busy_time(cell, tours);
+    const HeuristicResult first =
+        solve_heuristic(relaxation_of(cell),
+                        {derive_seed(opt_.seed, "layout tours"), opt_.sequence_iterations}, stop);
+    if (first.evaluation.makespan < current) {
+      tours = first.solution.tours;
+      current = first.evaluation.makespan;
+    }
+    for (int round = 0; round < opt_.rounds && !stop.should_stop(); ++round) {
+      LayoutRound lr;
+      lr.start = k;
+      lr.before = current;
+      nlp_step(lr, tours, x, cell, current, stop);
+      lr.after_nlp = current;
+      const HeuristicResult h =
+          solve_heuristic(relaxation_of(cell),
+                          {derive_seed(opt_.seed, "layout round " + std::to_string(round)),
+                           opt_.sequence_iterations},
+                          stop);
+      if (h.evaluation.makespan < current * (1.0 - 1e-12)) {
+        tours = h.solution.tours;
+        current = h.evaluation.makespan;
+        lr.tours_replaced = true;
+      }
+      lr.after_sequence = current;
+      if (log_)
+        *log_ << "layout: start " << k + 1 << " round " << round + 1 << ": " << lr.before << " -> "
+              << lr.after_nlp << " (" << (lr.nlp_accepted ? "NLP step kept" : "NLP step rejected")
+              << ", " << lr.nlp.message << ") -> " << current << " s\n";
+      const bool stalled = lr.before - current <= 1e-6 * lr.before;
+      r_.rounds.push_back(std::move(lr));
+      if (stalled) break;
+    }
+    return current;
+  }
+
+  // The NLP on the layout with the tours fixed; its step is kept only if the exact busy time
+  // of the same tours drops, else halved (down to 1/16).
+  void nlp_step(LayoutRound& lr, const std::vector<std::vector<int>>& tours, std::vector<double>& x,
+                Instance& cell, double& current, const Termination& stop) {
+    const FixedSequenceNlp nlp(today_, space_, tours, x);
+    lr.nlp = opt_.local == LocalMethod::Ipopt ? solve_with_ipopt(nlp, {}, stop)
+                                              : solve_with_slsqp(nlp, {}, stop);
+    const std::vector<double> target = nlp.layout_of(lr.nlp.x);
+    for (double step = 1.0; step >= 1.0 / 16.0 && !lr.nlp_accepted; step /= 2.0) {
+      std::vector<double> y(x.size());
+      for (std::size_t v = 0; v < y.size(); ++v) y[v] = x[v] + step * (target[v] - x[v]);
+      y = space_.clamp(y);
+      if (layout_violation(today_, space_, y) > 0.0) continue;
+      try {
+        Instance moved = apply_layout(today_, space_, y);
+        if (unservable_tasks(moved) > 0) continue;
+        const double busy = tours_busy_time(moved, tours);
+        if (busy < current * (1.0 - 1e-12)) {
+          x = y;
+          current = busy;
+          cell = std::move(moved);
+          lr.nlp_accepted = true;
+        }
+      } catch (const InputError&) {
+      }
+    }
+  }
+
+  // 4. The chosen cell, verified with the same budget as today's (or briefly after a stop).
+  void choose(std::vector<double> best, double best_proxy) {
+    if (!r_.global.best_value.feasible && !r_.global.top.empty())  // feasible layouts exist
+      best = r_.global.top.front().layout;
+    r_.candidate.layout = best;
+    r_.candidate.busy = best_proxy;
+    // The proxy on the same terms as today's (the short, fixed-seed run), not the local stage's
+    // re-sequenced tours, so that "proxy today -> new" measures the layout alone.
+    // (Today's is known; another layout's is one more evaluation, cut short by a stop.)
+    if (best == space_.today())
+      r_.candidate.proxy = r_.today.proxy;
+    else if (r_.global.feasible > 0)
+      r_.candidate.proxy = proxy_.evaluate(best, overall_).value;
+    if (r_.global.feasible == 0 && !overall_.should_stop())
+      throw InputError("region", "none of the " + std::to_string(r_.global.evaluations) +
+                                     " layouts tried in the region reaches every task with an "
+                                     "allowed arm, keeps the bases apart and the homes clear: "
+                                     "widen or move the region");
+    if (best == space_.today() || r_.global.feasible == 0) {  // nothing better (or stopped)
+      r_.candidate = r_.today;
+    } else {
+      const Instance cell = apply_layout(today_, space_, best, layout_name(today_.name()));
+      const bool stopped = overall_.should_stop();
+      if (log_)
+        *log_ << "layout: solving the new cell" << (stopped ? " (briefly: stopped)" : "") << "\n";
+      verified(cell, r_.candidate, stopped);
+      r_.improved = r_.candidate.solve && (!r_.today.solve || r_.candidate.solve->makespan() <
+                                                                  r_.today.solve->makespan());
+      // Today's layout is kept unless beaten, if the region holds it; else the region's best
+      // is the answer.
+      r_.wrote_candidate = r_.candidate.solve && (r_.improved || !space_.contains(space_.today()));
+      if (r_.wrote_candidate) r_.chosen.emplace(cell);
+    }
+    if (!r_.chosen) r_.chosen.emplace(today_);
+  }
+
+  const Instance& today_;
+  const LayoutSpace& space_;
+  const LayoutOptions& opt_;
+  const ConflictOptions& conflict_;
+  const Clock::time_point t0_;
+  const Termination overall_;
+  std::ostream* log_;
+  LayoutProxy proxy_;
+  LayoutResult r_;
+};
+
+}  // namespace
+
 LayoutResult design_layout(const Instance& today, const LayoutSpace& space,
                            const LayoutOptions& options, const ConflictOptions& conflict,
                            const SolveControl& control) {
@@ -146,202 +393,8 @@ LayoutResult design_layout(const Instance& today, const LayoutSpace& space,
     throw InputError("return_home",
                      "duet layout needs closed tours (true): its proxy and its NLP are the "
                      "relaxation's tours");
-  const Clock::time_point t0 = control.start;
-  // after_seconds takes +inf (no limit) as "never"; the clock started at control.start.
-  const Termination overall =
-      control.stop || Termination::after_seconds(options.time_limit - seconds_since(t0));
-  std::ostream* log = control.progress;
-  LayoutResult r;
-  auto note = [&](const std::string& series, double value) {
-    r.history.push_back({seconds_since(t0), series, value});
-  };
-
-  // A verified solve of `cell` (a fresh relation; the stop applies).
-  auto verified = [&](const Instance& cell, CellReport& report, bool after_stop) {
-    const ConflictRelation relation(cell, conflict);
-    SolveOptions so;
-    so.seed = options.seed;
-    SolveControl c;
-    c.start = Clock::now();
-    if (after_stop) {  // a short, exact timing of one relaxation run: seconds, not minutes
-      so.method = Method::Relaxation;
-      so.relaxation.runs = 1;
-      so.relaxation.iterations = options.sequence_iterations;
-      // Bounded, as the stop asked for an answer soon; a second signal cannot cut it short.
-      so.time_limit = std::clamp(0.05 * options.time_limit, 2.0, 10.0);
-      c.stop = Termination::never();
-      report.solve_kind = "relaxation (after a stop)";
-    } else {
-      so.method = Method::Memetic;
-      so.time_limit = std::max(1e-3, std::min(options.solve_time, overall.remaining_seconds()));
-      c.stop = overall;
-      report.solve_kind = "memetic";
-    }
-    const double started = seconds_since(t0);
-    SolveResult solved = solve(cell, relation, so, c);
-    report.solve.reset();  // a report holds a verified plan, or no solve
-    if (!solved.has_plan()) return;
-    report.solve = std::move(solved);
-    for (const auto& [s, v] : report.solve->history)
-      r.history.push_back({started + s, &report == &r.today ? "today" : "candidate", v});
-  };
-
   check_region_reach(today, space);
-
-  // 1. Today's cell: the incumbent.
-  LayoutProxy proxy(today, space, {options.seed, options.proxy_iterations}, overall);
-  r.today.layout = space.today();
-  r.today.proxy = proxy.today_value();
-  if (log) *log << "layout: today's proxy " << r.today.proxy << " s; solving today's cell\n";
-  verified(today, r.today, false);
-  if (log && r.today.solve)
-    *log << "layout: today's cell: makespan " << r.today.solve->makespan() << " s\n";
-
-  // 2. Global stage, leaving time for the local stage and the final solve.
-  const double search_time = std::max(0.0, overall.remaining_seconds() - options.solve_time);
-  if (log && search_time <= 0.0 && std::isfinite(options.time_limit))
-    *log << "layout: warning: --time-limit leaves no time for the search after today's solve "
-            "and the final one's reserve (2 x --solve-time)\n";
-  const Termination global_stop =
-      overall ||
-      Termination::after_seconds(options.local_stage() ? search_time * 2.0 / 3.0 : search_time);
-  GlobalOptions go;
-  go.method = options.global_stage();
-  go.evaluations = options.evaluations;
-  go.seed = options.seed;
-  const double global_start = seconds_since(t0);
-  r.global = global_layout_search(proxy, space, go, global_stop);
-  for (const auto& [s, v] : r.global.history) r.history.push_back({global_start + s, "global", v});
-  if (log)
-    *log << "layout: " << to_string(go.method) << ": " << r.global.evaluations << " evaluations ("
-         << r.global.feasible << " feasible"
-         << (r.global.rejected > 0
-                 ? "; " + std::to_string(r.global.rejected) + " refused by the reach check"
-                 : std::string())
-         << ") in " << r.global.seconds << " s, best proxy " << proxy.penalized(r.global.best_value)
-         << " s\n";
-  std::vector<double> best = r.global.best;
-  double best_proxy = std::numeric_limits<double>::infinity();  // the local stage's busy time
-
-  // 3. Local stage, from each start: layout with fixed sequences, then sequences with fixed
-  // layout. The NLP is local, and the proxy's best basin need not be the NLP's: the starts are
-  // the global stage's best layouts and today's.
-  if (options.local_stage() && r.global.best_value.feasible && !overall.should_stop()) {
-    const Termination local_stop =
-        overall ||
-        Termination::after_seconds(std::max(0.0, overall.remaining_seconds() - options.solve_time));
-    std::vector<const GlobalResult::Candidate*> starts;
-    const GlobalResult::Candidate* at_today = r.global.first ? &*r.global.first : nullptr;
-    const int others = options.local_starts - (at_today ? 1 : 0);
-    for (const GlobalResult::Candidate& c : r.global.top)
-      if (c.layout != space.clamp(space.today()) && static_cast<int>(starts.size()) < others)
-        starts.push_back(&c);
-    if (at_today) starts.push_back(at_today);
-    double best_local = std::numeric_limits<double>::infinity();
-    for (std::size_t k = 0; k < starts.size() && !local_stop.should_stop(); ++k) {
-      std::vector<double> x = starts[k]->layout;
-      Instance cell = apply_layout(today, space, x);
-      std::vector<std::vector<int>> tours = starts[k]->value.tours;
-      double current = tours_busy_time(cell, tours);
-      const HeuristicResult first = solve_heuristic(
-          relaxation_of(cell),
-          {derive_seed(options.seed, "layout tours"), options.sequence_iterations}, local_stop);
-      if (first.evaluation.makespan < current) {
-        tours = first.solution.tours;
-        current = first.evaluation.makespan;
-      }
-      for (int round = 0; round < options.rounds && !local_stop.should_stop(); ++round) {
-        LayoutRound lr;
-        lr.start = static_cast<int>(k);
-        lr.before = current;
-        const FixedSequenceNlp nlp(today, space, tours, x);
-        lr.nlp = options.local == LocalMethod::Ipopt ? solve_with_ipopt(nlp, {}, local_stop)
-                                                     : solve_with_slsqp(nlp, {}, local_stop);
-        const std::vector<double> target = nlp.layout_of(lr.nlp.x);
-        // Keep the step only if the exact busy time of the same tours drops; else halve it.
-        for (double step = 1.0; step >= 1.0 / 16.0 && !lr.nlp_accepted; step /= 2.0) {
-          std::vector<double> y(x.size());
-          for (std::size_t v = 0; v < y.size(); ++v) y[v] = x[v] + step * (target[v] - x[v]);
-          y = space.clamp(y);
-          if (layout_violation(today, space, y) > 0.0) continue;
-          try {
-            Instance moved = apply_layout(today, space, y);
-            if (unservable_tasks(moved) > 0) continue;
-            const double busy = tours_busy_time(moved, tours);
-            if (busy < current * (1.0 - 1e-12)) {
-              x = y;
-              current = busy;
-              cell = std::move(moved);
-              lr.nlp_accepted = true;
-            }
-          } catch (const InputError&) {
-          }
-        }
-        lr.after_nlp = current;
-        const HeuristicResult h =
-            solve_heuristic(relaxation_of(cell),
-                            {derive_seed(options.seed, "layout round " + std::to_string(round)),
-                             options.sequence_iterations},
-                            local_stop);
-        if (h.evaluation.makespan < current * (1.0 - 1e-12)) {
-          tours = h.solution.tours;
-          current = h.evaluation.makespan;
-          lr.tours_replaced = true;
-        }
-        lr.after_sequence = current;
-        if (log)
-          *log << "layout: start " << k + 1 << " round " << round + 1 << ": " << lr.before << " -> "
-               << lr.after_nlp << " (" << (lr.nlp_accepted ? "NLP step kept" : "NLP step rejected")
-               << ", " << lr.nlp.message << ") -> " << current << " s\n";
-        const bool stalled = lr.before - current <= 1e-6 * lr.before;
-        r.rounds.push_back(std::move(lr));
-        if (stalled) break;
-      }
-      if (current < best_local) {
-        best_local = current;
-        best = x;
-        note("local", current);
-      }
-    }
-    best_proxy = best_local;
-  }
-
-  // 4. The chosen cell, verified with the same budget as today's (or briefly after a stop).
-  if (!r.global.best_value.feasible && !r.global.top.empty())  // feasible layouts exist
-    best = r.global.top.front().layout;
-  r.candidate.layout = best;
-  r.candidate.busy = best_proxy;
-  // The proxy on the same terms as today's (the short, fixed-seed run), not the local stage's
-  // re-sequenced tours, so that "proxy today -> new" measures the layout alone.
-  // (Today's is known; another layout's is one more evaluation, cut short by a stop.)
-  if (best == space.today())
-    r.candidate.proxy = r.today.proxy;
-  else if (r.global.feasible > 0)
-    r.candidate.proxy = proxy.evaluate(best, overall).value;
-  if (r.global.feasible == 0 && !overall.should_stop())
-    throw InputError("region", "none of the " + std::to_string(r.global.evaluations) +
-                                   " layouts tried in the region reaches every task with an "
-                                   "allowed arm, keeps the bases apart and the homes clear: "
-                                   "widen or move the region");
-  if (best == space.today() || r.global.feasible == 0) {  // nothing better (or stopped first)
-    r.candidate = r.today;
-  } else {
-    const Instance cell = apply_layout(today, space, best, layout_name(today.name()));
-    const bool stopped = overall.should_stop();
-    if (log)
-      *log << "layout: solving the new cell" << (stopped ? " (briefly: stopped)" : "") << "\n";
-    verified(cell, r.candidate, stopped);
-    r.improved = r.candidate.solve &&
-                 (!r.today.solve || r.candidate.solve->makespan() < r.today.solve->makespan());
-    // Today's layout is kept unless beaten, if the region holds it; else the region's best
-    // is the answer.
-    r.wrote_candidate = r.candidate.solve && (r.improved || !space.contains(space.today()));
-    if (r.wrote_candidate) r.chosen.emplace(cell);
-  }
-  if (!r.chosen) r.chosen.emplace(today);
-  r.status = overall.status_if_stopped(SolveStatus::Feasible);
-  r.seconds = seconds_since(t0);
-  return r;
+  return LayoutDesign(today, space, options, conflict, control).run();
 }
 
 namespace {
