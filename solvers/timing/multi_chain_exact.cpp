@@ -72,7 +72,40 @@ struct MultiChainSolver::Search {
   double makespan() const;
   void dfs();
   void record();
+  // The branch and bound on q from the root bound `root` and the incumbent makespan
+  // `incumbent` (+inf: none), within `limit` nodes and `halt`: fills best_x when it finds a
+  // better schedule (have_best), `stopped` when a limit cut it.
+  void run(const MultiChainProblem& q, double root, double incumbent, std::uint64_t limit,
+           const Termination& halt);
+  // The start times of best_x, chain by chain.
+  [[nodiscard]] std::vector<std::vector<double>> best_starts(const MultiChainProblem& q) const;
 };
+
+void MultiChainSolver::Search::run(const MultiChainProblem& q, double root, double incumbent,
+                                   std::uint64_t limit, const Termination& halt) {
+  build(q);
+  lb = root;
+  have_best = done = stopped = false;
+  nodes = 0;
+  node_limit = limit;
+  stop = &halt;
+  best = incumbent;
+  cutoff = best - eps_b;
+  // The forced alternatives hold at every node; if they fail, nothing beats the incumbent (or
+  // nothing is feasible).
+  bool root_ok = !impossible;
+  for (std::size_t f = 0; root_ok && f < forced.size(); ++f) root_ok = add_arc(forced[f]);
+  if (root_ok) dfs();
+}
+
+std::vector<std::vector<double>> MultiChainSolver::Search::best_starts(
+    const MultiChainProblem& q) const {
+  std::vector<std::vector<double>> start(static_cast<std::size_t>(q.size()));
+  for (int g = 0; g < q.size(); ++g)
+    for (int i = 1; i <= q.ops(g); ++i)
+      start[static_cast<std::size_t>(g)].push_back(best_x[static_cast<std::size_t>(base[g] + i)]);
+  return start;
+}
 
 void MultiChainSolver::Search::build(const MultiChainProblem& p) {
   K = p.size();
@@ -445,26 +478,11 @@ MultiChainSchedule MultiChainSolver::solve(const MultiChainProblem& p, const Ter
       continue;
     }
     Search& S = *search_;
-    S.build(q);
-    S.lb = lb;
-    S.have_best = S.done = S.stopped = false;
-    S.nodes = 0;
-    S.node_limit = node_limit - std::min(node_limit, stats_.nodes);
-    S.stop = &stop;
-    S.best = first.has_schedule() ? first.makespan : kInf;
-    S.cutoff = S.best - S.eps_b;
-    // The forced alternatives hold at every node; if they fail, nothing beats the priority
-    // timing (or nothing is feasible).
-    bool root_ok = !S.impossible;
-    for (std::size_t f = 0; root_ok && f < S.forced.size(); ++f) root_ok = S.add_arc(S.forced[f]);
-    if (root_ok) S.dfs();
+    S.run(q, lb, first.has_schedule() ? first.makespan : kInf,
+          node_limit - std::min(node_limit, stats_.nodes), stop);
     stats_.nodes += S.nodes;
     if (S.have_best) {
-      std::vector<std::vector<double>> start(group.size());
-      for (std::size_t g = 0; g < group.size(); ++g)
-        for (int i = 1; i <= q.ops(static_cast<int>(g)); ++i)
-          start[g].push_back(S.best_x[static_cast<std::size_t>(S.base[g] + i)]);
-      store(group, start);
+      store(group, S.best_starts(q));
       makespan = std::max(makespan, S.best);
     } else if (first.has_schedule()) {
       store(group, first.start);
