@@ -99,31 +99,37 @@ int reach_mask(const Instance& instance, const Vec2& point) {
 // ---------------------------------------------------------------------------------------
 // Cell and paths
 
-Svg cell_svg(const Instance& instance, const Plan* plan) {
-  // World box: every arm's full reach disc and every task point.
+namespace {
+
+// The cell figure's drawing area: the world box (every arm's full reach disc and every task
+// point) mapped to pixels, y up.
+struct CellFrame {
   Box world;
-  for (int a = 0; a < instance.num_arms(); ++a) {
-    const ArmModel& arm = instance.arm(a);
-    const double reach = arm.link1.value() + arm.link2.value() + arm.link2_radius.value();
-    world.add(arm.base, std::max(reach, arm.base_radius.value()));
+  double ww = 1.0, wh = 1.0, scale = 1.0;  // world width and height (mm), px per mm
+  double left = 64, top = 58, right = 20, bottom = 46;
+  double pw = 0.0, ph = 0.0;  // plot width and height (px)
+  explicit CellFrame(const Instance& instance) {
+    for (int a = 0; a < instance.num_arms(); ++a) {
+      const ArmModel& arm = instance.arm(a);
+      const double reach = arm.link1.value() + arm.link2.value() + arm.link2_radius.value();
+      world.add(arm.base, std::max(reach, arm.base_radius.value()));
+    }
+    for (const auto& t : instance.tasks()) world.add(t.point, 20.0);
+    ww = std::max(world.xmax - world.xmin, 1.0);
+    wh = std::max(world.ymax - world.ymin, 1.0);
+    scale = std::min(860.0 / ww, 620.0 / wh);
+    pw = ww * scale, ph = wh * scale;
   }
-  for (const auto& t : instance.tasks()) world.add(t.point, 20.0);
-  const double ww = std::max(world.xmax - world.xmin, 1.0);
-  const double wh = std::max(world.ymax - world.ymin, 1.0);
-  const double scale = std::min(860.0 / ww, 620.0 / wh);  // px per mm
-  const double left = 64, top = 58, right = 20, bottom = 46;
-  const double pw = ww * scale, ph = wh * scale;
-  Svg svg(left + pw + right, top + ph + bottom);
-  auto X = [&](double x) { return left + (x - world.xmin) * scale; };
-  auto Y = [&](double y) { return top + (world.ymax - y) * scale; };  // y up
-  auto P = [&](const Vec2& p) { return Pt{X(p.x()), Y(p.y())}; };
+  [[nodiscard]] double X(double x) const { return left + (x - world.xmin) * scale; }
+  [[nodiscard]] double Y(double y) const { return top + (world.ymax - y) * scale; }
+  [[nodiscard]] Pt P(const Vec2& p) const { return Pt{X(p.x()), Y(p.y())}; }
+};
 
-  svg.rect(0, 0, svg.width(), svg.height(), {{"fill", "white"}});
-  svg.text(
-      left, 20,
-      "cell " + instance.name() + ": reach regions, arms at home" + (plan ? ", tool paths" : ""),
-      {{"font-size", "14"}, {"font-weight", "bold"}, {"fill", kInk}});
-
+void draw_reach(Svg& svg, const Instance& instance, const CellFrame& f) {
+  const Box& world = f.world;
+  const double ww = f.ww, wh = f.wh;
+  auto X = [&](double x) { return f.X(x); };
+  auto Y = [&](double y) { return f.Y(y); };
   // Reach regions on a grid of cells (10 mm, coarser for huge cells), merged into row runs.
   const double cell = std::max(10.0, std::max(ww, wh) / 240.0);
   const int cols = static_cast<int>(std::ceil(ww / cell));
@@ -155,7 +161,13 @@ Svg cell_svg(const Instance& instance, const Plan* plan) {
     }
   }
   svg.close_group();
+}
 
+void draw_axes(Svg& svg, const CellFrame& f) {
+  const double ww = f.ww, wh = f.wh, left = f.left, top = f.top, pw = f.pw, ph = f.ph;
+  auto X = [&](double x) { return f.X(x); };
+  auto Y = [&](double y) { return f.Y(y); };
+  const Box& world = f.world;
   // Axes: frame, grid and ticks in mm.
   const double step = nice_step(std::max(ww, wh), 8);
   svg.open_group({{"class", "axes"}, {"font-size", "10"}, {"fill", kInk}});
@@ -174,7 +186,12 @@ Svg cell_svg(const Instance& instance, const Plan* plan) {
   svg.text(14, top + ph / 2, "y (mm)",
            {{"text-anchor", "middle"}, {"transform", "rotate(-90 14 " + num(top + ph / 2) + ")"}});
   svg.close_group();
+}
 
+void draw_arms_at_home(Svg& svg, const Instance& instance, const CellFrame& f) {
+  const double scale = f.scale;
+  auto X = [&](double x) { return f.X(x); };
+  auto Y = [&](double y) { return f.Y(y); };
   // Arms at home: base disc r0, link capsules r1 and r2 (round-capped strokes), outlined.
   for (int a = 0; a < instance.num_arms(); ++a) {
     const ArmModel& arm = instance.arm(a);
@@ -206,19 +223,10 @@ Svg cell_svg(const Instance& instance, const Plan* plan) {
     svg.text(X(pose.tool.x()), Y(pose.tool.y()) - 7, "home " + arm_str(instance, a),
              {{"font-size", "9"}, {"text-anchor", "middle"}, {"fill", kInk}});
   }
+}
 
-  // Which arm serves each task in the plan, and its step number.
-  std::vector<int> served(static_cast<std::size_t>(instance.num_tasks()), -1);
-  std::vector<int> step_of(served.size(), 0);
-  if (plan)
-    for (int a = 0; a < std::min(plan->arms(), instance.num_arms()); ++a)
-      for (std::size_t k = 0; k < plan->tasks[a].size(); ++k) {
-        const int t = plan->tasks[a][k];
-        if (t < 0 || t >= instance.num_tasks()) continue;
-        served[static_cast<std::size_t>(t)] = a;
-        step_of[static_cast<std::size_t>(t)] = static_cast<int>(k) + 1;
-      }
-
+void draw_tool_paths(Svg& svg, const Instance& instance, const Plan* plan, const CellFrame& f) {
+  auto P = [&](const Vec2& p) { return f.P(p); };
   // Tool paths: each joint-interpolated move sampled through forward(); an arrowhead at
   // the middle of each move.
   if (plan) {
@@ -264,7 +272,12 @@ Svg cell_svg(const Instance& instance, const Plan* plan) {
       svg.close_group();
     }
   }
+}
 
+// `served[t]`: the arm serving task t in the plan (-1: none), `step_of[t]`: its step number.
+void draw_tasks(Svg& svg, const Instance& instance, const std::vector<int>& served,
+                const std::vector<int>& step_of, const CellFrame& f) {
+  auto P = [&](const Vec2& p) { return f.P(p); };
   // Tasks: a dot (in the serving arm's colour), the id above right, the step number below.
   svg.open_group({{"class", "tasks"}});
   for (std::size_t t = 0; t < served.size(); ++t) {
@@ -286,7 +299,36 @@ Svg cell_svg(const Instance& instance, const Plan* plan) {
                 {"class", "step"}});
   }
   svg.close_group();
+}
 
+}  // namespace
+
+Svg cell_svg(const Instance& instance, const Plan* plan) {
+  const CellFrame f(instance);
+  const double left = f.left;
+  Svg svg(f.left + f.pw + f.right, f.top + f.ph + f.bottom);
+  svg.rect(0, 0, svg.width(), svg.height(), {{"fill", "white"}});
+  svg.text(
+      left, 20,
+      "cell " + instance.name() + ": reach regions, arms at home" + (plan ? ", tool paths" : ""),
+      {{"font-size", "14"}, {"font-weight", "bold"}, {"fill", kInk}});
+  draw_reach(svg, instance, f);
+  draw_axes(svg, f);
+  draw_arms_at_home(svg, instance, f);
+  // Which arm serves each task in the plan, and its step number.
+  std::vector<int> served(static_cast<std::size_t>(instance.num_tasks()), -1);
+  std::vector<int> step_of(served.size(), 0);
+  if (plan)
+    for (int a = 0; a < std::min(plan->arms(), instance.num_arms()); ++a)
+      for (std::size_t k = 0; k < plan->tasks[a].size(); ++k) {
+        const int t = plan->tasks[a][k];
+        if (t < 0 || t >= instance.num_tasks()) continue;
+        served[static_cast<std::size_t>(t)] = a;
+        step_of[static_cast<std::size_t>(t)] = static_cast<int>(k) + 1;
+      }
+
+  draw_tool_paths(svg, instance, plan, f);
+  draw_tasks(svg, instance, served, step_of, f);
   std::vector<LegendEntry> entries;
   for (int a = 0; a < instance.num_arms(); ++a)
     entries.push_back(
