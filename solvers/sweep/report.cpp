@@ -188,9 +188,12 @@ std::string csv_number(const std::optional<double>& v) {
 
 }  // namespace
 
-Report build_report(const std::string& dir, const Sweep& sweep, const ReportOptions& options) {
-  Report rep;
-  rep.name = sweep.name;
+namespace {
+
+// Every job's record (a missing or invalid one listed as missing), each solve's plan checked
+// again when asked; the commits the records name.
+void read_runs(Report& rep, const std::string& dir, const Sweep& sweep,
+               const ReportOptions& options) {
   PlanChecker checker(dir, sweep);
   std::set<std::string> commits;
   for (const Job& job : sweep.jobs) {
@@ -207,7 +210,11 @@ Report build_report(const std::string& dir, const Sweep& sweep, const ReportOpti
     if (!rep.runs.back().commit.empty()) commits.insert(rep.runs.back().commit);
   }
   rep.commits.assign(commits.begin(), commits.end());
+}
 
+// Refuses a report in which a proven bound exceeds a value found on the same cell: a bound
+// that is no bound.
+void check_bounds(const Report& rep, const std::string& dir, const Sweep& sweep) {
   // Every proven bound against every upper value (makespan, relaxation tours) found on the same
   // cell, by fingerprint: the sweep's instances, and the cells that layout runs wrote.
   struct Fact {
@@ -256,7 +263,10 @@ Report build_report(const std::string& dir, const Sweep& sweep, const ReportOpti
                        std::string(buf) + " of " + row.instance + ": a bound that is no bound");
     }
   }
-  // Per instance: the best bound and makespan of its solve and bound runs.
+}
+
+// Per instance: the best bound and makespan of its solve and bound runs.
+void summarize_instances(Report& rep, const Sweep& sweep) {
   for (std::size_t i = 0; i < sweep.instances.size(); ++i) {
     InstanceSummary s;
     s.name = sweep.instances[i].name;
@@ -271,101 +281,114 @@ Report build_report(const std::string& dir, const Sweep& sweep, const ReportOpti
     }
     rep.instances.push_back(s);
   }
+}
 
-  for (std::size_t i = 0; i < sweep.instances.size(); ++i) {
-    const InstanceSummary& is = rep.instances[i];
-    for (const SweepMethod& m : sweep.methods) {
-      MethodSummary ms;
-      ms.instance = is.name;
-      ms.method = m.name;
-      ms.kind = m.kind;
-      std::vector<double> values, uppers, gaps, reach, walls, todays, reductions, lowers;
-      std::vector<double> feasibles;
-      std::vector<double> upper_at, lower_at, first_at;
-      std::vector<std::pair<std::string, int>> status_counts;
-      for (const RunRow& row : rep.runs) {
-        if (row.instance != is.name || row.method != m.name) continue;
-        ++ms.runs;
-        walls.push_back(row.wall);
-        auto sc = std::find_if(status_counts.begin(), status_counts.end(),
-                               [&row](const auto& c) { return c.first == row.status; });
-        if (sc == status_counts.end())
-          status_counts.emplace_back(row.status, 1);
-        else
-          ++sc->second;
-        if (row.status == "interrupted") ++ms.interrupted;
-        if (row.status == "error") {
-          ++ms.errors;
-          continue;
-        }
-        const std::optional<double> v = m.kind == RunKind::Bound ? row.lower_bound : row.makespan;
-        if (v) values.push_back(*v);
-        if (row.upper_bound) uppers.push_back(*row.upper_bound);
-        if (m.kind == RunKind::Bound && !row.history.empty())
-          upper_at.push_back(row.history.front().first);
-        if (m.kind == RunKind::Bound && row.lower_seconds) lower_at.push_back(*row.lower_seconds);
-        if (m.kind == RunKind::Solve && !row.history.empty())
-          first_at.push_back(row.history.front().first);
-        if (m.kind == RunKind::Solve && row.makespan && is.best_lower && *is.best_lower > 0)
-          gaps.push_back((*row.makespan - *is.best_lower) / *is.best_lower);
-        if (m.kind == RunKind::Layout && row.makespan && row.lower_bound && *row.lower_bound > 0)
-          gaps.push_back((*row.makespan - *row.lower_bound) / *row.lower_bound);
-        if (m.kind == RunKind::Layout && row.lower_bound) lowers.push_back(*row.lower_bound);
-        if (m.kind == RunKind::Layout && row.feasible) feasibles.push_back(*row.feasible);
-        if (m.kind == RunKind::Layout && row.today_makespan && row.makespan) {
-          todays.push_back(*row.today_makespan);
-          reductions.push_back(1.0 - *row.makespan / *row.today_makespan);
-        }
-        if (m.kind == RunKind::Solve && is.best_makespan)
-          for (const auto& [t, value] : row.history)
-            if (value <= 1.01 * *is.best_makespan) {
-              reach.push_back(t);
-              break;
-            }
-      }
-      if (ms.runs == 0) continue;
-      for (const auto& [status, count] : status_counts) {
-        if (!ms.statuses.empty()) ms.statuses += ", ";
-        ms.statuses += status_counts.size() == 1 ? status : std::to_string(count) + " " + status;
-      }
-      if (!values.empty()) {
-        ms.mean = mean(values);
-        const auto [lo, hi] = std::minmax_element(values.begin(), values.end());
-        ms.best = m.kind == RunKind::Bound ? *hi : *lo;
-        ms.worst = m.kind == RunKind::Bound ? *lo : *hi;
-      }
-      if (!lowers.empty()) ms.lower_mean = mean(lowers);
-      if (!feasibles.empty()) ms.feasible_mean = mean(feasibles);
-      if (!todays.empty()) {
-        ms.today_mean = mean(todays);
-        ms.reduction_mean = mean(reductions);
-        ms.reduction_best = *std::max_element(reductions.begin(), reductions.end());
-        ms.reduction_worst = *std::min_element(reductions.begin(), reductions.end());
-      }
-      if (!uppers.empty()) {
-        ms.mean_upper = mean(uppers);
-        ms.best_upper = *std::min_element(uppers.begin(), uppers.end());
-        ms.worst_upper = *std::max_element(uppers.begin(), uppers.end());
-      }
-      if (!upper_at.empty()) ms.upper_at = mean(upper_at);
-      if (!first_at.empty()) ms.first_at = mean(first_at);
-      if (!lower_at.empty()) ms.lower_at = mean(lower_at);
-      ms.best_known = sweep.instances[i].best_known;
-      ms.best_known_source = sweep.instances[i].best_known_source;
-      if (!gaps.empty()) {
-        ms.gap_mean = mean(gaps);
-        ms.gap_best = *std::min_element(gaps.begin(), gaps.end());
-        ms.gap_worst = *std::max_element(gaps.begin(), gaps.end());
-      }
-      // As `duet bound` reports it: (UB - LB) / UB.
-      if (m.kind == RunKind::Bound && ms.best && ms.best_upper && *ms.best_upper > 0)
-        ms.gap_best = (*ms.best_upper - *ms.best) / *ms.best_upper;
-      ms.reached_1pct = static_cast<int>(reach.size());
-      if (!reach.empty()) ms.time_to_1pct = mean(reach);
-      ms.mean_wall = mean(walls);
-      rep.summary.push_back(ms);
+// The summary of one method's runs on one instance (none when it has no run).
+std::optional<MethodSummary> summarize(const Report& rep, const Sweep& sweep, std::size_t i,
+                                       const SweepMethod& m) {
+  const InstanceSummary& is = rep.instances[i];
+  MethodSummary ms;
+  ms.instance = is.name;
+  ms.method = m.name;
+  ms.kind = m.kind;
+  std::vector<double> values, uppers, gaps, reach, walls, todays, reductions, lowers;
+  std::vector<double> feasibles;
+  std::vector<double> upper_at, lower_at, first_at;
+  std::vector<std::pair<std::string, int>> status_counts;
+  for (const RunRow& row : rep.runs) {
+    if (row.instance != is.name || row.method != m.name) continue;
+    ++ms.runs;
+    walls.push_back(row.wall);
+    auto sc = std::find_if(status_counts.begin(), status_counts.end(),
+                           [&row](const auto& c) { return c.first == row.status; });
+    if (sc == status_counts.end())
+      status_counts.emplace_back(row.status, 1);
+    else
+      ++sc->second;
+    if (row.status == "interrupted") ++ms.interrupted;
+    if (row.status == "error") {
+      ++ms.errors;
+      continue;
     }
+    const std::optional<double> v = m.kind == RunKind::Bound ? row.lower_bound : row.makespan;
+    if (v) values.push_back(*v);
+    if (row.upper_bound) uppers.push_back(*row.upper_bound);
+    if (m.kind == RunKind::Bound && !row.history.empty())
+      upper_at.push_back(row.history.front().first);
+    if (m.kind == RunKind::Bound && row.lower_seconds) lower_at.push_back(*row.lower_seconds);
+    if (m.kind == RunKind::Solve && !row.history.empty())
+      first_at.push_back(row.history.front().first);
+    if (m.kind == RunKind::Solve && row.makespan && is.best_lower && *is.best_lower > 0)
+      gaps.push_back((*row.makespan - *is.best_lower) / *is.best_lower);
+    if (m.kind == RunKind::Layout && row.makespan && row.lower_bound && *row.lower_bound > 0)
+      gaps.push_back((*row.makespan - *row.lower_bound) / *row.lower_bound);
+    if (m.kind == RunKind::Layout && row.lower_bound) lowers.push_back(*row.lower_bound);
+    if (m.kind == RunKind::Layout && row.feasible) feasibles.push_back(*row.feasible);
+    if (m.kind == RunKind::Layout && row.today_makespan && row.makespan) {
+      todays.push_back(*row.today_makespan);
+      reductions.push_back(1.0 - *row.makespan / *row.today_makespan);
+    }
+    if (m.kind == RunKind::Solve && is.best_makespan)
+      for (const auto& [t, value] : row.history)
+        if (value <= 1.01 * *is.best_makespan) {
+          reach.push_back(t);
+          break;
+        }
   }
+  if (ms.runs == 0) return std::nullopt;
+  for (const auto& [status, count] : status_counts) {
+    if (!ms.statuses.empty()) ms.statuses += ", ";
+    ms.statuses += status_counts.size() == 1 ? status : std::to_string(count) + " " + status;
+  }
+  if (!values.empty()) {
+    ms.mean = mean(values);
+    const auto [lo, hi] = std::minmax_element(values.begin(), values.end());
+    ms.best = m.kind == RunKind::Bound ? *hi : *lo;
+    ms.worst = m.kind == RunKind::Bound ? *lo : *hi;
+  }
+  if (!lowers.empty()) ms.lower_mean = mean(lowers);
+  if (!feasibles.empty()) ms.feasible_mean = mean(feasibles);
+  if (!todays.empty()) {
+    ms.today_mean = mean(todays);
+    ms.reduction_mean = mean(reductions);
+    ms.reduction_best = *std::max_element(reductions.begin(), reductions.end());
+    ms.reduction_worst = *std::min_element(reductions.begin(), reductions.end());
+  }
+  if (!uppers.empty()) {
+    ms.mean_upper = mean(uppers);
+    ms.best_upper = *std::min_element(uppers.begin(), uppers.end());
+    ms.worst_upper = *std::max_element(uppers.begin(), uppers.end());
+  }
+  if (!upper_at.empty()) ms.upper_at = mean(upper_at);
+  if (!first_at.empty()) ms.first_at = mean(first_at);
+  if (!lower_at.empty()) ms.lower_at = mean(lower_at);
+  ms.best_known = sweep.instances[i].best_known;
+  ms.best_known_source = sweep.instances[i].best_known_source;
+  if (!gaps.empty()) {
+    ms.gap_mean = mean(gaps);
+    ms.gap_best = *std::min_element(gaps.begin(), gaps.end());
+    ms.gap_worst = *std::max_element(gaps.begin(), gaps.end());
+  }
+  // As `duet bound` reports it: (UB - LB) / UB.
+  if (m.kind == RunKind::Bound && ms.best && ms.best_upper && *ms.best_upper > 0)
+    ms.gap_best = (*ms.best_upper - *ms.best) / *ms.best_upper;
+  ms.reached_1pct = static_cast<int>(reach.size());
+  if (!reach.empty()) ms.time_to_1pct = mean(reach);
+  ms.mean_wall = mean(walls);
+  return ms;
+}
+
+}  // namespace
+
+Report build_report(const std::string& dir, const Sweep& sweep, const ReportOptions& options) {
+  Report rep;
+  rep.name = sweep.name;
+  read_runs(rep, dir, sweep, options);
+  check_bounds(rep, dir, sweep);
+  summarize_instances(rep, sweep);
+  for (std::size_t i = 0; i < sweep.instances.size(); ++i)
+    for (const SweepMethod& m : sweep.methods)
+      if (auto ms = summarize(rep, sweep, i, m)) rep.summary.push_back(std::move(*ms));
   return rep;
 }
 
