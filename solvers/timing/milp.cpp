@@ -48,15 +48,35 @@ struct ChainsMilpResult {
   std::vector<std::vector<double>> start;  // CBC's start times per chain
 };
 
-ChainsMilpResult solve_chains_milp(const std::vector<const std::vector<double>*>& chains,
-                                   const std::vector<PairDisjunctions>& pairs, double H,
-                                   const TimingMilpOptions& options) {
-  // The limit counts from here, the model's construction included.
-  const Termination& stop = options.stop;
+// The MILP of K chains in CoinUtils' compressed row form: start-time columns chain by chain,
+// then the makespan, then one binary per disjunction; rows appended as they are made (one
+// matrix at the end: appending to a CoinPackedMatrix row by row copies it every time, and
+// 45 000 rows took over a minute).
+struct ChainsModel {
+  std::vector<int> col_base;  // chain k's op i is column col_base[k] + i - 1
+  int col_c = 0;              // the makespan's column
+  std::vector<double> lb, ub, obj;
+  std::vector<CoinBigIndex> row_start{0};
+  std::vector<int> row_index;
+  std::vector<double> row_value, row_lb, row_ub;
+  std::vector<int> binaries;
+  void add_row(const std::vector<int>& idx, const std::vector<double>& val, double hi) {
+    row_index.insert(row_index.end(), idx.begin(), idx.end());
+    row_value.insert(row_value.end(), val.begin(), val.end());
+    row_start.push_back(static_cast<CoinBigIndex>(row_index.size()));
+    row_lb.push_back(-COIN_DBL_MAX);
+    row_ub.push_back(hi);
+  }
+};
+
+// The start-time and makespan columns with their bounds (header: s_i in [X_{i-1}, H - X_n +
+// X_{i-1}]), and the chain and makespan rows.
+ChainsModel chain_columns(const std::vector<const std::vector<double>*>& chains, double H) {
+  ChainsModel m;
   const std::size_t K = chains.size();
-  std::vector<int> col_base(K + 1, 0);  // chain k's op i is column col_base[k] + i - 1
+  m.col_base.assign(K + 1, 0);
   for (std::size_t k = 0; k < K; ++k)
-    col_base[k + 1] = col_base[k] + static_cast<int>(chains[k]->size());
+    m.col_base[k + 1] = m.col_base[k] + static_cast<int>(chains[k]->size());
   // X[k][i] = the sum of chain k's first i durations.
   std::vector<std::vector<double>> X(K);
   for (std::size_t k = 0; k < K; ++k) {
@@ -64,51 +84,52 @@ ChainsMilpResult solve_chains_milp(const std::vector<const std::vector<double>*>
     for (std::size_t i = 1; i <= chains[k]->size(); ++i)
       X[k][i] = X[k][i - 1] + (*chains[k])[i - 1];
   }
-  const int col_c = col_base[K];
-  std::vector<double> lb, ub, obj;
+  m.col_c = m.col_base[K];
   for (std::size_t k = 0; k < K; ++k) {
     const std::size_t n = chains[k]->size();
     for (std::size_t i = 1; i <= n; ++i) {
-      lb.push_back(X[k][i - 1]);
-      ub.push_back(H - X[k][n] + X[k][i - 1]);
+      m.lb.push_back(X[k][i - 1]);
+      m.ub.push_back(H - X[k][n] + X[k][i - 1]);
     }
   }
   double longest = 0.0;
   for (std::size_t k = 0; k < K; ++k) longest = std::max(longest, X[k].back());
-  lb.push_back(longest);
-  ub.push_back(H);
-  obj.assign(lb.size(), 0.0);
-  obj[static_cast<std::size_t>(col_c)] = 1.0;
+  m.lb.push_back(longest);
+  m.ub.push_back(H);
+  m.obj.assign(m.lb.size(), 0.0);
+  m.obj[static_cast<std::size_t>(m.col_c)] = 1.0;
+  // Chains, then makespan.
+  for (std::size_t k = 0; k < K; ++k) {
+    const int b = m.col_base[k], n = static_cast<int>(chains[k]->size());
+    for (int i = 1; i < n; ++i)  // s_i - s_{i+1} <= -a_i
+      m.add_row({b + i, b + i - 1}, {-1.0, 1.0}, -(*chains[k])[static_cast<std::size_t>(i - 1)]);
+  }
+  for (std::size_t k = 0; k < K; ++k) {
+    const int b = m.col_base[k], n = static_cast<int>(chains[k]->size());
+    if (n > 0)
+      m.add_row({b + n - 1, m.col_c}, {1.0, -1.0}, -(*chains[k])[static_cast<std::size_t>(n - 1)]);
+  }
+  return m;
+}
 
-  // Rows in compressed form, made into one matrix at the end: appending to a CoinPackedMatrix
-  // row by row copies it every time (quadratic: 45 000 rows took over a minute).
-  std::vector<CoinBigIndex> row_start{0};
-  std::vector<int> row_index;
-  std::vector<double> row_value;
-  std::vector<double> row_lb, row_ub;
-  const double inf = COIN_DBL_MAX;
-  auto add_row = [&](const std::vector<int>& idx, const std::vector<double>& val, double hi) {
-    row_index.insert(row_index.end(), idx.begin(), idx.end());
-    row_value.insert(row_value.end(), val.begin(), val.end());
-    row_start.push_back(static_cast<CoinBigIndex>(row_index.size()));
-    row_lb.push_back(-inf);
-    row_ub.push_back(hi);
-  };
+// One binary and two big-M rows per disjunction of every pair (none where the bounds decide
+// it); false when some disjunction has no possible alternative (the problem is infeasible).
+bool add_disjunctions(ChainsModel& m, const std::vector<PairDisjunctions>& pairs) {
   const PairDisjunctions* pair = nullptr;  // the pair whose disjunctions are being added
   auto col_of = [&](const TimedEvent& e) {
     return e.kind == TimedEvent::Kind::StartA
-               ? col_base[static_cast<std::size_t>(pair->k)] + e.op - 1
+               ? m.col_base[static_cast<std::size_t>(pair->k)] + e.op - 1
                : (e.kind == TimedEvent::Kind::StartB
-                      ? col_base[static_cast<std::size_t>(pair->l)] + e.op - 1
+                      ? m.col_base[static_cast<std::size_t>(pair->l)] + e.op - 1
                       : -1);
   };
   auto lo_of = [&](const TimedEvent& e) {
     const int c = col_of(e);
-    return (c < 0 ? 0.0 : lb[static_cast<std::size_t>(c)]) + e.offset;
+    return (c < 0 ? 0.0 : m.lb[static_cast<std::size_t>(c)]) + e.offset;
   };
   auto hi_of = [&](const TimedEvent& e) {
     const int c = col_of(e);
-    return (c < 0 ? 0.0 : ub[static_cast<std::size_t>(c)]) + e.offset;
+    return (c < 0 ? 0.0 : m.ub[static_cast<std::size_t>(c)]) + e.offset;
   };
   // (lhs) - (rhs) <= big * (sign ? z : 1 - z), written with the variables on the left.
   auto add_side = [&](const TimedDisjunct& d, int zcol, double big, bool z_relaxes) {
@@ -127,21 +148,8 @@ ChainsMilpResult solve_chains_milp(const std::vector<const std::vector<double>*>
       val.push_back(z_relaxes ? -big : big);
       if (!z_relaxes) hi += big;
     }
-    add_row(idx, val, hi);
+    m.add_row(idx, val, hi);
   };
-  // Chains, then makespan.
-  for (std::size_t k = 0; k < K; ++k) {
-    const int b = col_base[k], n = static_cast<int>(chains[k]->size());
-    for (int i = 1; i < n; ++i)  // s_i - s_{i+1} <= -a_i
-      add_row({b + i, b + i - 1}, {-1.0, 1.0}, -(*chains[k])[static_cast<std::size_t>(i - 1)]);
-  }
-  for (std::size_t k = 0; k < K; ++k) {
-    const int b = col_base[k], n = static_cast<int>(chains[k]->size());
-    if (n > 0)
-      add_row({b + n - 1, col_c}, {1.0, -1.0}, -(*chains[k])[static_cast<std::size_t>(n - 1)]);
-  }
-  std::vector<int> binaries;
-  bool infeasible = false;
   for (const PairDisjunctions& pd : pairs) {
     pair = &pd;
     for (const auto& d : timed_disjunctions(*pd.problem)) {
@@ -151,8 +159,7 @@ ChainsMilpResult solve_chains_milp(const std::vector<const std::vector<double>*>
       const bool triv2 = !imp2 && d.second.rhs.kind == TimedEvent::Kind::Infinite;
       if (triv1 || triv2) continue;
       if (imp1 && imp2) {
-        infeasible = true;
-        break;
+        return false;
       }
       if (imp1) {
         add_side(d.second, -1, 0.0, true);
@@ -166,30 +173,35 @@ ChainsMilpResult solve_chains_milp(const std::vector<const std::vector<double>*>
       const double m1 = hi_of(d.first.lhs) - lo_of(d.first.rhs);
       const double m2 = hi_of(d.second.lhs) - lo_of(d.second.rhs);
       if (m1 <= 0 || m2 <= 0) continue;  // one alternative holds for every schedule in the bounds
-      const int z = static_cast<int>(lb.size());
-      lb.push_back(0.0);
-      ub.push_back(1.0);
-      obj.push_back(0.0);
-      binaries.push_back(z);
+      const int z = static_cast<int>(m.lb.size());
+      m.lb.push_back(0.0);
+      m.ub.push_back(1.0);
+      m.obj.push_back(0.0);
+      m.binaries.push_back(z);
       add_side(d.first, z, m1, true);    // z = 1 relaxes the first alternative
       add_side(d.second, z, m2, false);  // z = 0 relaxes the second
     }
-    if (infeasible) break;
   }
+  return true;
+}
+
+// CBC on the model, under the options' stop condition.
+ChainsMilpResult solve_model(const ChainsModel& m, const TimingMilpOptions& options) {
+  const Termination& stop = options.stop;
   ChainsMilpResult out;
-  if (infeasible) return out;
   std::vector<int> row_length;
-  for (std::size_t r = 0; r + 1 < row_start.size(); ++r)
-    row_length.push_back(static_cast<int>(row_start[r + 1] - row_start[r]));
-  const CoinPackedMatrix rows(false, static_cast<int>(lb.size()), static_cast<int>(row_lb.size()),
-                              static_cast<CoinBigIndex>(row_index.size()), row_value.data(),
-                              row_index.data(), row_start.data(), row_length.data());
+  for (std::size_t r = 0; r + 1 < m.row_start.size(); ++r)
+    row_length.push_back(static_cast<int>(m.row_start[r + 1] - m.row_start[r]));
+  const CoinPackedMatrix rows(false, static_cast<int>(m.lb.size()),
+                              static_cast<int>(m.row_lb.size()),
+                              static_cast<CoinBigIndex>(m.row_index.size()), m.row_value.data(),
+                              m.row_index.data(), m.row_start.data(), row_length.data());
 
   OsiClpSolverInterface si;
   si.messageHandler()->setLogLevel(0);
   si.getModelPtr()->messageHandler()->setLogLevel(0);
-  si.loadProblem(rows, lb.data(), ub.data(), obj.data(), row_lb.data(), row_ub.data());
-  for (int z : binaries) si.setInteger(z);
+  si.loadProblem(rows, m.lb.data(), m.ub.data(), m.obj.data(), m.row_lb.data(), m.row_ub.data());
+  for (int z : m.binaries) si.setInteger(z);
   // CLP polls the limit at every simplex iteration (the root LP of a large problem runs for
   // minutes), CBC at every event; without both, CBC overran a 0.3 s limit by minutes.
   limit_clp(si, stop);
@@ -216,9 +228,17 @@ ChainsMilpResult solve_chains_milp(const std::vector<const std::vector<double>*>
     out.status = SolveStatus::TimeLimit;
   if (!sol) return out;
   out.has_solution = true;
-  for (std::size_t k = 0; k < K; ++k)
-    out.start.emplace_back(sol + col_base[k], sol + col_base[k + 1]);
+  for (std::size_t k = 0; k + 1 < m.col_base.size(); ++k)
+    out.start.emplace_back(sol + m.col_base[k], sol + m.col_base[k + 1]);
   return out;
+}
+
+ChainsMilpResult solve_chains_milp(const std::vector<const std::vector<double>*>& chains,
+                                   const std::vector<PairDisjunctions>& pairs, double H,
+                                   const TimingMilpOptions& options) {
+  ChainsModel m = chain_columns(chains, H);
+  if (!add_disjunctions(m, pairs)) return {};  // infeasible
+  return solve_model(m, options);
 }
 
 double chain_end(const std::vector<double>& start, const std::vector<double>& durations) {
