@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <chrono>
 #include <exception>
+#include <functional>
 #include <optional>
 #include <string>
 #include <thread>
@@ -16,6 +17,61 @@
 #include "solvers/bounds/lower_bounds.hpp"
 
 namespace duet {
+namespace {
+
+struct HeuristicRun {
+  HeuristicResult result;
+  double found_at = 0.0;  // seconds since the bound's start when its best tours were found
+};
+
+// The heuristic's `options.heuristic_runs` runs, `threads` at a time, each stopped by its
+// iteration count (deterministic) or `stop`; a run after the first is skipped once `stop` has
+// fired. `elapsed` gives the seconds since the bound's start. In run order.
+std::vector<std::optional<HeuristicRun>> heuristic_runs(const RoutingProblem& p,
+                                                        const BoundOptions& options, double target,
+                                                        const Termination& stop,
+                                                        const std::function<double()>& elapsed) {
+  const int runs = std::max(1, options.heuristic_runs);
+  std::vector<std::optional<HeuristicRun>> results(static_cast<std::size_t>(runs));
+  auto run_one = [&](int run) {
+    if (run > 0 && stop.should_stop()) return;
+    HeuristicOptions ho;
+    ho.seed = derive_seed(options.seed, "run " + std::to_string(run));
+    ho.iterations = options.heuristic_iterations;
+    ho.target = target;
+    const double run_start = elapsed();
+    HeuristicResult h = solve_heuristic(p, ho, stop);
+    const double at = run_start + h.seconds_to_best;
+    results[static_cast<std::size_t>(run)] = HeuristicRun{std::move(h), at};
+  };
+  const int threads = std::clamp(options.threads, 1, runs);
+  if (threads == 1) {
+    for (int run = 0; run < runs; ++run) run_one(run);
+    return results;
+  }
+  // An exception in a thread (out of memory, say) is passed on, as the serial path would.
+  std::vector<std::exception_ptr> errors(static_cast<std::size_t>(threads));
+  std::vector<std::thread> pool;
+  try {
+    for (int t = 0; t < threads; ++t)
+      pool.emplace_back([&, t] {
+        try {
+          for (int run = t; run < runs; run += threads) run_one(run);
+        } catch (...) {
+          errors[static_cast<std::size_t>(t)] = std::current_exception();
+        }
+      });
+  } catch (...) {  // a thread could not be started: the others finish first
+    for (auto& th : pool) th.join();
+    throw;
+  }
+  for (auto& th : pool) th.join();
+  for (const auto& e : errors)
+    if (e) std::rethrow_exception(e);
+  return results;
+}
+
+}  // namespace
 
 BoundReport compute_bounds(const RoutingProblem& p, const BoundOptions& options,
                            const Termination& stop) {
@@ -38,54 +94,15 @@ BoundReport compute_bounds(const RoutingProblem& p, const BoundOptions& options,
   // The LP's formulation makes a few such passes, its first allocations not interruptible, so
   // without about five passes' time left it could only overrun the limit.
   const double pass = std::chrono::duration<double>(Clock::now() - round_trip_start).count();
-  const int runs = std::max(1, options.heuristic_runs);
-  std::vector<std::optional<HeuristicResult>> results(static_cast<std::size_t>(runs));
-  std::vector<double> found_at(static_cast<std::size_t>(runs), 0.0);
-  auto run_one = [&](int run) {
-    if (run > 0 && heuristic_stop.should_stop()) return;
-    HeuristicOptions ho;
-    ho.seed = derive_seed(options.seed, "run " + std::to_string(run));
-    ho.iterations = options.heuristic_iterations;
-    ho.target = round_trip;
-    const double run_start = elapsed();
-    results[static_cast<std::size_t>(run)] = solve_heuristic(p, ho, heuristic_stop);
-    found_at[static_cast<std::size_t>(run)] =
-        run_start + results[static_cast<std::size_t>(run)]->seconds_to_best;
-  };
-  const int threads = std::clamp(options.threads, 1, runs);
-  if (threads == 1) {
-    for (int run = 0; run < runs; ++run) run_one(run);
-  } else {
-    // An exception in a thread (out of memory, say) is passed on, as the serial path would.
-    std::vector<std::exception_ptr> errors(static_cast<std::size_t>(threads));
-    std::vector<std::thread> pool;
-    try {
-      for (int t = 0; t < threads; ++t)
-        pool.emplace_back([&, t] {
-          try {
-            for (int run = t; run < runs; run += threads) run_one(run);
-          } catch (...) {
-            errors[static_cast<std::size_t>(t)] = std::current_exception();
-          }
-        });
-    } catch (...) {  // a thread could not be started: the others finish first
-      for (auto& th : pool) th.join();
-      throw;
-    }
-    for (auto& th : pool) th.join();
-    for (const auto& e : errors)
-      if (e) std::rethrow_exception(e);
-  }
   bool have = false;
-  for (std::size_t run = 0; run < results.size(); ++run) {
-    const auto& h = results[run];
-    if (!h || (have && !(h->evaluation.makespan < rep.upper_bound))) continue;
+  for (const auto& run : heuristic_runs(p, options, round_trip, heuristic_stop, elapsed)) {
+    if (!run || (have && !(run->result.evaluation.makespan < rep.upper_bound))) continue;
     have = true;
-    rep.upper_bound = h->evaluation.makespan;
-    rep.tours = h->solution;
-    rep.evaluation = h->evaluation;
+    rep.upper_bound = run->result.evaluation.makespan;
+    rep.tours = run->result.solution;
+    rep.evaluation = run->result.evaluation;
     rep.upper_method = "heuristic";
-    rep.upper_seconds = found_at[run];
+    rep.upper_seconds = run->found_at;
   }
 
   auto offer = [&](const std::string& method, double value) {
