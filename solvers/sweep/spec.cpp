@@ -164,6 +164,83 @@ struct Materialized {
   std::string text;  // the file to write under DIR
 };
 
+// A TSPLIB entry: one instance per fleet size ("vehicles": a number, a list or a range).
+std::vector<Materialized> tsplib_instances(const json& entry, const std::string& field,
+                                           const std::string& base_dir) {
+  std::vector<Materialized> out;
+  const std::string path = resolve(string_field(entry["tsplib"], field + ".tsplib"), base_dir);
+  const std::string text = read_text_file(path);
+  const TsplibInstance tsp = parse_tsplib(text, path);
+  std::vector<std::uint64_t> fleet{2};
+  if (entry.contains("vehicles")) {
+    if (!entry["vehicles"].is_number_unsigned() && !entry["vehicles"].is_string() &&
+        !entry["vehicles"].is_array())
+      throw InputError(field + ".vehicles",
+                       "expected a number of vehicles, a list or a range \"2..5\"");
+    fleet = seeds_from_json(entry["vehicles"], field + ".vehicles");
+  }
+  for (std::uint64_t v : fleet) {
+    if (v < 1 || v > 1000) throw InputError(field + ".vehicles", "expected 1 to 1000 vehicles");
+    const int vehicles = static_cast<int>(v);
+    Materialized m;
+    m.text = text;
+    m.instance = {tsp.name + "-m" + std::to_string(vehicles),
+                  path,
+                  "",
+                  true,
+                  vehicles,
+                  tsplib_fingerprint(text, vehicles),
+                  static_cast<int>(tsp.x.size()) - 1,
+                  std::nullopt,
+                  {}};
+    out.push_back(std::move(m));
+  }
+  return out;
+}
+
+// The entry's "best_known": a number for one instance; for a TSPLIB fleet range, an object by
+// fleet size.
+void set_best_known(std::vector<Materialized>& out, const json& entry, const std::string& field) {
+  // A number for one instance; for a TSPLIB fleet range, an object by fleet size.
+  const json& bk = entry["best_known"];
+  // A value is a number, or {"value": number, "source": "literature"} (its provenance).
+  auto set = [&](SweepInstance& si, const json& v, const std::string& f) {
+    const json* number = &v;
+    if (v.is_object() && v.contains("value")) {
+      check_keys(v, f, {"value", "source"});
+      number = &v["value"];
+      if (v.contains("source")) {
+        if (!v["source"].is_string() || v["source"].get<std::string>().empty() ||
+            v["source"].get<std::string>().size() > 40)
+          throw InputError(f + ".source", "expected a text of 1 to 40 bytes");
+        si.best_known_source = printable(v["source"].get<std::string>(), 40);
+      }
+    }
+    if (!number->is_number() || !std::isfinite(number->get<double>()) || number->get<double>() < 0)
+      throw InputError(number == &v ? f : f + ".value", "expected a finite makespan >= 0");
+    si.best_known = number->get<double>();
+  };
+  if (bk.is_object() && !bk.contains("value")) {
+    if (!entry.contains("tsplib"))
+      throw InputError(field + ".best_known", "an object applies to TSPLIB fleets only");
+    for (const auto& item : bk.items()) {
+      const std::string key = item.key();
+      const json& v = item.value();
+      auto it = std::find_if(out.begin(), out.end(), [&](const Materialized& m) {
+        return std::to_string(m.instance.vehicles) == key;
+      });
+      if (it == out.end())
+        throw InputError(field + ".best_known." + printable(key, 20), "no such fleet size");
+      set(it->instance, v, field + ".best_known." + key);
+    }
+  } else {
+    if (out.size() != 1)
+      throw InputError(field + ".best_known",
+                       "a number for one instance; give an object by fleet size");
+    set(out[0].instance, bk, field + ".best_known");
+  }
+}
+
 std::vector<Materialized> instances_of(const json& entry, const std::string& field,
                                        const std::string& base_dir) {
   check_keys(entry, field, {"file", "generate", "tsplib", "vehicles", "name", "best_known"});
@@ -195,33 +272,7 @@ std::vector<Materialized> instances_of(const json& entry, const std::string& fie
       out.push_back(std::move(m));
     }
   } else {
-    const std::string path = resolve(string_field(entry["tsplib"], field + ".tsplib"), base_dir);
-    const std::string text = read_text_file(path);
-    const TsplibInstance tsp = parse_tsplib(text, path);
-    std::vector<std::uint64_t> fleet{2};
-    if (entry.contains("vehicles")) {
-      if (!entry["vehicles"].is_number_unsigned() && !entry["vehicles"].is_string() &&
-          !entry["vehicles"].is_array())
-        throw InputError(field + ".vehicles",
-                         "expected a number of vehicles, a list or a range \"2..5\"");
-      fleet = seeds_from_json(entry["vehicles"], field + ".vehicles");
-    }
-    for (std::uint64_t v : fleet) {
-      if (v < 1 || v > 1000) throw InputError(field + ".vehicles", "expected 1 to 1000 vehicles");
-      const int vehicles = static_cast<int>(v);
-      Materialized m;
-      m.text = text;
-      m.instance = {tsp.name + "-m" + std::to_string(vehicles),
-                    path,
-                    "",
-                    true,
-                    vehicles,
-                    tsplib_fingerprint(text, vehicles),
-                    static_cast<int>(tsp.x.size()) - 1,
-                    std::nullopt,
-                    {}};
-      out.push_back(std::move(m));
-    }
+    out = tsplib_instances(entry, field, base_dir);
   }
   if (entry.contains("name")) {
     if (out.size() != 1)
@@ -229,45 +280,7 @@ std::vector<Materialized> instances_of(const json& entry, const std::string& fie
                                             std::to_string(out.size()));
     out[0].instance.name = string_field(entry["name"], field + ".name");
   }
-  if (entry.contains("best_known")) {
-    // A number for one instance; for a TSPLIB fleet range, an object by fleet size.
-    const json& bk = entry["best_known"];
-    // A value is a number, or {"value": number, "source": "literature"} (its provenance).
-    auto set = [&](SweepInstance& si, const json& v, const std::string& f) {
-      const json* number = &v;
-      if (v.is_object() && v.contains("value")) {
-        check_keys(v, f, {"value", "source"});
-        number = &v["value"];
-        if (v.contains("source")) {
-          if (!v["source"].is_string() || v["source"].get<std::string>().empty() ||
-              v["source"].get<std::string>().size() > 40)
-            throw InputError(f + ".source", "expected a text of 1 to 40 bytes");
-          si.best_known_source = printable(v["source"].get<std::string>(), 40);
-        }
-      }
-      if (!number->is_number() || !std::isfinite(number->get<double>()) ||
-          number->get<double>() < 0)
-        throw InputError(number == &v ? f : f + ".value", "expected a finite makespan >= 0");
-      si.best_known = number->get<double>();
-    };
-    if (bk.is_object() && !bk.contains("value")) {
-      if (!entry.contains("tsplib"))
-        throw InputError(field + ".best_known", "an object applies to TSPLIB fleets only");
-      for (const auto& [key, v] : bk.items()) {
-        auto it = std::find_if(out.begin(), out.end(), [&](const Materialized& m) {
-          return std::to_string(m.instance.vehicles) == key;
-        });
-        if (it == out.end())
-          throw InputError(field + ".best_known." + printable(key, 20), "no such fleet size");
-        set(it->instance, v, field + ".best_known." + key);
-      }
-    } else {
-      if (out.size() != 1)
-        throw InputError(field + ".best_known",
-                         "a number for one instance; give an object by fleet size");
-      set(out[0].instance, bk, field + ".best_known");
-    }
-  }
+  if (entry.contains("best_known")) set_best_known(out, entry, field);
   return out;
 }
 
