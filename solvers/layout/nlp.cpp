@@ -60,16 +60,28 @@ FixedSequenceNlp::FixedSequenceNlp(const Instance& today, const LayoutSpace& spa
   incumbent_scaled_ = scaled(incumbent);
   const Placement p = space.placement(incumbent);
 
+  build_nodes(tours, p);
+  x_lo_.assign(n_, 0.0);
+  x_hi_.assign(n_, kInf);
+  for (int k = 0; k < layout_size_; ++k) {
+    x_lo_[k] = half_[k] > 0.0 ? -1.0 : 0.0;
+    x_hi_[k] = half_[k] > 0.0 ? 1.0 : 0.0;
+  }
+
+  build_rows();
+}
+
+void FixedSequenceNlp::build_nodes(const std::vector<std::vector<int>>& tours, const Placement& p) {
   nodes_.assign(kLayoutArms, {});
   work_.assign(kLayoutArms, 0.0);
   int t_index = layout_size_ + 1;  // after the layout and z
   for (int a = 0; a < kLayoutArms; ++a) {
-    const ArmModel& arm = today.arm(a);
+    const ArmModel& arm = today_->arm(a);
     nodes_[a].push_back(Node{});  // home: q1 = given home q1 + mount, q2 as given
     for (int task : tours[a]) {
       Node node;
       node.task = task;
-      const Vec2 d = p.task_point(today.tasks()[task].point) - p.base[a];
+      const Vec2 d = p.task_point(today_->tasks()[task].point) - p.base[a];
       const double l1 = arm.link1.value(), l2 = arm.link2.value();
       const double c2 =
           std::clamp((d.squaredNorm() - l1 * l1 - l2 * l2) / (2.0 * l1 * l2), -1.0, 1.0);
@@ -79,22 +91,16 @@ FixedSequenceNlp::FixedSequenceNlp(const Instance& today, const LayoutSpace& spa
       node.q1_ref = shift_into(node.raw1_ref, arm.limits[0].lo.value() + p.mount[a].value());
       node.q2_shift = shift_into(q2raw, arm.limits[1].lo.value()) - q2raw;
       nodes_[a].push_back(node);
-      work_[a] += today.tasks()[task].work.value();
+      work_[a] += today_->tasks()[task].work.value();
     }
     const int count = static_cast<int>(nodes_[a].size());
     if (count > 1)
       for (int v = 0; v < count; ++v) moves_.push_back(Move{a, v, (v + 1) % count, t_index++});
   }
   n_ = t_index;
+}
 
-  x_lo_.assign(n_, 0.0);
-  x_hi_.assign(n_, kInf);
-  for (int k = 0; k < layout_size_; ++k) {
-    x_lo_[k] = half_[k] > 0.0 ? -1.0 : 0.0;
-    x_hi_[k] = half_[k] > 0.0 ? 1.0 : 0.0;
-  }
-
-  // Rows and the Jacobian's pattern.
+void FixedSequenceNlp::build_rows() {
   auto layout_entries = [&](int row) {
     for (int k = 0; k < layout_size_; ++k) {
       jac_row_.push_back(row);
@@ -126,7 +132,7 @@ FixedSequenceNlp::FixedSequenceNlp(const Instance& today, const LayoutSpace& spa
   }
   rows_limits_ = row;
   for (int a = 0; a < kLayoutArms; ++a) {
-    const ArmModel& arm = today.arm(a);
+    const ArmModel& arm = today_->arm(a);
     for (std::size_t v = 1; v < nodes_[a].size(); ++v) {
       g_lo_.push_back(arm.limits[0].lo.value());  // q1 in the arm's own frame
       g_hi_.push_back(arm.limits[0].hi.value());
@@ -141,7 +147,7 @@ FixedSequenceNlp::FixedSequenceNlp(const Instance& today, const LayoutSpace& spa
       layout_entries(row++);
     }
   }
-  if (space.vary() == LayoutVary::Bases) {
+  if (space_->vary() == LayoutVary::Bases) {
     row_separation_ = row;
     // |b_A - b_B|^2 / separation^2 >= 1 + 1e-6: the discs must not touch (the instance's
     // check is strict).

@@ -59,6 +59,10 @@ class FixedSequenceNlp {
   [[nodiscard]] int z_index() const { return layout_size_; }
 
  private:
+  // The constructor's two stages: each arm's tour nodes at the incumbent placement (their
+  // reference angles) and the move variables; then the rows and the Jacobian's pattern.
+  void build_nodes(const std::vector<std::vector<int>>& tours, const Placement& p);
+  void build_rows();
   struct Node {  // a task on a tour, or home (task -1)
     int task = -1;
     // q1 = q1_ref + wrap(raw - raw_ref): the incumbent's multiple of 2 pi, kept.
