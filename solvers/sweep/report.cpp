@@ -392,110 +392,130 @@ Report build_report(const std::string& dir, const Sweep& sweep, const ReportOpti
   return rep;
 }
 
+namespace {
+
+const MethodSummary* find_summary(const Report& rep, const std::string& inst,
+                                  const std::string& method) {
+  for (const MethodSummary& m : rep.summary)
+    if (m.instance == inst && m.method == method) return &m;
+  return nullptr;
+}
+
+// The solve methods side by side: one row per instance, one column per method.
+void side_by_side_table(std::string& out, const Report& rep,
+                        const std::vector<std::string>& solve_methods) {
+  out +=
+      "Mean verified makespan over the seeds (s); LB: the best proven lower bound any run "
+      "found; gap: (best makespan - LB) / LB.\n\n";
+  std::vector<std::string> head{"instance"}, rule{"---"};
+  for (const auto& m : solve_methods) head.push_back(m);
+  for (const char* h : {"best", "LB", "gap"}) head.emplace_back(h);
+  rule.resize(head.size(), "---");
+  out += md_row(head) + md_row(rule);
+  for (const InstanceSummary& is : rep.instances) {
+    std::vector<std::string> cells{is.name};
+    for (const auto& m : solve_methods) {
+      const MethodSummary* s = find_summary(rep, is.name, m);
+      cells.push_back(s ? fmt(s->mean) : std::string("-"));
+    }
+    std::optional<double> gap;
+    if (is.best_makespan && is.best_lower && *is.best_lower > 0)
+      gap = (*is.best_makespan - *is.best_lower) / *is.best_lower;
+    cells.push_back(fmt(is.best_makespan));
+    cells.push_back(fmt(is.best_lower));
+    cells.push_back(pct(gap));
+    out += md_row(cells);
+  }
+}
+
+// Per solve method and instance: runs, makespans, gaps and times.
+void per_method_table(std::string& out, const Report& rep) {
+  out +=
+      "Per method: runs (interrupted, failed), makespans over the seeds, gap to the "
+      "instance's LB (mean, range), the mean times from the command's start to the first "
+      "verified plan and to within 1 % of the best makespan any run found (runs that got "
+      "there), mean wall time.\n\n"
+      "| instance | method | runs | mean | best | worst | gap (range) | first plan | "
+      "to within 1 % | wall |\n| --- | --- | --- | --- | --- | --- | --- | --- | --- | --- |\n";
+  for (const MethodSummary& m : rep.summary) {
+    if (m.kind != RunKind::Solve) continue;
+    const std::string runs_text = runs_cell(m);
+    const std::string gap = pct(m.gap_mean) + range_cell(m.gap_best, m.gap_worst);
+    std::string reach = secs(m.time_to_1pct);
+    if (m.reached_1pct < m.runs - m.errors)
+      reach.append(" (")
+          .append(std::to_string(m.reached_1pct))
+          .append(" of ")
+          .append(std::to_string(m.runs - m.errors))
+          .append(")");
+    out += md_row({m.instance, m.method, runs_text, fmt(m.mean), fmt(m.best), fmt(m.worst), gap,
+                   secs(m.first_at), reach, secs(m.mean_wall)});
+  }
+}
+
+void bounds_table(std::string& out, const Report& rep) {
+  out +=
+      "Bounds of the collision-free relaxation: the best proven lower bound and the best "
+      "upper bound (verified tours) over the seeds; gap (UB - LB) / UB, as `duet bound` reports "
+      "it; the mean LB and the worst UB over the seeds; when the final UB was found and the "
+      "final LB proven (means); the spec's best-known value, where it gives one, with its "
+      "source (the literature, duet's own runs or LKH-3).\n\n"
+      "| instance | method | runs | LB | UB | gap | status | mean LB | worst UB | UB found | "
+      "LB proven | best known | wall |\n"
+      "| --- | --- | --- | --- | --- | --- | --- | --- | --- | --- | --- | --- | --- |\n";
+  for (const MethodSummary& m : rep.summary) {
+    if (m.kind != RunKind::Bound) continue;
+    out += md_row({m.instance, m.method, std::to_string(m.runs), fmt(m.best), fmt(m.best_upper),
+                   pct(m.gap_best), m.statuses, fmt(m.mean), fmt(m.worst_upper), secs(m.upper_at),
+                   secs(m.lower_at), best_known_cell(m), secs(m.mean_wall)});
+  }
+}
+
+void layouts_table(std::string& out, const Report& rep) {
+  out +=
+      "Layout runs: today's cell and the written cell (verified makespans, means over the "
+      "seeds), the reduction 1 - new / today (mean, range), the written cell's own proven bound "
+      "and gap (mean), and how many of the global stage's evaluations were at feasible "
+      "layouts (mean, today's included).\n\n"
+      "| instance | method | runs | today | new | reduction (range) | new: LB | new: gap | "
+      "feasible | wall |\n| --- | --- | --- | --- | --- | --- | --- | --- | --- | --- |\n";
+  for (const MethodSummary& m : rep.summary) {
+    if (m.kind != RunKind::Layout) continue;
+    const std::string red = pct(m.reduction_mean) + range_cell(m.reduction_worst, m.reduction_best);
+    const std::string runs_text = runs_cell(m);
+    out += md_row({m.instance, m.method, runs_text, fmt(m.today_mean), fmt(m.mean), red,
+                   fmt(m.lower_mean), pct(m.gap_mean), fmt(m.feasible_mean, 0), secs(m.mean_wall)});
+  }
+}
+
+}  // namespace
+
 std::string markdown_report(const Report& rep, const MarkdownParts& parts) {
   std::string out;
   std::vector<std::string> solve_methods;
-  bool any_bound = false;
+  bool any_bound = false, any_layout = false;
   for (const MethodSummary& m : rep.summary) {
-    if (m.kind == RunKind::Bound) any_bound = true;
+    any_bound = any_bound || m.kind == RunKind::Bound;
+    any_layout = any_layout || m.kind == RunKind::Layout;
     if (m.kind == RunKind::Solve &&
         std::find(solve_methods.begin(), solve_methods.end(), m.method) == solve_methods.end())
       solve_methods.push_back(m.method);
   }
-  auto find = [&](const std::string& inst, const std::string& method) -> const MethodSummary* {
-    for (const MethodSummary& m : rep.summary)
-      if (m.instance == inst && m.method == method) return &m;
-    return nullptr;
-  };
   auto blank_line = [&out] {
     if (!out.empty()) out += "\n";
   };
-  if (!solve_methods.empty() && parts.side_by_side) {
-    out +=
-        "Mean verified makespan over the seeds (s); LB: the best proven lower bound any run "
-        "found; gap: (best makespan - LB) / LB.\n\n";
-    std::vector<std::string> head{"instance"}, rule{"---"};
-    for (const auto& m : solve_methods) head.push_back(m);
-    for (const char* h : {"best", "LB", "gap"}) head.emplace_back(h);
-    rule.resize(head.size(), "---");
-    out += md_row(head) + md_row(rule);
-    for (const InstanceSummary& is : rep.instances) {
-      std::vector<std::string> cells{is.name};
-      for (const auto& m : solve_methods) {
-        const MethodSummary* s = find(is.name, m);
-        cells.push_back(s ? fmt(s->mean) : std::string("-"));
-      }
-      std::optional<double> gap;
-      if (is.best_makespan && is.best_lower && *is.best_lower > 0)
-        gap = (*is.best_makespan - *is.best_lower) / *is.best_lower;
-      cells.push_back(fmt(is.best_makespan));
-      cells.push_back(fmt(is.best_lower));
-      cells.push_back(pct(gap));
-      out += md_row(cells);
-    }
-  }
+  if (!solve_methods.empty() && parts.side_by_side) side_by_side_table(out, rep, solve_methods);
   if (!solve_methods.empty() && parts.per_method) {
     blank_line();
-    out +=
-        "Per method: runs (interrupted, failed), makespans over the seeds, gap to the "
-        "instance's LB (mean, range), the mean times from the command's start to the first "
-        "verified plan and to within 1 % of the best makespan any run found (runs that got "
-        "there), mean wall time.\n\n"
-        "| instance | method | runs | mean | best | worst | gap (range) | first plan | "
-        "to within 1 % | wall |\n| --- | --- | --- | --- | --- | --- | --- | --- | --- | --- |\n";
-    for (const MethodSummary& m : rep.summary) {
-      if (m.kind != RunKind::Solve) continue;
-      const std::string runs_text = runs_cell(m);
-      const std::string gap = pct(m.gap_mean) + range_cell(m.gap_best, m.gap_worst);
-      std::string reach = secs(m.time_to_1pct);
-      if (m.reached_1pct < m.runs - m.errors)
-        reach.append(" (")
-            .append(std::to_string(m.reached_1pct))
-            .append(" of ")
-            .append(std::to_string(m.runs - m.errors))
-            .append(")");
-      out += md_row({m.instance, m.method, runs_text, fmt(m.mean), fmt(m.best), fmt(m.worst), gap,
-                     secs(m.first_at), reach, secs(m.mean_wall)});
-    }
+    per_method_table(out, rep);
   }
   if (any_bound && parts.bounds) {
     blank_line();
-    out +=
-        "Bounds of the collision-free relaxation: the best proven lower bound and the best "
-        "upper bound (verified tours) over the seeds; gap (UB - LB) / UB, as `duet bound` reports "
-        "it; the mean LB and the worst UB over the seeds; when the final UB was found and the "
-        "final LB proven (means); the spec's best-known value, where it gives one, with its "
-        "source (the literature, duet's own runs or LKH-3).\n\n"
-        "| instance | method | runs | LB | UB | gap | status | mean LB | worst UB | UB found | "
-        "LB proven | best known | wall |\n"
-        "| --- | --- | --- | --- | --- | --- | --- | --- | --- | --- | --- | --- | --- |\n";
-    for (const MethodSummary& m : rep.summary) {
-      if (m.kind != RunKind::Bound) continue;
-      out += md_row({m.instance, m.method, std::to_string(m.runs), fmt(m.best), fmt(m.best_upper),
-                     pct(m.gap_best), m.statuses, fmt(m.mean), fmt(m.worst_upper), secs(m.upper_at),
-                     secs(m.lower_at), best_known_cell(m), secs(m.mean_wall)});
-    }
+    bounds_table(out, rep);
   }
-  bool any_layout = false;
-  for (const MethodSummary& m : rep.summary) any_layout = any_layout || m.kind == RunKind::Layout;
   if (any_layout && parts.layouts) {
     blank_line();
-    out +=
-        "Layout runs: today's cell and the written cell (verified makespans, means over the "
-        "seeds), the reduction 1 - new / today (mean, range), the written cell's own proven bound "
-        "and gap (mean), and how many of the global stage's evaluations were at feasible "
-        "layouts (mean, today's included).\n\n"
-        "| instance | method | runs | today | new | reduction (range) | new: LB | new: gap | "
-        "feasible | wall |\n| --- | --- | --- | --- | --- | --- | --- | --- | --- | --- |\n";
-    for (const MethodSummary& m : rep.summary) {
-      if (m.kind != RunKind::Layout) continue;
-      const std::string red =
-          pct(m.reduction_mean) + range_cell(m.reduction_worst, m.reduction_best);
-      const std::string runs_text = runs_cell(m);
-      out +=
-          md_row({m.instance, m.method, runs_text, fmt(m.today_mean), fmt(m.mean), red,
-                  fmt(m.lower_mean), pct(m.gap_mean), fmt(m.feasible_mean, 0), secs(m.mean_wall)});
-    }
+    layouts_table(out, rep);
   }
   if (parts.runs) {
     blank_line();
