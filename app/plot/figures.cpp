@@ -484,33 +484,26 @@ std::vector<Pt> coordination_path(const TimedEventProblem& problem,
   return out;
 }
 
-Svg coordination_svg(const TimedEventProblem& problem, const TimedEventSchedule* schedule,
-                     const CoordinationArms& arms) {
-  // Grid coordinates: x_i = a_1 + ... + a_i, y_j likewise.
+namespace {
+
+// The coordination diagram's drawing area: the grid coordinates x_i = a_1 + ... + a_i (y_j
+// likewise) mapped to pixels, y up.
+struct DiagramFrame {
   std::vector<double> xs{0.0}, ys{0.0};
-  for (const double v : problem.a()) xs.push_back(xs.back() + v);
-  for (const double v : problem.b()) ys.push_back(ys.back() + v);
-  const double tx = xs.back(), ty = ys.back();
-  const double span = std::max({tx, ty, 1e-9});
-  // One scale for both axes (a diagonal is simultaneous progress), at least 60 px a side.
-  const double scale = 600.0 / span;
-  const double pw = std::max(tx * scale, 60.0), ph = std::max(ty * scale, 60.0);
-  const double sx = tx > 0 ? pw / tx : scale, sy = ty > 0 ? ph / ty : scale;
-  const double left = 66, top = 84, right = 40, bottom = 52;
-  std::string title = "coordination diagram: " + std::to_string(problem.n()) + " + " +
-                      std::to_string(problem.m()) + " operations, " +
-                      std::to_string(problem.conflicts().size()) + " conflicts";
-  if (schedule && schedule->has_schedule())
-    title += ", makespan " + fixed(schedule->makespan, 3) + " s";
-  Svg svg(std::max({left + pw + right, left + text_width(title, 14) + 30, 520.0}),
-          top + ph + bottom);
-  auto X = [&](double x) { return left + x * sx; };
-  auto Y = [&](double y) { return top + ph - y * sy; };  // y up
+  double left = 66, top = 84, right = 40, bottom = 52;
+  double pw = 0.0, ph = 0.0, sx = 1.0, sy = 1.0;
+  [[nodiscard]] double X(double x) const { return left + x * sx; }
+  [[nodiscard]] double Y(double y) const { return top + ph - y * sy; }
+};
 
-  svg.rect(0, 0, svg.width(), svg.height(), {{"fill", "white"}});
-  svg.text(left, 20, title, {{"font-size", "14"}, {"font-weight", "bold"}, {"fill", kInk}});
-
-  // Grid lines of the points, with point indices on the top and right edges.
+// Grid lines of the points, with point indices on the top and right edges.
+void draw_diagram_grid(Svg& svg, const TimedEventProblem& problem, const DiagramFrame& f,
+                       const CoordinationArms& arms) {
+  const std::vector<double>& xs = f.xs;
+  const std::vector<double>& ys = f.ys;
+  const double left = f.left, top = f.top, pw = f.pw, ph = f.ph;
+  auto X = [&](double x) { return f.X(x); };
+  auto Y = [&](double y) { return f.Y(y); };
   svg.open_group({{"class", "grid"}, {"font-size", "8"}, {"fill", "#888888"}});
   const double gap_x = problem.n() > 0 ? pw / problem.n() : pw;
   const double gap_y = problem.m() > 0 ? ph / problem.m() : ph;
@@ -534,8 +527,14 @@ Svg coordination_svg(const TimedEventProblem& problem, const TimedEventSchedule*
             {"font-size", "9"},
             {"transform", "rotate(90 " + num(bx) + " " + num(by) + ")"}});
   svg.close_group();
+}
 
-  // Obstacles, one element per listed conflict.
+// Obstacles, one element per listed conflict.
+void draw_obstacles(Svg& svg, const TimedEventProblem& problem, const DiagramFrame& f) {
+  const std::vector<double>& xs = f.xs;
+  const std::vector<double>& ys = f.ys;
+  auto X = [&](double x) { return f.X(x); };
+  auto Y = [&](double y) { return f.Y(y); };
   const auto& c = problem.conflicts();
   svg.open_group({{"class", "obstacles"}, {"fill", kObstacle}, {"stroke", kObstacle}});
   for (const auto& [i, j] : c.op_op) {
@@ -553,7 +552,39 @@ Svg coordination_svg(const TimedEventProblem& problem, const TimedEventSchedule*
     svg.circle(X(xs[i]), Y(ys[j]), 3.2,
                {{"stroke", "white"}, {"stroke-width", "1"}, {"class", "obstacle point_point"}});
   svg.close_group();
+}
 
+}  // namespace
+
+Svg coordination_svg(const TimedEventProblem& problem, const TimedEventSchedule* schedule,
+                     const CoordinationArms& arms) {
+  DiagramFrame f;
+  std::vector<double>& xs = f.xs;
+  std::vector<double>& ys = f.ys;
+  for (const double v : problem.a()) xs.push_back(xs.back() + v);
+  for (const double v : problem.b()) ys.push_back(ys.back() + v);
+  const double tx = xs.back(), ty = ys.back();
+  const double span = std::max({tx, ty, 1e-9});
+  // One scale for both axes (a diagonal is simultaneous progress), at least 60 px a side.
+  const double scale = 600.0 / span;
+  f.pw = std::max(tx * scale, 60.0), f.ph = std::max(ty * scale, 60.0);
+  f.sx = tx > 0 ? f.pw / tx : scale, f.sy = ty > 0 ? f.ph / ty : scale;
+  const double pw = f.pw, ph = f.ph, left = f.left, top = f.top, right = f.right, bottom = f.bottom;
+  std::string title = "coordination diagram: " + std::to_string(problem.n()) + " + " +
+                      std::to_string(problem.m()) + " operations, " +
+                      std::to_string(problem.conflicts().size()) + " conflicts";
+  if (schedule && schedule->has_schedule())
+    title += ", makespan " + fixed(schedule->makespan, 3) + " s";
+  Svg svg(std::max({left + pw + right, left + text_width(title, 14) + 30, 520.0}),
+          top + ph + bottom);
+  auto X = [&](double x) { return f.X(x); };
+  auto Y = [&](double y) { return f.Y(y); };  // y up
+
+  svg.rect(0, 0, svg.width(), svg.height(), {{"fill", "white"}});
+  svg.text(left, 20, title, {{"font-size", "14"}, {"font-weight", "bold"}, {"fill", kInk}});
+
+  draw_diagram_grid(svg, problem, f, arms);
+  draw_obstacles(svg, problem, f);
   // Axes in seconds.
   const double step = nice_step(span, 8);
   svg.open_group({{"class", "axes"}, {"font-size", "10"}, {"fill", kInk}});
