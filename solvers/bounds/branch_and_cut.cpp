@@ -56,51 +56,27 @@ class NoStrongSolutions : public CbcFeasibilityBase {
   CbcFeasibilityBase* clone() const override { return new NoStrongSolutions(*this); }
 };
 
-}  // namespace
+// The start incumbent: `initial`, else each task served by its first eligible vehicle (bounding
+// z needs some feasible makespan).
+RoutingSolution start_solution(const RoutingProblem& p,
+                               const std::optional<RoutingSolution>& initial) {
+  if (initial && std::isfinite(evaluate(p, *initial).makespan)) return *initial;
+  RoutingSolution trivial;
+  trivial.tours.resize(static_cast<std::size_t>(p.num_vehicles()));
+  for (int t = 0; t < p.num_tasks(); ++t)
+    for (int k = 0; k < p.num_vehicles(); ++k)
+      if (p.eligible(k, t)) {
+        trivial.tours[static_cast<std::size_t>(k)].push_back(t);
+        break;
+      }
+  return trivial;
+}
 
-BranchCutResult branch_and_cut(const RoutingProblem& p,
-                               const std::optional<RoutingSolution>& initial,
-                               const BranchCutOptions& options, const Termination& stop) {
-  const auto start = std::chrono::steady_clock::now();
-  BranchCutResult r;
-  // The time limit covers the root separation and CBC itself.
-  const Termination halt = Termination::after_seconds(options.time_limit) || stop;
-  double ub = kInf;
-  if (initial) {
-    r.solution = initial;
-    ub = evaluate(p, *initial).makespan;
-  }
-  if (!std::isfinite(ub)) {
-    // Bounding z needs some feasible makespan: serve each task by its first eligible vehicle.
-    RoutingSolution trivial;
-    trivial.tours.resize(static_cast<std::size_t>(p.num_vehicles()));
-    for (int t = 0; t < p.num_tasks(); ++t)
-      for (int k = 0; k < p.num_vehicles(); ++k)
-        if (p.eligible(k, t)) {
-          trivial.tours[static_cast<std::size_t>(k)].push_back(t);
-          break;
-        }
-    ub = evaluate(p, trivial).makespan;
-    r.solution = trivial;
-  }
-  r.upper_bound = ub;
-
-  const RoutingFormulation f(p, ub * (1 + 1e-9) + 1e-9, options.symmetry_breaking, halt);
-  OsiClpSolverInterface si;
-  si.messageHandler()->setLogLevel(0);
-  si.getModelPtr()->messageHandler()->setLogLevel(0);
-  si.setHintParam(OsiDoReducePrint, true, OsiHintTry);
-  auto seconds = [&] {
-    return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-  };
-  if (!f.load(si, true, halt)) {  // stopped before the model existed: nothing proven
-    r.status = halt.status_if_stopped(SolveStatus::TimeLimit);
-    r.seconds = seconds();
-    return r;
-  }
-  // Root: separate GSECs on the LP to convergence so CBC starts from the strong relaxation.
-  // `root` is the bound of the last root LP solved to optimality (a resolve cut short may
-  // leave weaker duals).
+// Root: separates GSECs on the LP to convergence so that CBC starts from the strong
+// relaxation. Returns the bound of the last root LP solved to optimality (a resolve cut short
+// may leave weaker duals).
+double separate_root(OsiClpSolverInterface& si, const RoutingFormulation& f,
+                     const Termination& halt) {
   double root = 0.0;
   auto take_root = [&] {
     if (si.isProvenOptimal()) root = std::max(root, safe_dual_bound(si) - f.bound_slack());
@@ -119,6 +95,86 @@ BranchCutResult branch_and_cut(const RoutingProblem& p,
     take_root();
   }
   unlimit_clp(si);  // CBC keeps its own clock and polls `halt` through its event handler
+  return root;
+}
+
+// Branching on who serves what before on edges; strong branching kept short; exact gaps.
+void set_branching(CbcModel& model, const RoutingFormulation& f, const BranchCutOptions& options) {
+  model.findIntegers(false);
+  std::vector<int> priority(static_cast<std::size_t>(model.numberIntegers()), 1000);
+  const int* which = model.integerVariable();
+  for (int i = 0; i < model.numberIntegers(); ++i)
+    priority[static_cast<std::size_t>(i)] = f.is_assignment_column(which[i]) ? 1 : 10;
+  model.passInPriorities(priority.data(), false);
+  if (options.number_strong >= 0) model.setNumberStrong(options.number_strong);
+  // Strong branching's LPs are not interruptible (CBC checks its clock between nodes): at most
+  // 100 dual iterations per candidate keeps a node's round short on large formulations.
+  model.solver()->setIntParam(OsiMaxNumIterationHotStart, 100);
+  model.setCutoffIncrement(kCutoffIncrement);
+  model.setAllowableGap(1e-9);
+  model.setAllowableFractionGap(0.0);
+  model.setAllowablePercentageGap(0.0);
+}
+
+// What CBC's finished (or stopped) search proves: a better incumbent, if it found one, and
+// the lower bound. True when they meet and CBC proved it.
+bool take_cbc_result(CbcModel& model, const RoutingProblem& p, const RoutingFormulation& f,
+                     double found_at, BranchCutResult& r) {
+  if (model.bestSolution() != nullptr) {
+    if (auto tours = f.decode(model.bestSolution())) {
+      try {
+        const double mk = evaluate(p, *tours).makespan;
+        if (mk < r.upper_bound) {
+          r.upper_bound = mk;
+          r.solution = std::move(tours);
+          r.solution_seconds = found_at;
+        }
+      } catch (const std::invalid_argument&) {
+        // not a valid solution: keep the previous one
+      }
+    }
+  }
+  // CBC prunes a node when its LP bound reaches incumbent - cutoff increment, so every
+  // pruned subtree has optimum >= incumbent - increment; open nodes are covered by the
+  // best possible value. The relative 1e-6 covers LP tolerances (primal/dual 1e-7).
+  double best_possible = model.getBestPossibleObjValue();
+  if (model.bestSolution() != nullptr) best_possible = std::min(best_possible, model.getObjValue());
+  best_possible = std::min(best_possible, r.upper_bound);
+  const bool proven = model.isProvenOptimal() || model.isProvenInfeasible();
+  if (proven && model.bestSolution() == nullptr) best_possible = r.upper_bound;
+  r.lower_bound = std::max(
+      0.0, best_possible - kCutoffIncrement - 1e-6 * std::abs(best_possible) - f.bound_slack());
+  const bool closed = r.upper_bound - r.lower_bound <= 1e-5 * std::max(1.0, r.upper_bound);
+  return closed && proven;
+}
+
+}  // namespace
+
+BranchCutResult branch_and_cut(const RoutingProblem& p,
+                               const std::optional<RoutingSolution>& initial,
+                               const BranchCutOptions& options, const Termination& stop) {
+  const auto start = std::chrono::steady_clock::now();
+  BranchCutResult r;
+  // The time limit covers the root separation and CBC itself.
+  const Termination halt = Termination::after_seconds(options.time_limit) || stop;
+  r.solution = start_solution(p, initial);
+  const double ub = evaluate(p, *r.solution).makespan;
+  r.upper_bound = ub;
+
+  const RoutingFormulation f(p, ub * (1 + 1e-9) + 1e-9, options.symmetry_breaking, halt);
+  OsiClpSolverInterface si;
+  si.messageHandler()->setLogLevel(0);
+  si.getModelPtr()->messageHandler()->setLogLevel(0);
+  si.setHintParam(OsiDoReducePrint, true, OsiHintTry);
+  auto seconds = [&] {
+    return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  };
+  if (!f.load(si, true, halt)) {  // stopped before the model existed: nothing proven
+    r.status = halt.status_if_stopped(SolveStatus::TimeLimit);
+    r.seconds = seconds();
+    return r;
+  }
+  const double root = separate_root(si, f, halt);
   if (halt.should_stop()) {
     // No time left for CBC (whose setup alone copies the model): the root LP's bound is the
     // one proof there is.
@@ -152,22 +208,7 @@ BranchCutResult branch_and_cut(const RoutingProblem& p,
   model.setProblemFeasibility(no_strong);
   model.setSpecialOptions(model.specialOptions() | 4);
 
-  // Branch on who serves what before on edges.
-  model.findIntegers(false);
-  std::vector<int> priority(static_cast<std::size_t>(model.numberIntegers()), 1000);
-  const int* which = model.integerVariable();
-  for (int i = 0; i < model.numberIntegers(); ++i)
-    priority[static_cast<std::size_t>(i)] = f.is_assignment_column(which[i]) ? 1 : 10;
-  model.passInPriorities(priority.data(), false);
-
-  if (options.number_strong >= 0) model.setNumberStrong(options.number_strong);
-  // Strong branching's LPs are not interruptible (CBC checks its clock between nodes): at most
-  // 100 dual iterations per candidate keeps a node's round short on large formulations.
-  model.solver()->setIntParam(OsiMaxNumIterationHotStart, 100);
-  model.setCutoffIncrement(kCutoffIncrement);
-  model.setAllowableGap(1e-9);
-  model.setAllowableFractionGap(0.0);
-  model.setAllowablePercentageGap(0.0);
+  set_branching(model, f, options);
   // What is left of the limit (and of the caller's deadline, if sooner); incumbents timed.
   double found_at = -1.0;
   limit_cbc(model, halt, [&] { found_at = seconds(); });
@@ -177,34 +218,8 @@ BranchCutResult branch_and_cut(const RoutingProblem& p,
   }
   model.branchAndBound();
   r.nodes = model.getNodeCount();
-
-  if (model.bestSolution() != nullptr) {
-    if (auto tours = f.decode(model.bestSolution())) {
-      try {
-        const double mk = evaluate(p, *tours).makespan;
-        if (mk < r.upper_bound) {
-          r.upper_bound = mk;
-          r.solution = std::move(tours);
-          r.solution_seconds = found_at;
-        }
-      } catch (const std::invalid_argument&) {
-        // not a valid solution: keep the previous one
-      }
-    }
-  }
-  // CBC prunes a node when its LP bound reaches incumbent - cutoff increment, so every
-  // pruned subtree has optimum >= incumbent - increment; open nodes are covered by the
-  // best possible value. The relative 1e-6 covers LP tolerances (primal/dual 1e-7).
-  double best_possible = model.getBestPossibleObjValue();
-  if (model.bestSolution() != nullptr) best_possible = std::min(best_possible, model.getObjValue());
-  best_possible = std::min(best_possible, r.upper_bound);
-  const bool proven = model.isProvenOptimal() || model.isProvenInfeasible();
-  if (proven && model.bestSolution() == nullptr) best_possible = r.upper_bound;
-  r.lower_bound = std::max(
-      0.0, best_possible - kCutoffIncrement - 1e-6 * std::abs(best_possible) - f.bound_slack());
-  const bool closed = r.upper_bound - r.lower_bound <= 1e-5 * std::max(1.0, r.upper_bound);
-  r.status =
-      closed && proven ? SolveStatus::Optimal : halt.status_if_stopped(SolveStatus::TimeLimit);
+  const bool optimal = take_cbc_result(model, p, f, found_at, r);
+  r.status = optimal ? SolveStatus::Optimal : halt.status_if_stopped(SolveStatus::TimeLimit);
   r.seconds = seconds();
   return r;
 }
