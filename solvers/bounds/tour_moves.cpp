@@ -165,13 +165,22 @@ bool TourMoves::best_between_tours(std::vector<std::vector<int>>& routes,
   if (K < 2 || n == 0) return false;
   sorted_ = times;
   std::sort(sorted_.begin(), sorted_.end(), std::greater<>());
-  std::vector<int> route_of(static_cast<std::size_t>(n)), at(static_cast<std::size_t>(n));
+  Where w;
+  w.route_of.resize(static_cast<std::size_t>(n));
+  w.at.resize(static_cast<std::size_t>(n));
   for (int k = 0; k < K; ++k)
     for (std::size_t i = 0; i < routes[static_cast<std::size_t>(k)].size(); ++i) {
       const int t = routes[static_cast<std::size_t>(k)][i];
-      route_of[static_cast<std::size_t>(t)] = k;
-      at[static_cast<std::size_t>(t)] = static_cast<int>(i);
+      w.route_of[static_cast<std::size_t>(t)] = k;
+      w.at[static_cast<std::size_t>(t)] = static_cast<int>(i);
     }
+  return relocate_between(routes, times, w) || exchange_between(routes, times, w) ||
+         two_opt_star(routes, times, w);
+}
+
+bool TourMoves::relocate_between(std::vector<std::vector<int>>& routes, std::vector<double>& times,
+                                 const Where& w) {
+  const int K = p_.num_vehicles(), n = p_.num_tasks();
   auto retime = [&](int k) {
     times[static_cast<std::size_t>(k)] = vehicle_time(p_, k, routes[static_cast<std::size_t>(k)]);
   };
@@ -186,7 +195,7 @@ bool TourMoves::best_between_tours(std::vector<std::vector<int>>& routes,
 
   // Relocate: task t next to a neighbour c in another tour (or next to the depot).
   for (int t = 0; t < n; ++t) {
-    const int a = route_of[static_cast<std::size_t>(t)], i = at[static_cast<std::size_t>(t)];
+    const int a = w.route_of[static_cast<std::size_t>(t)], i = w.at[static_cast<std::size_t>(t)];
     const double ta = without(a, i);
     for (int c : near(t + 1)) {
       for (int b = 0; b < K; ++b) {
@@ -197,8 +206,8 @@ bool TourMoves::best_between_tours(std::vector<std::vector<int>>& routes,
           positions[0] = 0;
           positions[1] = static_cast<int>(rb.size());
         } else {
-          if (route_of[static_cast<std::size_t>(c - 1)] != b) continue;
-          positions[0] = at[static_cast<std::size_t>(c - 1)];
+          if (w.route_of[static_cast<std::size_t>(c - 1)] != b) continue;
+          positions[0] = w.at[static_cast<std::size_t>(c - 1)];
           positions[1] = positions[0] + 1;
         }
         for (int pos : positions) {
@@ -216,13 +225,22 @@ bool TourMoves::best_between_tours(std::vector<std::vector<int>>& routes,
     }
   }
 
+  return false;
+}
+
+bool TourMoves::exchange_between(std::vector<std::vector<int>>& routes, std::vector<double>& times,
+                                 const Where& w) {
+  const int n = p_.num_tasks();
+  auto retime = [&](int k) {
+    times[static_cast<std::size_t>(k)] = vehicle_time(p_, k, routes[static_cast<std::size_t>(k)]);
+  };
   // Exchange: task t takes the place of its neighbour u in another tour, and u takes t's.
   for (int t = 0; t < n; ++t) {
-    const int a = route_of[static_cast<std::size_t>(t)], i = at[static_cast<std::size_t>(t)];
+    const int a = w.route_of[static_cast<std::size_t>(t)], i = w.at[static_cast<std::size_t>(t)];
     const auto& ra = routes[static_cast<std::size_t>(a)];
     const int pa = node(ra, i - 1), na = node(ra, i + 1);
     for (int u : near_tasks(t)) {
-      const int b = route_of[static_cast<std::size_t>(u)], j = at[static_cast<std::size_t>(u)];
+      const int b = w.route_of[static_cast<std::size_t>(u)], j = w.at[static_cast<std::size_t>(u)];
       if (b == a || !p_.eligible(b, t) || !p_.eligible(a, u)) continue;
       const auto& rb = routes[static_cast<std::size_t>(b)];
       const int pb = node(rb, j - 1), nb = node(rb, j + 1);
@@ -239,6 +257,15 @@ bool TourMoves::best_between_tours(std::vector<std::vector<int>>& routes,
     }
   }
 
+  return false;
+}
+
+bool TourMoves::two_opt_star(std::vector<std::vector<int>>& routes, std::vector<double>& times,
+                             const Where& w) {
+  const int K = p_.num_vehicles(), n = p_.num_tasks();
+  auto retime = [&](int k) {
+    times[static_cast<std::size_t>(k)] = vehicle_time(p_, k, routes[static_cast<std::size_t>(k)]);
+  };
   // 2-opt*: tour a keeps its head up to t and continues with c and the rest of c's tour b;
   // b keeps its head before c and continues with a's tail after t. Tails are driven by their
   // new vehicle: heads per tour, tails per (tour, vehicle), with their eligibility.
@@ -266,10 +293,10 @@ bool TourMoves::best_between_tours(std::vector<std::vector<int>>& routes,
     }
   }
   for (int t = 0; t < n; ++t) {
-    const int a = route_of[static_cast<std::size_t>(t)], i = at[static_cast<std::size_t>(t)];
+    const int a = w.route_of[static_cast<std::size_t>(t)], i = w.at[static_cast<std::size_t>(t)];
     const auto& ra = routes[static_cast<std::size_t>(a)];
     for (int u : near_tasks(t)) {
-      const int b = route_of[static_cast<std::size_t>(u)], j = at[static_cast<std::size_t>(u)];
+      const int b = w.route_of[static_cast<std::size_t>(u)], j = w.at[static_cast<std::size_t>(u)];
       if (b == a) continue;
       const auto& rb = routes[static_cast<std::size_t>(b)];
       const auto ai = static_cast<std::size_t>(i), bj = static_cast<std::size_t>(j);

@@ -36,6 +36,18 @@ class TourMoves {
   bool best_between_tours(std::vector<std::vector<int>>& routes, std::vector<double>& times);
 
  private:
+  // Where each task is: its tour and its position there.
+  struct Where {
+    std::vector<int> route_of, at;
+  };
+  // The three neighbourhoods of best_between_tours, in its order; each makes the first
+  // improving move it finds (and re-times both tours) and says whether it did.
+  bool relocate_between(std::vector<std::vector<int>>& routes, std::vector<double>& times,
+                        const Where& w);
+  bool exchange_between(std::vector<std::vector<int>>& routes, std::vector<double>& times,
+                        const Where& w);
+  bool two_opt_star(std::vector<std::vector<int>>& routes, std::vector<double>& times,
+                    const Where& w);
   [[nodiscard]] double d(int k, int a, int b) const { return p_.travel(k, a, b); }
   // Node at position i of r, the depot (0) before the first and after the last task.
   static int node(const std::vector<int>& r, int i) {
