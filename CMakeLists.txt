@@ -56,6 +56,7 @@ pkg_check_modules(IPOPT REQUIRED IMPORTED_TARGET ipopt)  # layout: the fixed-seq
 # Every library and the tests include from the repository root: "model/instance.hpp".
 set(DUET_ROOT ${CMAKE_CURRENT_SOURCE_DIR})
 
+add_subdirectory(core)
 add_subdirectory(model)
 add_subdirectory(solvers)
 add_subdirectory(bench)

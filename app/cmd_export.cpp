@@ -2,7 +2,7 @@
 // that other solvers can use duet's instances.
 #include "app/command.hpp"
 #include "app/common.hpp"
-#include "model/hash.hpp"
+#include "core/hash.hpp"
 
 namespace duet::app {
 namespace {

@@ -7,8 +7,8 @@
 
 #include "app/command.hpp"
 #include "app/common.hpp"
+#include "core/hash.hpp"
 #include "model/conflict_stats.hpp"
-#include "model/hash.hpp"
 
 namespace duet::app {
 namespace {

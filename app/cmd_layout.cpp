@@ -8,7 +8,7 @@
 #include "app/command.hpp"
 #include "app/common.hpp"
 #include "app/plot/figures.hpp"
-#include "model/json_input.hpp"
+#include "core/json_input.hpp"
 #include "model/plan_file.hpp"
 #include "solvers/layout/design.hpp"
 

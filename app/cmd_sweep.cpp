@@ -17,7 +17,7 @@
 #include "app/command.hpp"
 #include "app/common.hpp"
 #include "app/plot/figures.hpp"
-#include "solvers/core/termination.hpp"
+#include "core/termination.hpp"
 #include "solvers/sweep/record.hpp"
 #include "solvers/sweep/report.hpp"
 #include "solvers/sweep/run.hpp"

@@ -3,9 +3,9 @@
 
 #include "app/command.hpp"
 #include "app/common.hpp"
-#include "model/hash.hpp"
+#include "core/hash.hpp"
+#include "core/printable.hpp"
 #include "model/plan_file.hpp"
-#include "model/printable.hpp"
 #include "model/verify.hpp"
 
 namespace duet::app {

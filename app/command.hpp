@@ -6,7 +6,7 @@
 #include <string>
 #include <vector>
 
-#include "model/errors.hpp"
+#include "core/errors.hpp"
 
 namespace duet::app {
 

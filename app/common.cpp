@@ -2,7 +2,7 @@
 
 #include <iostream>
 
-#include "model/printable.hpp"
+#include "core/printable.hpp"
 
 namespace duet::app {
 

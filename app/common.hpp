@@ -5,11 +5,11 @@
 #include <string>
 #include <utility>
 
+#include "core/errors.hpp"
+#include "core/files.hpp"
+#include "core/options.hpp"
 #include "model/conflict_cache.hpp"
-#include "model/errors.hpp"
-#include "model/files.hpp"
 #include "model/instance.hpp"
-#include "model/options.hpp"
 
 namespace duet::app {
 

@@ -1,7 +1,7 @@
 // duet: plan, time and bound two-arm task sequences. A thin shell over the libraries:
 // every subcommand lives in its own app/cmd_*.cpp and registers itself.
 //
-// Exit codes (duet::ExitCode in model/errors.hpp, README): 0 ok (also a solve or bound stopped
+// Exit codes (duet::ExitCode in core/errors.hpp, README): 0 ok (also a solve or bound stopped
 // by its time limit: status time_limit), 1 input error, 2 usage error, 3 no solution, 4 internal
 // error, 5 interrupted: SIGINT or SIGTERM arrived, and the command stopped early after writing
 // what it had (solve: its best plan, bound: its report, both with status interrupted; nothing
@@ -14,9 +14,9 @@
 #include <new>
 
 #include "app/command.hpp"
-#include "model/errors.hpp"
-#include "model/printable.hpp"
-#include "solvers/core/termination.hpp"
+#include "core/errors.hpp"
+#include "core/printable.hpp"
+#include "core/termination.hpp"
 
 namespace {
 using duet::ExitCode;

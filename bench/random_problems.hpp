@@ -1,10 +1,10 @@
 #pragma once
 // Random problems and plans for the benchmarks (duet bench-*) and the tests, deterministic given
 // the Rng. No production code uses them.
+#include "core/rng.hpp"
 #include "model/instance.hpp"
 #include "model/multi_chain.hpp"
 #include "model/plan.hpp"
-#include "model/rng.hpp"
 #include "model/timed_event.hpp"
 
 namespace duet::bench {

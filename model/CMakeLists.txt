@@ -3,4 +3,4 @@
 file(GLOB DUET_MODEL_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
 add_library(duet_model STATIC ${DUET_MODEL_SOURCES})
 target_include_directories(duet_model PUBLIC ${DUET_ROOT})
-target_link_libraries(duet_model PUBLIC Eigen3::Eigen nlohmann_json::nlohmann_json Threads::Threads)
+target_link_libraries(duet_model PUBLIC duet_core Eigen3::Eigen nlohmann_json::nlohmann_json Threads::Threads)

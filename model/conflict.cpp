@@ -1,5 +1,5 @@
 #include "model/conflict.hpp"
-#include "model/errors.hpp"
+#include "core/errors.hpp"
 
 #include <algorithm>
 #include <chrono>
@@ -8,8 +8,8 @@
 #include <string>
 #include <thread>
 
-#include "model/hash.hpp"
-#include "model/rng.hpp"
+#include "core/hash.hpp"
+#include "core/rng.hpp"
 
 namespace duet {
 namespace {

@@ -7,9 +7,9 @@
 #include <filesystem>
 #include <fstream>
 
-#include "model/errors.hpp"
-#include "model/files.hpp"
-#include "model/hash.hpp"
+#include "core/errors.hpp"
+#include "core/files.hpp"
+#include "core/hash.hpp"
 
 namespace duet {
 namespace {

@@ -9,9 +9,9 @@
 #include <optional>
 #include <string>
 
+#include "core/options.hpp"
 #include "model/cell_conflicts.hpp"
 #include "model/conflict.hpp"
-#include "model/options.hpp"
 
 namespace duet {
 

@@ -2,7 +2,7 @@
 
 #include <cmath>
 
-#include "model/rng.hpp"
+#include "core/rng.hpp"
 
 namespace duet {
 

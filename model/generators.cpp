@@ -1,14 +1,14 @@
 #include "model/generators.hpp"
 
-#include "model/errors.hpp"
-#include "model/limits.hpp"
+#include "core/errors.hpp"
+#include "core/limits.hpp"
 
 #include <algorithm>
 #include <cmath>
 #include <stdexcept>
 #include <string>
 
-#include "model/rng.hpp"
+#include "core/rng.hpp"
 
 namespace duet {
 

@@ -11,10 +11,10 @@
 #include <set>
 #include <sstream>
 
-#include "model/hash.hpp"
-#include "model/json_input.hpp"
-#include "model/limits.hpp"
-#include "model/printable.hpp"
+#include "core/hash.hpp"
+#include "core/json_input.hpp"
+#include "core/limits.hpp"
+#include "core/printable.hpp"
 
 namespace duet {
 namespace {

@@ -11,7 +11,7 @@
 #include <string>
 #include <vector>
 
-#include "model/errors.hpp"
+#include "core/errors.hpp"
 #include "model/kinematics.hpp"
 
 namespace duet {
@@ -78,7 +78,7 @@ struct ArmNodes {
 class Instance {
  public:
   // Parses and validates; throws InstanceError naming the field. from_text reads through
-  // parse_json (depth limit, duplicate keys); every number must lie within model/limits.hpp.
+  // parse_json (depth limit, duplicate keys); every number must lie within core/limits.hpp.
   static Instance from_json(const nlohmann::json& j);
   static Instance from_text(const std::string& text);
   static Instance load(const std::string& path);

@@ -4,8 +4,8 @@
 #include <array>
 #include <optional>
 
+#include "core/units.hpp"
 #include "model/geometry.hpp"
-#include "model/units.hpp"
 
 namespace duet {
 

@@ -3,8 +3,8 @@
 #include <cmath>
 #include <set>
 
-#include "model/limits.hpp"
-#include "model/printable.hpp"
+#include "core/limits.hpp"
+#include "core/printable.hpp"
 
 namespace duet {
 

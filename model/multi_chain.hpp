@@ -21,8 +21,8 @@
 #include <string_view>
 #include <vector>
 
-#include "model/errors.hpp"
-#include "model/status.hpp"
+#include "core/errors.hpp"
+#include "core/status.hpp"
 #include "model/timed_event.hpp"
 
 namespace duet {

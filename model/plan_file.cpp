@@ -2,12 +2,12 @@
 
 #include <cmath>
 
-#include "model/errors.hpp"
-#include "model/files.hpp"
-#include "model/hash.hpp"
-#include "model/json_input.hpp"
-#include "model/limits.hpp"
-#include "model/printable.hpp"
+#include "core/errors.hpp"
+#include "core/files.hpp"
+#include "core/hash.hpp"
+#include "core/json_input.hpp"
+#include "core/limits.hpp"
+#include "core/printable.hpp"
 
 namespace duet {
 namespace {

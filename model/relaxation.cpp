@@ -1,5 +1,5 @@
 #include "model/relaxation.hpp"
-#include "model/errors.hpp"
+#include "core/errors.hpp"
 
 #include <stdexcept>
 

@@ -1,5 +1,5 @@
 #include "model/routing.hpp"
-#include "model/errors.hpp"
+#include "core/errors.hpp"
 
 #include <algorithm>
 #include <cmath>

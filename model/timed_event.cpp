@@ -4,10 +4,10 @@
 #include <cmath>
 #include <sstream>
 
-#include "model/files.hpp"
-#include "model/json_input.hpp"
-#include "model/limits.hpp"
-#include "model/printable.hpp"
+#include "core/files.hpp"
+#include "core/json_input.hpp"
+#include "core/limits.hpp"
+#include "core/printable.hpp"
 
 namespace duet {
 

@@ -17,12 +17,12 @@
 #include <utility>
 #include <vector>
 
-#include "model/errors.hpp"
-#include "model/status.hpp"
+#include "core/errors.hpp"
+#include "core/status.hpp"
 
 namespace duet {
 
-// Invalid problem data throws TimedEventError (model/errors.hpp), one line naming the field,
+// Invalid problem data throws TimedEventError (core/errors.hpp), one line naming the field,
 // e.g. "conflicts.op_op[3]: operation index 7 out of range 1..5".
 
 enum class ConflictKind : std::uint8_t { OpOp = 0, PointOp = 1, OpPoint = 2, PointPoint = 3 };

@@ -5,8 +5,8 @@
 #include <sstream>
 #include <stdexcept>
 
-#include "model/limits.hpp"
-#include "model/printable.hpp"
+#include "core/limits.hpp"
+#include "core/printable.hpp"
 
 namespace duet {
 

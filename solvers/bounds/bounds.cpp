@@ -9,7 +9,7 @@
 #include <thread>
 #include <vector>
 
-#include "model/hash.hpp"
+#include "core/hash.hpp"
 
 #include "solvers/bounds/branch_and_cut.hpp"
 #include "solvers/bounds/heuristic.hpp"

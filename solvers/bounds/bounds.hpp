@@ -6,10 +6,10 @@
 #include <string>
 #include <vector>
 
-#include "model/options.hpp"
+#include "core/options.hpp"
+#include "core/status.hpp"
+#include "core/termination.hpp"
 #include "model/routing.hpp"
-#include "model/status.hpp"
-#include "solvers/core/termination.hpp"
 
 namespace duet {
 

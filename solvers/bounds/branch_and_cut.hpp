@@ -5,9 +5,9 @@
 // identical vehicles, branching on assignments (y, u) before edges.
 #include <optional>
 
+#include "core/status.hpp"
+#include "core/termination.hpp"
 #include "model/routing.hpp"
-#include "model/status.hpp"
-#include "solvers/core/termination.hpp"
 
 namespace duet {
 

@@ -15,8 +15,8 @@
 #include <optional>
 #include <vector>
 
+#include "core/termination.hpp"
 #include "model/routing.hpp"
-#include "solvers/core/termination.hpp"
 
 class OsiSolverInterface;
 class OsiRowCut;

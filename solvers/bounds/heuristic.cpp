@@ -7,7 +7,7 @@
 #include <numeric>
 #include <vector>
 
-#include "model/rng.hpp"
+#include "core/rng.hpp"
 #include "solvers/bounds/tour_moves.hpp"
 
 namespace duet {

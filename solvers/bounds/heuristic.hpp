@@ -10,9 +10,9 @@
 #include <cstdint>
 #include <vector>
 
+#include "core/status.hpp"
+#include "core/termination.hpp"
 #include "model/routing.hpp"
-#include "model/status.hpp"
-#include "solvers/core/termination.hpp"
 
 namespace duet {
 

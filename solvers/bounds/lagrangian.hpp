@@ -13,8 +13,8 @@
 // The vehicles' times add the work of every task once, and the makespan is at least their
 // mean: makespan >= (that bound + sum of work) / K. Subgradient optimization on pi picks the
 // multipliers; every evaluation is a valid bound, the best is kept, less a rounding margin.
+#include "core/termination.hpp"
 #include "model/routing.hpp"
-#include "solvers/core/termination.hpp"
 
 namespace duet {
 

@@ -2,9 +2,9 @@
 // Proven lower bounds on the optimal makespan of the routing relaxation.
 #include <string>
 
+#include "core/status.hpp"
+#include "core/termination.hpp"
 #include "model/routing.hpp"
-#include "model/status.hpp"
-#include "solvers/core/termination.hpp"
 
 namespace duet {
 

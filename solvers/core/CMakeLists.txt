@@ -1,4 +1,4 @@
-# What every solver family shares: termination conditions (and CLP/CBC under them), the plan
+# What every solver family shares: CLP and CBC under termination conditions (core/), the plan
 # crossover.
 add_library(duet_solver_core STATIC crossover.cpp coin_stop.cpp)
 target_include_directories(duet_solver_core PUBLIC ${DUET_ROOT})

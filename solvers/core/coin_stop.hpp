@@ -7,7 +7,7 @@
 // (safe_dual_bound in formulation.hpp).
 #include <functional>
 
-#include "solvers/core/termination.hpp"
+#include "core/termination.hpp"
 
 class CbcModel;
 class OsiClpSolverInterface;

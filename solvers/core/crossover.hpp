@@ -2,8 +2,8 @@
 // Order crossover (OX) on plans of any number of arms, shared by the synchronized GA and the
 // memetic search: for each arm a random segment of parent x stays in place, the other tasks follow
 // parent y's order on the arm y gave them (so a shared task's arm comes from one parent).
+#include "core/rng.hpp"
 #include "model/plan.hpp"
-#include "model/rng.hpp"
 
 namespace duet {
 

@@ -7,7 +7,7 @@
 #include <ostream>
 #include <sstream>
 
-#include "model/hash.hpp"
+#include "core/hash.hpp"
 #include "model/relaxation.hpp"
 #include "solvers/bounds/heuristic.hpp"
 

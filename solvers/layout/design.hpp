@@ -28,10 +28,10 @@
 #include <utility>
 #include <vector>
 
+#include "core/options.hpp"
 #include "model/conflict.hpp"
 #include "model/instance.hpp"
 #include "model/layout.hpp"
-#include "model/options.hpp"
 #include "solvers/layout/global.hpp"
 #include "solvers/layout/local.hpp"
 #include "solvers/pipeline/solve.hpp"

@@ -5,8 +5,8 @@
 #include <cmath>
 #include <nlopt.hpp>
 
-#include "model/hash.hpp"
-#include "model/rng.hpp"
+#include "core/hash.hpp"
+#include "core/rng.hpp"
 
 namespace duet {
 

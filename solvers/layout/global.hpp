@@ -20,9 +20,9 @@
 #include <utility>
 #include <vector>
 
+#include "core/status.hpp"
+#include "core/termination.hpp"
 #include "model/layout.hpp"
-#include "model/status.hpp"
-#include "solvers/core/termination.hpp"
 #include "solvers/layout/proxy.hpp"
 
 namespace duet {

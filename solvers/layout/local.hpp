@@ -7,8 +7,8 @@
 #include <string>
 #include <vector>
 
-#include "model/status.hpp"
-#include "solvers/core/termination.hpp"
+#include "core/status.hpp"
+#include "core/termination.hpp"
 #include "solvers/layout/nlp.hpp"
 
 namespace duet {

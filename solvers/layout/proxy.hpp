@@ -11,9 +11,9 @@
 #include <limits>
 #include <vector>
 
+#include "core/termination.hpp"
 #include "model/instance.hpp"
 #include "model/layout.hpp"
-#include "solvers/core/termination.hpp"
 
 namespace duet {
 

@@ -7,7 +7,7 @@
 #include <nlopt.hpp>
 #include <string>
 
-#include "model/errors.hpp"
+#include "core/errors.hpp"
 
 #include "solvers/layout/local.hpp"
 

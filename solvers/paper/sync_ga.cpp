@@ -8,8 +8,8 @@
 #include <ostream>
 #include <set>
 
-#include "model/hash.hpp"
-#include "model/rng.hpp"
+#include "core/hash.hpp"
+#include "core/rng.hpp"
 #include "solvers/core/crossover.hpp"
 
 namespace duet {

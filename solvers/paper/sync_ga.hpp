@@ -11,9 +11,9 @@
 #include <limits>
 #include <vector>
 
-#include "model/options.hpp"
-#include "model/status.hpp"
-#include "solvers/core/termination.hpp"
+#include "core/options.hpp"
+#include "core/status.hpp"
+#include "core/termination.hpp"
 #include "solvers/paper/sync_plan.hpp"
 
 namespace duet {

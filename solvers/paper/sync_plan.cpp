@@ -1,6 +1,6 @@
 #include "solvers/paper/sync_plan.hpp"
 
-#include "model/errors.hpp"
+#include "core/errors.hpp"
 
 #include <algorithm>
 #include <limits>

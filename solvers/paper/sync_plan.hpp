@@ -8,10 +8,10 @@
 #include <optional>
 #include <vector>
 
+#include "core/termination.hpp"
 #include "model/conflict.hpp"
 #include "model/instance.hpp"
 #include "model/plan.hpp"
-#include "solvers/core/termination.hpp"
 
 namespace duet {
 

@@ -3,7 +3,7 @@
 #include <sstream>
 #include <stdexcept>
 
-#include "model/errors.hpp"
+#include "core/errors.hpp"
 
 namespace duet {
 namespace {

@@ -5,7 +5,7 @@
 #include <cstdio>
 #include <sstream>
 
-#include "model/hash.hpp"
+#include "core/hash.hpp"
 #include "solvers/pipeline/stages.hpp"
 #include "solvers/search/plan_timer.hpp"
 

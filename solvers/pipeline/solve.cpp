@@ -6,7 +6,7 @@
 #include <ostream>
 #include <sstream>
 
-#include "model/hash.hpp"
+#include "core/hash.hpp"
 #include "solvers/pipeline/stages.hpp"
 #include "solvers/search/plan_timer.hpp"
 #include "solvers/timing/multi_chain.hpp"

@@ -29,13 +29,13 @@
 #include <utility>
 #include <vector>
 
+#include "core/options.hpp"
+#include "core/status.hpp"
+#include "core/termination.hpp"
 #include "model/cell_conflicts.hpp"
 #include "model/conflict.hpp"
 #include "model/instance.hpp"
-#include "model/options.hpp"
 #include "model/plan_file.hpp"
-#include "model/status.hpp"
-#include "solvers/core/termination.hpp"
 #include "solvers/paper/sync_ga.hpp"
 #include "solvers/pipeline/methods.hpp"
 #include "solvers/search/memetic.hpp"

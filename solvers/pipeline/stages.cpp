@@ -6,10 +6,10 @@
 #include <limits>
 #include <stdexcept>
 
-#include "model/hash.hpp"
+#include "core/hash.hpp"
 #include "solvers/search/plan_timer.hpp"
 
-#include "model/errors.hpp"
+#include "core/errors.hpp"
 #include "model/problem_builder.hpp"
 #include "model/relaxation.hpp"
 #include "model/verify.hpp"

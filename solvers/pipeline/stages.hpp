@@ -24,7 +24,7 @@
 
 namespace duet {
 
-// The names from which each part of a solve derives its seed (derive_seed in model/hash.hpp).
+// The names from which each part of a solve derives its seed (derive_seed in core/hash.hpp).
 inline constexpr std::string_view kGaSeed = "ga";
 inline constexpr std::string_view kRelaxationSeed = "relaxation";
 inline constexpr std::string_view kBoundSeed = "bound";

@@ -1,5 +1,5 @@
 #include "solvers/search/memetic.hpp"
-#include "model/errors.hpp"
+#include "core/errors.hpp"
 
 #include <algorithm>
 #include <chrono>
@@ -7,7 +7,7 @@
 #include <memory>
 #include <ostream>
 
-#include "model/rng.hpp"
+#include "core/rng.hpp"
 #include "solvers/core/crossover.hpp"
 #include "solvers/search/late_acceptance.hpp"
 #include "solvers/search/operators/registry.hpp"

@@ -14,9 +14,9 @@
 #include <limits>
 #include <vector>
 
-#include "model/options.hpp"
-#include "model/status.hpp"
-#include "solvers/core/termination.hpp"
+#include "core/options.hpp"
+#include "core/status.hpp"
+#include "core/termination.hpp"
 #include "solvers/search/operators/operator.hpp"
 #include "solvers/search/plan_timer.hpp"
 

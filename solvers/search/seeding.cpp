@@ -3,7 +3,7 @@
 #include <algorithm>
 #include <string>
 
-#include "model/hash.hpp"
+#include "core/hash.hpp"
 #include "model/relaxation.hpp"
 #include "solvers/bounds/heuristic.hpp"
 

@@ -8,10 +8,10 @@
 #include <cstdint>
 #include <vector>
 
+#include "core/options.hpp"
+#include "core/termination.hpp"
 #include "model/instance.hpp"
-#include "model/options.hpp"
 #include "model/plan.hpp"
-#include "solvers/core/termination.hpp"
 
 namespace duet {
 

@@ -3,8 +3,8 @@
 #include <algorithm>
 #include <vector>
 
-#include "model/errors.hpp"
-#include "model/printable.hpp"
+#include "core/errors.hpp"
+#include "core/printable.hpp"
 
 namespace duet::sweep {
 namespace {

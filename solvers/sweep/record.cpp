@@ -4,9 +4,9 @@
 
 #include <filesystem>
 
-#include "model/files.hpp"
-#include "model/hash.hpp"
-#include "model/json_input.hpp"
+#include "core/files.hpp"
+#include "core/hash.hpp"
+#include "core/json_input.hpp"
 
 #ifndef DUET_GIT_COMMIT
 #define DUET_GIT_COMMIT "unknown"

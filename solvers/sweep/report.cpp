@@ -7,9 +7,9 @@
 #include <memory>
 #include <set>
 
+#include "core/errors.hpp"
+#include "core/hash.hpp"
 #include "model/conflict_cache.hpp"
-#include "model/errors.hpp"
-#include "model/hash.hpp"
 #include "model/instance.hpp"
 #include "model/plan_file.hpp"
 #include "model/verify.hpp"

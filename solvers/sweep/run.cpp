@@ -6,12 +6,12 @@
 #include <filesystem>
 #include <new>
 
-#include "model/errors.hpp"
-#include "model/files.hpp"
-#include "model/hash.hpp"
+#include "core/errors.hpp"
+#include "core/files.hpp"
+#include "core/hash.hpp"
+#include "core/printable.hpp"
 #include "model/instance.hpp"
 #include "model/plan_file.hpp"
-#include "model/printable.hpp"
 #include "model/relaxation.hpp"
 #include "model/tsplib.hpp"
 #include "model/verify.hpp"

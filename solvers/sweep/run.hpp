@@ -10,7 +10,7 @@
 #include <nlohmann/json.hpp>
 #include <string>
 
-#include "solvers/core/termination.hpp"
+#include "core/termination.hpp"
 #include "solvers/sweep/spec.hpp"
 
 namespace duet::sweep {
@@ -30,7 +30,7 @@ struct RunOutcome {
   bool skipped = false;
   std::string reason;  // why the job ran ("no record", "corrupt: ...") or was skipped
   nlohmann::json record;
-  int exit_code = 0;  // as `duet solve` would end (ExitCode, model/errors.hpp)
+  int exit_code = 0;  // as `duet solve` would end (ExitCode, core/errors.hpp)
 };
 
 // `start`: when the command started (the record's wall time counts from there). `stop`: the

@@ -8,13 +8,13 @@
 #include <set>
 #include <sstream>
 
-#include "model/errors.hpp"
-#include "model/files.hpp"
+#include "core/errors.hpp"
+#include "core/files.hpp"
+#include "core/hash.hpp"
+#include "core/json_input.hpp"
+#include "core/printable.hpp"
 #include "model/generators.hpp"
-#include "model/hash.hpp"
 #include "model/instance.hpp"
-#include "model/json_input.hpp"
-#include "model/printable.hpp"
 #include "model/tsplib.hpp"
 #include "solvers/sweep/options.hpp"
 

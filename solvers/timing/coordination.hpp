@@ -24,8 +24,8 @@
 #include <memory>
 #include <vector>
 
+#include "core/termination.hpp"
 #include "model/timed_event.hpp"
-#include "solvers/core/termination.hpp"
 
 namespace duet {
 

@@ -13,9 +13,9 @@
 #include <optional>
 #include <string>
 
+#include "core/termination.hpp"
 #include "model/multi_chain.hpp"
 #include "model/timed_event.hpp"
-#include "solvers/core/termination.hpp"
 
 namespace duet {
 

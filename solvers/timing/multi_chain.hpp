@@ -48,8 +48,8 @@
 #include <memory>
 #include <vector>
 
+#include "core/termination.hpp"
 #include "model/multi_chain.hpp"
-#include "solvers/core/termination.hpp"
 
 namespace duet {
 

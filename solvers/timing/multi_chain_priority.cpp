@@ -7,7 +7,7 @@
 #include <utility>
 #include <vector>
 
-#include "model/rng.hpp"
+#include "core/rng.hpp"
 #include "solvers/timing/coordination.hpp"
 #include "solvers/timing/multi_chain.hpp"
 

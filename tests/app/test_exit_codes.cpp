@@ -8,7 +8,7 @@
 #include <nlohmann/json.hpp>
 #include <string>
 
-#include "model/printable.hpp"
+#include "core/printable.hpp"
 #include "tests/support.hpp"
 
 using duet::test::run_duet;

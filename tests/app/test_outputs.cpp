@@ -11,8 +11,8 @@
 #include <fstream>
 #include <string>
 
-#include "model/errors.hpp"
-#include "model/files.hpp"
+#include "core/errors.hpp"
+#include "core/files.hpp"
 #include "tests/support.hpp"
 
 using duet::test::run_duet;

@@ -8,9 +8,9 @@
 #include <string>
 #include <vector>
 
+#include "core/rng.hpp"
 #include "model/generators.hpp"
 #include "model/relaxation.hpp"
-#include "model/rng.hpp"
 #include "model/routing.hpp"
 #include "model/tsplib.hpp"
 #include "solvers/bounds/bounds.hpp"

@@ -1,6 +1,6 @@
 #pragma once
 // What the fuzz targets count as a finding (README, "Fuzzing"): the parsers may reject an input
-// only with an InputError (model/errors.hpp) whose message is one printable line of sane
+// only with an InputError (core/errors.hpp) whose message is one printable line of sane
 // length; any other exception, a sanitizer report, a timeout or a huge allocation is a bug.
 // The per-input checks (tests/fuzz/fuzz_checks.hpp) throw a Finding; the libFuzzer main
 // (fuzz_main.cpp) prints it and aborts, so libFuzzer keeps the input as crash-*, and the replay
@@ -16,7 +16,7 @@
 #include <typeinfo>
 #include <vector>
 
-#include "model/errors.hpp"
+#include "core/errors.hpp"
 
 namespace duet::fuzz {
 

@@ -11,8 +11,8 @@
 #include <string>
 #include <string_view>
 
-#include "model/errors.hpp"
-#include "model/status.hpp"
+#include "core/errors.hpp"
+#include "core/status.hpp"
 #include "solvers/timing/milp.hpp"
 #include "tests/fuzz/fuzz_common.hpp"
 

@@ -3,9 +3,9 @@
 #include <catch2/catch.hpp>
 #include <cmath>
 
+#include "core/rng.hpp"
 #include "model/generators.hpp"
 #include "model/relaxation.hpp"
-#include "model/rng.hpp"
 #include "model/verify.hpp"
 #include "solvers/bounds/heuristic.hpp"
 #include "solvers/layout/design.hpp"

@@ -5,12 +5,12 @@
 #include <functional>
 #include <set>
 
+#include "core/rng.hpp"
 #include "model/cell_conflicts.hpp"
 #include "model/conflict_cache.hpp"
 #include "model/generators.hpp"
 #include "model/instance.hpp"
 #include "model/plan_file.hpp"
-#include "model/rng.hpp"
 #include "model/verify.hpp"
 #include "tests/support.hpp"
 

@@ -2,10 +2,10 @@
 #include <filesystem>
 #include <fstream>
 
+#include "core/rng.hpp"
 #include "model/conflict.hpp"
 #include "model/conflict_cache.hpp"
 #include "model/generators.hpp"
-#include "model/rng.hpp"
 #include "tests/support.hpp"
 
 using namespace duet;

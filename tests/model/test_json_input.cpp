@@ -1,13 +1,13 @@
-// The one JSON entry point (model/json_input.hpp) and the message escaping
-// (model/printable.hpp): regression tests of issue 11's hostile inputs.
+// The one JSON entry point (core/json_input.hpp) and the message escaping
+// (core/printable.hpp): regression tests of issue 11's hostile inputs.
 #include <catch2/catch.hpp>
 
 #include <chrono>
 #include <string>
 
-#include "model/json_input.hpp"
-#include "model/limits.hpp"
-#include "model/printable.hpp"
+#include "core/json_input.hpp"
+#include "core/limits.hpp"
+#include "core/printable.hpp"
 
 using namespace duet;
 

@@ -1,9 +1,9 @@
 #include <catch2/catch.hpp>
 #include <cmath>
 
+#include "core/rng.hpp"
 #include "model/generators.hpp"
 #include "model/kinematics.hpp"
-#include "model/rng.hpp"
 
 using namespace duet;
 

@@ -1,13 +1,13 @@
-// The options table (model/options.hpp): parsing, ranges, JSON both ways, non-defaults, and
+// The options table (core/options.hpp): parsing, ranges, JSON both ways, non-defaults, and
 // the tables of the solvers' options.
 #include <catch2/catch.hpp>
 
 #include <cmath>
 #include <set>
 
+#include "core/errors.hpp"
+#include "core/options.hpp"
 #include "model/conflict_cache.hpp"
-#include "model/errors.hpp"
-#include "model/options.hpp"
 #include "solvers/bounds/bounds.hpp"
 #include "solvers/pipeline/solve.hpp"
 

@@ -4,9 +4,9 @@
 #include <catch2/catch.hpp>
 
 #include "bench/random_problems.hpp"
+#include "core/rng.hpp"
 #include "model/generators.hpp"
 #include "model/problem_builder.hpp"
-#include "model/rng.hpp"
 
 using namespace duet;
 

@@ -4,9 +4,9 @@
 #include <limits>
 
 #include "bench/random_problems.hpp"
+#include "core/rng.hpp"
 #include "model/generators.hpp"
 #include "model/problem_builder.hpp"
-#include "model/rng.hpp"
 #include "model/verify.hpp"
 #include "solvers/paper/paper_heuristic.hpp"
 #include "solvers/paper/sync_ga.hpp"

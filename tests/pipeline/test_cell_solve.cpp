@@ -8,7 +8,7 @@
 #include <chrono>
 #include <cmath>
 
-#include "model/errors.hpp"
+#include "core/errors.hpp"
 #include "model/generators.hpp"
 #include "model/plan_file.hpp"
 #include "model/verify.hpp"

@@ -4,7 +4,7 @@
 
 #include <algorithm>
 
-#include "model/errors.hpp"
+#include "core/errors.hpp"
 #include "model/generators.hpp"
 #include "solvers/pipeline/methods.hpp"
 

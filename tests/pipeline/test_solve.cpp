@@ -7,9 +7,9 @@
 #include <cmath>
 #include <sstream>
 
-#include "model/errors.hpp"
+#include "core/errors.hpp"
+#include "core/hash.hpp"
 #include "model/generators.hpp"
-#include "model/hash.hpp"
 #include "model/plan_file.hpp"
 #include "model/verify.hpp"
 #include "solvers/pipeline/reproduce.hpp"

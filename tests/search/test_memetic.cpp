@@ -1,7 +1,7 @@
 // The memetic search on exact makespans.
 #include <catch2/catch.hpp>
 
-#include "model/errors.hpp"
+#include "core/errors.hpp"
 #include "model/generators.hpp"
 #include "model/verify.hpp"
 #include "solvers/paper/sync_ga.hpp"

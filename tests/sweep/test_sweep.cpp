@@ -5,8 +5,8 @@
 #include <fstream>
 #include <nlohmann/json.hpp>
 
-#include "model/errors.hpp"
-#include "model/files.hpp"
+#include "core/errors.hpp"
+#include "core/files.hpp"
 #include "solvers/sweep/record.hpp"
 #include "solvers/sweep/report.hpp"
 #include "solvers/sweep/run.hpp"

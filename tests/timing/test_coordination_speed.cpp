@@ -8,10 +8,10 @@
 #include <vector>
 
 #include "bench/random_problems.hpp"
+#include "core/rng.hpp"
 #include "model/generators.hpp"
 #include "model/plan.hpp"
 #include "model/problem_builder.hpp"
-#include "model/rng.hpp"
 #include "solvers/timing/coordination.hpp"
 #include "tests/timing/reference_coordination.hpp"
 

@@ -11,8 +11,8 @@
 #include <string>
 
 #include "bench/random_problems.hpp"
-#include "model/limits.hpp"
-#include "model/rng.hpp"
+#include "core/limits.hpp"
+#include "core/rng.hpp"
 #include "solvers/timing/coordination.hpp"
 #include "solvers/timing/milp.hpp"
 #include "solvers/timing/multi_chain.hpp"

@@ -9,8 +9,8 @@
 #include <sstream>
 #include <string>
 
-#include "model/limits.hpp"
-#include "model/rng.hpp"
+#include "core/limits.hpp"
+#include "core/rng.hpp"
 #include "solvers/timing/coordination.hpp"
 #include "solvers/timing/milp.hpp"
 #include "tests/support.hpp"

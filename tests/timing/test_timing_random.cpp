@@ -5,7 +5,7 @@
 #include <sstream>
 
 #include "bench/random_problems.hpp"
-#include "model/rng.hpp"
+#include "core/rng.hpp"
 #include "solvers/timing/coordination.hpp"
 #include "solvers/timing/milp.hpp"
 #include "tests/timing/brute_force.hpp"

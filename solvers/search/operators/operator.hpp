@@ -13,8 +13,8 @@
 #include <string>
 #include <string_view>
 
+#include "core/rng.hpp"
 #include "model/plan.hpp"
-#include "model/rng.hpp"
 
 namespace duet {
 

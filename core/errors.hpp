@@ -13,7 +13,7 @@
 #include <stdexcept>
 #include <string>
 
-#include "model/status.hpp"
+#include "core/status.hpp"
 
 namespace duet {
 

@@ -1,10 +1,10 @@
-#include "model/json_input.hpp"
+#include "core/json_input.hpp"
 
 #include <algorithm>
 #include <vector>
 
-#include "model/limits.hpp"
-#include "model/printable.hpp"
+#include "core/limits.hpp"
+#include "core/printable.hpp"
 
 namespace duet {
 namespace {

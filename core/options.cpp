@@ -1,11 +1,11 @@
-#include "model/options.hpp"
+#include "core/options.hpp"
 
 #include <algorithm>
 #include <charconv>
 #include <cmath>
 
-#include "model/errors.hpp"
-#include "model/printable.hpp"
+#include "core/errors.hpp"
+#include "core/printable.hpp"
 
 namespace duet {
 namespace {

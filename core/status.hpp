@@ -1,7 +1,7 @@
 #pragma once
 // How every solve ended (HiGHS style): a value returned with the result, whether or not the
 // result holds a solution. Errors (bad input, bad options, bugs) are not a status: they are
-// thrown (model/errors.hpp).
+// thrown (core/errors.hpp).
 #include <string_view>
 
 namespace duet {

@@ -1,4 +1,4 @@
-#include "model/hash.hpp"
+#include "core/hash.hpp"
 
 #include <bit>
 #include <cstring>

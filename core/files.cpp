@@ -1,4 +1,4 @@
-#include "model/files.hpp"
+#include "core/files.hpp"
 
 #include <unistd.h>
 
@@ -11,7 +11,7 @@
 #include <sstream>
 #include <system_error>
 
-#include "model/errors.hpp"
+#include "core/errors.hpp"
 
 namespace duet {
 namespace {

@@ -2,6 +2,7 @@
 // duet's own RNG (xoshiro256** seeded by splitmix64), so that results do not depend on
 // the standard library's distributions: same seed, same numbers on every platform.
 #include <cstdint>
+#include <utility>
 
 namespace duet {
 

@@ -12,7 +12,7 @@
 #include <string>
 #include <string_view>
 
-#include "model/errors.hpp"
+#include "core/errors.hpp"
 
 namespace duet {
 

@@ -19,7 +19,7 @@
 #include <optional>
 #include <utility>
 
-#include "model/status.hpp"
+#include "core/status.hpp"
 
 namespace duet {
 
