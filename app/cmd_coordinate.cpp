@@ -39,9 +39,7 @@ void run_chains(const CoordinateFlags& f, const MultiChainProblem& p, const Term
   } else if (f.method == "priority") {
     s = solve_multi_chain_priority(p);
   } else {
-    TimingMilpOptions o;
-    o.stop = stop;  // the command's deadline, counted from its start
-    s = solve_multi_chain_milp(p, o);
+    s = solve_multi_chain_milp(p, {stop});  // the command's deadline, counted from its start
   }
   if (f.json) {
     print_json(to_json(s));
@@ -85,9 +83,7 @@ void run(const CoordinateFlags& f) {
   if (f.method == "exact") {
     s = solve_timed_event_exact(p, &stop);
   } else {
-    TimingMilpOptions o;
-    o.stop = stop;  // the command's deadline, counted from its start
-    s = solve_timed_event_milp(p, o);
+    s = solve_timed_event_milp(p, {stop});  // the command's deadline, counted from its start
   }
   if (f.json) {
     print_json(to_json(s));
