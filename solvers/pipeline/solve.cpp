@@ -267,7 +267,7 @@ class Solver {
       return std::nullopt;
     std::optional<PlanFile> first;
     const Plan plan = plan_of(inst_, res_.ga->best[0]);
-    const MultiChainSchedule t = make_plan_timer(inst_, cell_)->timing(plan);
+    const MultiChainSchedule t = timer_->timing(plan);  // the search counts its own timings
     if (t.status == SolveStatus::Optimal) {
       first = verified_plan(inst_, cell_, plan, schedule_from_starts(inst_, plan, t.start),
                             "exact-async", {});
