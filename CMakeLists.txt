@@ -59,6 +59,7 @@ set(DUET_ROOT ${CMAKE_CURRENT_SOURCE_DIR})
 add_subdirectory(core)
 add_subdirectory(model)
 add_subdirectory(solvers)
+add_subdirectory(viz)
 add_subdirectory(bench)
 add_subdirectory(app)
 include(CTest)  # BUILD_TESTING (default ON): the tests and every tool they run are required

@@ -1,7 +1,6 @@
 # Each subcommand is one app/cmd_*.cpp that registers itself (see command.hpp); every
 # app/*.cpp belongs to the executable.
 file(GLOB DUET_APP_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
-add_subdirectory(plot)
 add_executable(duet ${DUET_APP_SOURCES})
 target_include_directories(duet PRIVATE ${DUET_ROOT})
-target_link_libraries(duet PRIVATE duet_model duet_plot duet_timing duet_paper duet_bounds duet_search duet_pipeline duet_layout duet_sweep duet_bench_support CLI11::CLI11)
+target_link_libraries(duet PRIVATE duet_model duet_viz duet_timing duet_seed duet_bounds duet_search duet_pipeline duet_layout duet_bench CLI11::CLI11)

@@ -7,8 +7,8 @@
 
 #include "app/command.hpp"
 #include "app/common.hpp"
+#include "bench/conflict_stats.hpp"
 #include "core/hash.hpp"
-#include "model/conflict_stats.hpp"
 
 namespace duet::app {
 namespace {
@@ -36,26 +36,26 @@ nlohmann::json travel_stats(const ArmNodes& nodes) {
   return {{"min", lo}, {"mean", sum / static_cast<double>(count)}, {"max", hi}};
 }
 
-nlohmann::json densities_json(const std::array<PairDensity, 4>& densities) {
+nlohmann::json densities_json(const std::array<bench::PairDensity, 4>& densities) {
   nlohmann::json dens;
   for (std::size_t k = 0; k < 4; ++k) {
     const auto& d = densities[k];
-    dens[to_string(kPairTypes[k])] = {{"pairs", d.pairs},         {"tested", d.tested},
-                                      {"conflicts", d.conflicts}, {"density", d.density()},
-                                      {"exact", d.exact},         {"std_error", d.std_error()}};
+    dens[to_string(bench::kPairTypes[k])] = {
+        {"pairs", d.pairs},       {"tested", d.tested}, {"conflicts", d.conflicts},
+        {"density", d.density()}, {"exact", d.exact},   {"std_error", d.std_error()}};
   }
   return dens;
 }
 
-void print_densities(const std::array<PairDensity, 4>& densities) {
+void print_densities(const std::array<bench::PairDensity, 4>& densities) {
   for (std::size_t k = 0; k < 4; ++k) {
     const auto& d = densities[k];
     if (d.exact)
-      std::printf("  %-9s %12llu pairs, %5.2f %% conflict\n", to_string(kPairTypes[k]),
+      std::printf("  %-9s %12llu pairs, %5.2f %% conflict\n", to_string(bench::kPairTypes[k]),
                   static_cast<unsigned long long>(d.pairs), 100.0 * d.density());
     else
       std::printf("  %-9s %12llu pairs, %5.2f %% +- %.2f %% conflict (sampled %llu)\n",
-                  to_string(kPairTypes[k]), static_cast<unsigned long long>(d.pairs),
+                  to_string(bench::kPairTypes[k]), static_cast<unsigned long long>(d.pairs),
                   100.0 * d.density(), 100.0 * d.std_error(),
                   static_cast<unsigned long long>(d.tested));
   }
@@ -83,13 +83,13 @@ void run(const InfoFlags& f) {
   const CellConflicts& cell = *loaded.conflicts;
   const int arms = instance.num_arms();
   struct PairInfo {
-    std::array<PairDensity, 4> densities;
+    std::array<bench::PairDensity, 4> densities;
     double seconds = 0.0;
   };
   std::vector<PairInfo> pairs;
   for (const ArmPair p : cell.pairs()) {
     const auto t1 = std::chrono::steady_clock::now();
-    PairInfo info{conflict_densities(instance, cell.pair(p.first, p.second), f.samples, 1)};
+    PairInfo info{bench::conflict_densities(instance, cell.pair(p.first, p.second), f.samples, 1)};
     info.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t1).count();
     pairs.push_back(info);
   }

@@ -7,10 +7,10 @@
 
 #include "app/command.hpp"
 #include "app/common.hpp"
-#include "app/plot/figures.hpp"
 #include "core/json_input.hpp"
 #include "model/plan_file.hpp"
 #include "solvers/layout/design.hpp"
+#include "viz/figures.hpp"
 
 namespace duet::app {
 namespace {
@@ -77,17 +77,17 @@ void run(const LayoutFlags& f) {
       std::cerr << "duet layout: no verified plan of the written cell: --plan not written\n";
   }
   if (!f.figure.empty()) {
-    std::vector<plot::Series> series;
+    std::vector<viz::Series> series;
     for (const auto& p : r.history) {
       auto it = std::find_if(series.begin(), series.end(),
-                             [&](const plot::Series& s) { return s.name == p.series; });
-      if (it == series.end()) it = series.insert(series.end(), plot::Series{p.series, {}});
+                             [&](const viz::Series& s) { return s.name == p.series; });
+      if (it == series.end()) it = series.insert(series.end(), viz::Series{p.series, {}});
       it->points.emplace_back(p.seconds, p.value);
     }
     write_file_atomic(
         f.figure,
-        plot::layout_figure(today, r.today.solve ? &r.today.solve->file->plan : nullptr, *r.chosen,
-                            chosen.solve ? &chosen.solve->file->plan : nullptr, series));
+        viz::layout_figure(today, r.today.solve ? &r.today.solve->file->plan : nullptr, *r.chosen,
+                           chosen.solve ? &chosen.solve->file->plan : nullptr, series));
   }
   if (f.json) {
     nlohmann::json j = layout_json(space, r);

@@ -8,9 +8,9 @@
 
 #include "app/command.hpp"
 #include "app/common.hpp"
-#include "app/plot/figures.hpp"
 #include "model/plan_file.hpp"
 #include "model/problem_builder.hpp"
+#include "viz/figures.hpp"
 
 namespace duet::app {
 namespace {
@@ -57,9 +57,9 @@ void run(const PlotFlags& f) {
   const PlanFile file = read_plan_file(instance, f.plan);
   std::string svg;
   if (f.kind == "cell") {
-    svg = plot::cell_figure(instance, &file.plan);
+    svg = viz::cell_figure(instance, &file.plan);
   } else if (f.kind == "gantt") {
-    svg = plot::gantt_figure(instance, file.schedule);
+    svg = viz::gantt_figure(instance, file.schedule);
   } else if (f.kind == "coordination") {
     // The pair in index order: x is the arm that comes first in the instance.
     const auto [x, y] = parse_arm_pair(instance, f.arms, "--arms");
@@ -71,12 +71,12 @@ void run(const PlotFlags& f) {
     const LoadedRelation loaded =
         load_or_build_relation(instance, pair, f.relation.conflict, cache);
     const TimedEventProblem problem = timed_event_problem(instance, *loaded.relation, file.plan);
-    svg = plot::coordination_figure(
+    svg = viz::coordination_figure(
         problem, &schedule,
         {instance.arm_name(pair.first), instance.arm_name(pair.second), pair.first, pair.second});
   } else {
-    svg = plot::stack_figures(
-        {plot::cell_svg(instance, &file.plan), plot::gantt_svg(instance, file.schedule)});
+    svg = viz::stack_figures(
+        {viz::cell_svg(instance, &file.plan), viz::gantt_svg(instance, file.schedule)});
   }
   write_file_atomic(f.out, svg);
 }

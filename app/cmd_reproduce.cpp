@@ -5,9 +5,9 @@
 
 #include "app/command.hpp"
 #include "app/common.hpp"
-#include "app/plot/figures.hpp"
 #include "model/problem_builder.hpp"
 #include "solvers/pipeline/reproduce.hpp"
+#include "viz/figures.hpp"
 
 namespace duet::app {
 namespace {
@@ -25,7 +25,7 @@ void run(const ReproduceFlags& f) {
   if (!f.quiet) control.progress = &std::cerr;
   const Instance instance = Instance::load(f.instance);
   // Before building the relations: the pipeline runs sync-ga, paper and exact, two-arm methods.
-  if (method_refusal(instance, Method::Paper))
+  if (method_refusal(instance, Method::SeedHeuristic))
     throw UsageError("reproduce", "the seed's pipeline plans two arms; this cell has " +
                                       std::to_string(instance.num_arms()));
   const LoadedRelation loaded = load_relation(instance, f.relation);
@@ -44,14 +44,14 @@ void run(const ReproduceFlags& f) {
   const PlanFile& paper = r.best_paper_file;
   const PlanFile& mem = r.best_memetic;
   write_file_atomic(dir + "/best_paper.svg",
-                    plot::stack_figures({plot::cell_svg(instance, &paper.plan),
-                                         plot::gantt_svg(instance, paper.schedule)}));
+                    viz::stack_figures({viz::cell_svg(instance, &paper.plan),
+                                        viz::gantt_svg(instance, paper.schedule)}));
   write_file_atomic(dir + "/best_memetic.svg",
-                    plot::stack_figures({plot::cell_svg(instance, &mem.plan),
-                                         plot::gantt_svg(instance, mem.schedule)}));
+                    viz::stack_figures({viz::cell_svg(instance, &mem.plan),
+                                        viz::gantt_svg(instance, mem.schedule)}));
   write_file_atomic(
       dir + "/best_memetic_coordination.svg",
-      plot::coordination_figure(timed_event_problem(instance, rel, mem.plan), &r.memetic_timing));
+      viz::coordination_figure(timed_event_problem(instance, rel, mem.plan), &r.memetic_timing));
 
   const std::string md = reproduction_markdown(instance, r, f.options, command_line());
   write_file_atomic(dir + "/reproduce.md", md);

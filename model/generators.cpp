@@ -213,4 +213,24 @@ Instance table_cell(int count_arms, int count, std::uint64_t seed, double restri
           Millimetres(0.0), true};
 }
 
+const std::vector<Generator>& generators() {
+  static const std::vector<Generator> table{
+      {"paper102", "the default cell of model.md section 6", false, 0, "", "",
+       [](const GeneratorArgs&) { return paper102(); }},
+      {"random", "random task points over both arms' reach (paper102's arms)", true, 0, "",
+       "fraction of tasks given to one arm only",
+       [](const GeneratorArgs& a) { return random_cell(a.tasks, a.seed, a.restricted); }},
+      {"line",
+       "K arms of paper102's geometry in a row, neighbours sharing a middle region, tasks on a "
+       "board in front",
+       true, 3, "number of arms K (2..16)",
+       "fraction of the shared tasks given to one of their arms only",
+       [](const GeneratorArgs& a) { return line_cell(a.arms, a.tasks, a.seed, a.restricted); }},
+      {"table", "four arms of paper102's geometry around one square table", true, 4,
+       "number of arms (4)", "fraction of the shared tasks given to one of their arms only",
+       [](const GeneratorArgs& a) { return table_cell(a.arms, a.tasks, a.seed, a.restricted); }},
+  };
+  return table;
+}
+
 }  // namespace duet

@@ -3,6 +3,7 @@
 // same arms for scaling studies, and cells of K arms of the same geometry: in a row along a
 // board (`line`) or around a square table (`table`).
 #include <cstdint>
+#include <string_view>
 #include <vector>
 
 #include "model/instance.hpp"
@@ -43,5 +44,24 @@ Instance line_cell(int arms, int tasks, std::uint64_t seed, double restricted);
 // nearest base is: each arm has its own side, neighbours share the bands between, and all
 // four the middle. Then `restricted` of the shared tasks go to one of their arms at random.
 Instance table_cell(int arms, int tasks, std::uint64_t seed, double restricted);
+
+// The generators as one table, which `duet generate NAME` and a sweep spec's "generate" call
+// (bench/generator_calls.hpp) both read: a new generator is one row here.
+struct GeneratorArgs {
+  int arms = 0;  // the generator's default_arms unless given
+  int tasks = 100;
+  std::uint64_t seed = 1;
+  double restricted = 0.0;
+};
+struct Generator {
+  std::string_view name;
+  std::string_view help;
+  bool random = false;   // takes --tasks, --seed and --restricted
+  int default_arms = 0;  // takes --arms when > 0
+  std::string_view arms_help;
+  std::string_view restricted_help;
+  Instance (*make)(const GeneratorArgs& args) = nullptr;
+};
+const std::vector<Generator>& generators();
 
 }  // namespace duet

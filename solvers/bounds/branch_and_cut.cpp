@@ -20,7 +20,7 @@
 #include <limits>
 
 #include "solvers/bounds/formulation.hpp"
-#include "solvers/core/coin_stop.hpp"
+#include "solvers/common/coin_stop.hpp"
 
 namespace duet {
 

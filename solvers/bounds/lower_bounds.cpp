@@ -9,7 +9,7 @@
 #include <vector>
 
 #include "solvers/bounds/formulation.hpp"
-#include "solvers/core/coin_stop.hpp"
+#include "solvers/common/coin_stop.hpp"
 
 namespace duet {
 

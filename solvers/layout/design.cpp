@@ -8,6 +8,7 @@
 #include <sstream>
 
 #include "core/hash.hpp"
+#include "model/conflict_cache.hpp"
 #include "model/relaxation.hpp"
 #include "solvers/bounds/heuristic.hpp"
 
@@ -47,7 +48,7 @@ void check_region_reach(const Instance& today, const LayoutSpace& space) {
   };
   for (const Task& t : today.tasks()) {
     bool possible = false;
-    for (int a = 0; a < kLayoutArms && !possible; ++a) {
+    for (int a = 0; a < today.num_arms() && !possible; ++a) {
       if (!t.allowed[a]) continue;
       const ArmModel& arm = today.arm(a);
       const double reach = arm.link1.value() + arm.link2.value();
@@ -183,11 +184,9 @@ class LayoutDesign {
 
   // A verified solve of `cell` (a fresh relation; the stop applies), or none in the report.
   void verified(const Instance& cell, CellReport& report, bool after_stop) {
-    const ConflictRelation relation(cell, conflict_);
     SolveOptions so;
     so.seed = opt_.seed;
     SolveControl c;
-    c.start = Clock::now();
     if (after_stop) {  // a short, exact timing of one relaxation run: seconds, not minutes
       so.method = Method::Relaxation;
       so.relaxation.runs = 1;
@@ -202,8 +201,15 @@ class LayoutDesign {
       c.stop = overall_;
       report.solve_kind = "memetic";
     }
+    // No cache: every candidate is a new cell. A K-arm cell's pairs are built dense only within
+    // a share of the solve's time, else on demand (the same answers, at once).
+    CacheOptions cache;
+    if (cell.num_arms() > 2)
+      cache.dense_build_budget = RelationOptions::kDenseBuildShare * so.time_limit;
+    const LoadedCell relation = load_or_build_cell(cell, conflict_, cache);
+    c.start = Clock::now();  // the solve's own time limit counts from here, as before K arms
     const double started = seconds_since(t0_);
-    SolveResult solved = solve(cell, relation, so, c);
+    SolveResult solved = solve(cell, *relation.conflicts, so, c);
     report.solve.reset();  // a report holds a verified plan, or no solve
     if (!solved.has_plan()) return;
     report.solve = std::move(solved);

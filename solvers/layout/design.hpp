@@ -31,8 +31,8 @@
 #include "core/options.hpp"
 #include "model/conflict.hpp"
 #include "model/instance.hpp"
-#include "model/layout.hpp"
 #include "solvers/layout/global.hpp"
+#include "solvers/layout/layout.hpp"
 #include "solvers/layout/local.hpp"
 #include "solvers/pipeline/solve.hpp"
 

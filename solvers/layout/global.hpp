@@ -22,7 +22,7 @@
 
 #include "core/status.hpp"
 #include "core/termination.hpp"
-#include "model/layout.hpp"
+#include "solvers/layout/layout.hpp"
 #include "solvers/layout/proxy.hpp"
 
 namespace duet {

@@ -1,5 +1,6 @@
 #include "solvers/layout/nlp.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 #include <stdexcept>
@@ -51,7 +52,7 @@ FixedSequenceNlp::FixedSequenceNlp(const Instance& today, const LayoutSpace& spa
     : today_(&today), space_(&space), eps_(eps), layout_size_(space.size()) {
   if (!today.return_home())
     throw std::invalid_argument("FixedSequenceNlp: needs closed tours (return_home)");
-  if (tours.size() != kLayoutArms)
+  if (static_cast<int>(tours.size()) != today.num_arms())
     throw std::invalid_argument("FixedSequenceNlp: one tour per arm");
   for (const LayoutRange& r : space.ranges()) {
     mid_.push_back(0.5 * (r.lo + r.hi));
@@ -72,10 +73,10 @@ FixedSequenceNlp::FixedSequenceNlp(const Instance& today, const LayoutSpace& spa
 }
 
 void FixedSequenceNlp::build_nodes(const std::vector<std::vector<int>>& tours, const Placement& p) {
-  nodes_.assign(kLayoutArms, {});
-  work_.assign(kLayoutArms, 0.0);
+  nodes_.assign(tours.size(), {});
+  work_.assign(tours.size(), 0.0);
   int t_index = layout_size_ + 1;  // after the layout and z
-  for (int a = 0; a < kLayoutArms; ++a) {
+  for (int a = 0; a < num_arms(); ++a) {
     const ArmModel& arm = today_->arm(a);
     nodes_[a].push_back(Node{});  // home: q1 = given home q1 + mount, q2 as given
     for (int task : tours[a]) {
@@ -118,7 +119,7 @@ void FixedSequenceNlp::build_rows() {
       ++row;
     }
   rows_busy_ = row;
-  for (int a = 0; a < kLayoutArms; ++a) {
+  for (int a = 0; a < num_arms(); ++a) {
     g_lo_.push_back(work_[a]);
     g_hi_.push_back(kInf);
     jac_row_.push_back(row);
@@ -131,7 +132,7 @@ void FixedSequenceNlp::build_rows() {
     ++row;
   }
   rows_limits_ = row;
-  for (int a = 0; a < kLayoutArms; ++a) {
+  for (int a = 0; a < num_arms(); ++a) {
     const ArmModel& arm = today_->arm(a);
     for (std::size_t v = 1; v < nodes_[a].size(); ++v) {
       g_lo_.push_back(arm.limits[0].lo.value());  // q1 in the arm's own frame
@@ -149,11 +150,14 @@ void FixedSequenceNlp::build_rows() {
   }
   if (space_->vary() == LayoutVary::Bases) {
     row_separation_ = row;
-    // |b_A - b_B|^2 / separation^2 >= 1 + 1e-6: the discs must not touch (the instance's
+    // |b_a - b_b|^2 / separation^2 >= 1 + 1e-6: the discs must not touch (the instance's
     // check is strict).
-    g_lo_.push_back(1.0 + 1e-6);
-    g_hi_.push_back(kInf);
-    layout_entries(row++);
+    for (int a = 0; a < num_arms(); ++a)
+      for (int b = a + 1; b < num_arms(); ++b) {
+        g_lo_.push_back(1.0 + 1e-6);
+        g_hi_.push_back(kInf);
+        layout_entries(row++);
+      }
   }
 }
 
@@ -249,7 +253,7 @@ std::vector<double> FixedSequenceNlp::start_from(const std::vector<double>& layo
     x[m.t_index] = t;
     busy[m.arm] += t;
   }
-  x[z_index()] = std::max(busy[0], busy[1]);
+  x[z_index()] = *std::max_element(busy.begin(), busy.end());
   return x;
 }
 
@@ -259,7 +263,12 @@ double FixedSequenceNlp::smoothed_busy(const std::vector<double>& x) const {
 
 FixedSequenceNlp::NodeAngles FixedSequenceNlp::node_angles(const std::vector<double>& x) const {
   NodeAngles out;
-  for (int a = 0; a < kLayoutArms; ++a)
+  const auto arms = static_cast<std::size_t>(num_arms());
+  out.q.resize(arms);
+  out.dq.resize(arms);
+  out.c2.resize(arms);
+  out.dc2.resize(arms);
+  for (int a = 0; a < num_arms(); ++a)
     for (std::size_t v = 0; v < nodes_[a].size(); ++v) {
       double q[2], c2 = 0.0;
       std::vector<double> dq[2], dc2;
@@ -307,7 +316,7 @@ void FixedSequenceNlp::evaluate(const std::vector<double>& x, std::vector<double
       e += layout_size_ + 1;
       ++row;
     }
-  for (int a = 0; a < kLayoutArms; ++a) {
+  for (int a = 0; a < num_arms(); ++a) {
     double sum = 0.0;
     if (jac) (*jac)[e] = 1.0;
     ++e;
@@ -321,7 +330,7 @@ void FixedSequenceNlp::evaluate(const std::vector<double>& x, std::vector<double
     ++row;
   }
   std::vector<double> dm;
-  for (int a = 0; a < kLayoutArms; ++a) {
+  for (int a = 0; a < num_arms(); ++a) {
     space_->mount_gradient(a, dm);
     for (int k = 0; k < layout_size_; ++k) dm[k] *= half_[k];
     const double mount = space_->placement(user_layout(x)).mount[a].value();
@@ -340,21 +349,23 @@ void FixedSequenceNlp::evaluate(const std::vector<double>& x, std::vector<double
     }
   }
   if (row_separation_ >= 0) {
-    const std::vector<double> u = user_layout(x);
-    const Placement p = space_->placement(u);
-    const double sep = today_->arm(0).base_radius.value() + today_->arm(1).base_radius.value() +
-                       2.0 * today_->safety_margin().value();
-    const Vec2 d = p.base[0] - p.base[1];
-    if (g) (*g)[row] = d.squaredNorm() / (sep * sep);
-    std::vector<double> ax, ay, bx, by;
-    space_->base_gradient(0, ax, ay);
-    space_->base_gradient(1, bx, by);
-    std::vector<double> grad(layout_size_);
-    for (int k = 0; k < layout_size_; ++k)
-      grad[k] = 2.0 * (d.x() * (ax[k] - bx[k]) + d.y() * (ay[k] - by[k])) * half_[k] / (sep * sep);
-    for (int k = 0; k < layout_size_; ++k, ++e)
-      if (jac) (*jac)[e] = grad[k];
-    ++row;
+    const Placement p = space_->placement(user_layout(x));
+    std::vector<double> ax, ay, bx, by, grad(layout_size_);
+    for (int a = 0; a < num_arms(); ++a)
+      for (int b = a + 1; b < num_arms(); ++b) {
+        const double sep = today_->arm(a).base_radius.value() + today_->arm(b).base_radius.value() +
+                           2.0 * today_->safety_margin().value();
+        const Vec2 d = p.base[a] - p.base[b];
+        if (g) (*g)[row] = d.squaredNorm() / (sep * sep);
+        space_->base_gradient(a, ax, ay);
+        space_->base_gradient(b, bx, by);
+        for (int k = 0; k < layout_size_; ++k)
+          grad[k] =
+              2.0 * (d.x() * (ax[k] - bx[k]) + d.y() * (ay[k] - by[k])) * half_[k] / (sep * sep);
+        for (int k = 0; k < layout_size_; ++k, ++e)
+          if (jac) (*jac)[e] = grad[k];
+        ++row;
+      }
   }
 }
 

@@ -6,7 +6,7 @@
 //          z   >= sum_{m of arm a} t_m + W_a   each arm a (W_a: its tasks' work)
 //          lo1 <= q1_i(y) - mount_a(y) <= hi1   each task i on arm a's tour (q1 in the arm's frame)
 //          c_lo <= cos q2_i(y) <= c_hi         each task i on arm a's tour (q2 limits and reach)
-//          |b_A(y) - b_B(y)|^2 >= (r_A + r_B + 2 margin)^2   (bases only)
+//          |b_a(y) - b_b(y)|^2 >= (r_a + r_b + 2 margin)^2   each pair of arms (bases only)
 //
 // The IK branch of every task is the one of the incumbent layout: the elbow sign is the arm's,
 // q1's multiple of 2 pi is fixed by following the incumbent's angle. T_j is the trapezoidal
@@ -18,8 +18,8 @@
 #include <vector>
 
 #include "model/instance.hpp"
-#include "model/layout.hpp"
 #include "model/routing.hpp"
+#include "solvers/layout/layout.hpp"
 
 namespace duet {
 
@@ -80,10 +80,10 @@ class FixedSequenceNlp {
               double& c2, std::vector<double>& dc2) const;
   [[nodiscard]] std::vector<double> user_layout(const std::vector<double>& x) const;
   struct NodeAngles {  // per arm, per node: (q1, q2) and their gradients
-    std::array<std::vector<std::array<double, 2>>, kLayoutArms> q;
-    std::array<std::vector<std::array<std::vector<double>, 2>>, kLayoutArms> dq;
-    std::array<std::vector<double>, kLayoutArms> c2;
-    std::array<std::vector<std::vector<double>>, kLayoutArms> dc2;
+    std::vector<std::vector<std::array<double, 2>>> q;
+    std::vector<std::vector<std::array<std::vector<double>, 2>>> dq;
+    std::vector<std::vector<double>> c2;
+    std::vector<std::vector<std::vector<double>>> dc2;
   };
   [[nodiscard]] NodeAngles node_angles(const std::vector<double>& x) const;
   [[nodiscard]] std::vector<double> start_from(const std::vector<double>& layout_part) const;
@@ -101,7 +101,9 @@ class FixedSequenceNlp {
   std::vector<double> work_;  // per arm
   std::vector<double> x_lo_, x_hi_, g_lo_, g_hi_;
   std::vector<double> incumbent_scaled_;
-  // Row blocks: moves_ x 2 joints, arms, per tour task 2 (q1, c2), then the base separation.
+  [[nodiscard]] int num_arms() const { return static_cast<int>(nodes_.size()); }
+  // Row blocks: moves_ x 2 joints, arms, per tour task 2 (q1, c2), then the base separation of
+  // each pair of arms (a < b, in order).
   int rows_busy_ = 0, rows_limits_ = 0, row_separation_ = -1;
   std::vector<int> jac_row_, jac_col_;
 };

@@ -40,15 +40,18 @@ double violation(const Instance& today, const LayoutSpace& space, const std::vec
   for (const Task& t : today.tasks()) {
     const Vec2 point = p.task_point(t.point);
     double best = std::numeric_limits<double>::infinity();
-    for (int a = 0; a < kLayoutArms; ++a)
+    for (int a = 0; a < today.num_arms(); ++a)
       if (t.allowed[a])
         best = std::min(best, reach_excess(today.arm(a), p.base[a], p.mount[a].value(), point));
     total += best;
     if (first_only && total > 0.0) return total;
   }
-  const double sep = today.arm(0).base_radius.value() + today.arm(1).base_radius.value() +
-                     2.0 * today.safety_margin().value();
-  total += std::max(0.0, (sep - (p.base[0] - p.base[1]).norm()) / sep);
+  for (int a = 0; a < today.num_arms(); ++a)
+    for (int b = a + 1; b < today.num_arms(); ++b) {
+      const double sep = today.arm(a).base_radius.value() + today.arm(b).base_radius.value() +
+                         2.0 * today.safety_margin().value();
+      total += std::max(0.0, (sep - (p.base[a] - p.base[b]).norm()) / sep);
+    }
   return total;
 }
 
@@ -68,14 +71,17 @@ int unservable_tasks(const Instance& cell) {
   const double m = cell.safety_margin().value();
   for (int t = 0; t < cell.num_tasks(); ++t) {
     bool servable = false;
-    for (int a = 0; a < kLayoutArms && !servable; ++a) {
+    for (int a = 0; a < cell.num_arms() && !servable; ++a) {
       if (!cell.serves(a, t)) continue;
-      const ArmModel& other = cell.arm(1 - a);
-      const Capsule other_base{other.base, other.base, other.base_radius.value() + m};
       const int node = cell.nodes(a).node_of_task[static_cast<std::size_t>(t)];
       bool clear = true;
-      for (const Capsule& c : shapes(cell.arm(a), cell.nodes(a).config[node], m))
-        clear = clear && clearance(c, other_base) > 0.0;
+      for (int b = 0; b < cell.num_arms(); ++b) {
+        if (b == a) continue;
+        const ArmModel& other = cell.arm(b);
+        const Capsule other_base{other.base, other.base, other.base_radius.value() + m};
+        for (const Capsule& c : shapes(cell.arm(a), cell.nodes(a).config[node], m))
+          clear = clear && clearance(c, other_base) > 0.0;
+      }
       servable = clear;
     }
     count += servable ? 0 : 1;
@@ -85,7 +91,7 @@ int unservable_tasks(const Instance& cell) {
 
 double tours_busy_time(const Instance& cell, const std::vector<std::vector<int>>& tours) {
   double worst = 0.0;
-  for (int a = 0; a < kLayoutArms; ++a) {
+  for (int a = 0; a < cell.num_arms(); ++a) {
     const ArmNodes& nodes = cell.nodes(a);
     double busy = 0.0;
     int at = 0;
@@ -112,7 +118,7 @@ LayoutProxy::LayoutProxy(const Instance& today, const LayoutSpace& space,
   double bound = 0.0;
   for (const Task& t : today.tasks()) bound += t.work.value();
   double longest = 0.0;
-  for (int a = 0; a < kLayoutArms; ++a)
+  for (int a = 0; a < today.num_arms(); ++a)
     for (int j = 0; j < 2; ++j)
       longest = std::max(longest, joint_time(today.arm(a).joints[j],
                                              today.arm(a).limits[j].hi - today.arm(a).limits[j].lo)

@@ -13,7 +13,7 @@
 
 #include "core/termination.hpp"
 #include "model/instance.hpp"
-#include "model/layout.hpp"
+#include "solvers/layout/layout.hpp"
 
 namespace duet {
 

@@ -17,12 +17,17 @@ const std::vector<MethodSpec>& specs() {
        2, kMaxArms, NeedsClosedTours::BeyondTwoArms, true, true,
        "exact-async (K arms: branch-and-bound when the re-timing is cut short)"},
       {Method::SyncGa, "sync-ga", "the seed's synchronized GA, its best plan in synchronized steps",
-       2, 2, NeedsClosedTours::Never, false, false, "sync"},
-      {Method::Paper, "paper",
+       2, 2, NeedsClosedTours::Never, false, false, "sync",
+       "its synchronized steps align two sequences by dynamic programming over the collision "
+       "matrix of task pairs; K sequences would need a K-dimensional alignment, exponential in K"},
+      {Method::SeedHeuristic, "paper",
        "the GA's N best plans through the seed's partially asynchronous heuristic", 2, 2,
-       NeedsClosedTours::Never, false, false, "paper-async"},
+       NeedsClosedTours::Never, false, false, "paper-async",
+       "it starts from the GA's synchronized two-arm plans, and the seed's cases I-IV (Eq. 3-11) "
+       "shift one arm's start against the other's"},
       {Method::Exact, "exact", "the GA's N best plans' sequences, each timed optimally", 2, 2,
-       NeedsClosedTours::Never, false, false, "exact-async"},
+       NeedsClosedTours::Never, false, false, "exact-async",
+       "it times the GA's plans, which are two-arm (see sync-ga)"},
       {Method::Relaxation, "relaxation", "the collision-free relaxation's tours, timed exactly", 2,
        kMaxArms, NeedsClosedTours::Always, false, false,
        "exact-async (K arms: branch-and-bound when the re-timing is cut short)"},
@@ -67,8 +72,9 @@ std::optional<std::string> method_refusal(const Instance& instance, Method metho
   const std::string name(to_string(method));
   if (arms < s.min_arms || arms > s.max_arms)
     return s.max_arms == 2
-               ? name + " is one of the seed's two-arm methods; this cell has " +
-                     std::to_string(arms) + " arms (use memetic or relaxation)"
+               ? name + " is one of the seed's two-arm methods (" + std::string(s.arms_reason) +
+                     "); this cell has " + std::to_string(arms) +
+                     " arms (use memetic or relaxation)"
                : name + " plans " + std::to_string(s.min_arms) + " to " +
                      std::to_string(s.max_arms) + " arms; this cell has " + std::to_string(arms);
   if (!instance.return_home()) {
@@ -100,6 +106,10 @@ std::string method_table() {
       << (s.proves_bound ? "yes (closed tours)" : "no") << " | " << (s.anytime ? "yes" : "no")
       << " | " << s.timing << " | " << s.summary << " |\n";
   }
+  for (const MethodSpec& s : specs())
+    if (!s.arms_reason.empty())
+      o << "\n"
+        << to_string(s.method) << ": " << s.max_arms << " arms only: " << s.arms_reason << ".\n";
   return o.str();
 }
 

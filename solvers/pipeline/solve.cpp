@@ -49,7 +49,7 @@ class Solver {
       case Method::SyncGa:
         sync_ga();
         break;
-      case Method::Paper:
+      case Method::SeedHeuristic:
         paper();
         break;
       case Method::Exact:

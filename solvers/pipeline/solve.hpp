@@ -36,10 +36,10 @@
 #include "model/conflict.hpp"
 #include "model/instance.hpp"
 #include "model/plan_file.hpp"
-#include "solvers/paper/sync_ga.hpp"
 #include "solvers/pipeline/methods.hpp"
 #include "solvers/search/memetic.hpp"
 #include "solvers/search/seeding.hpp"
+#include "solvers/seed/sync_ga.hpp"
 
 namespace duet {
 

@@ -15,12 +15,12 @@
 #include "model/plan_file.hpp"
 #include "model/timed_event.hpp"
 #include "solvers/bounds/bounds.hpp"
-#include "solvers/paper/paper_heuristic.hpp"
-#include "solvers/paper/sync_ga.hpp"
 #include "solvers/pipeline/solve.hpp"
 #include "solvers/search/memetic.hpp"
 #include "solvers/search/plan_timer.hpp"
 #include "solvers/search/seeding.hpp"
+#include "solvers/seed/paper_heuristic.hpp"
+#include "solvers/seed/sync_ga.hpp"
 
 namespace duet {
 

@@ -3,4 +3,4 @@
 file(GLOB DUET_SEARCH_OPERATORS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/operators/*.cpp)
 add_library(duet_search STATIC plan_timer.cpp memetic.cpp seeding.cpp late_acceptance.cpp
                                ${DUET_SEARCH_OPERATORS})
-target_link_libraries(duet_search PUBLIC duet_model duet_solver_core duet_timing duet_bounds)
+target_link_libraries(duet_search PUBLIC duet_model duet_solver_common duet_timing duet_bounds)

@@ -8,7 +8,7 @@
 #include <ostream>
 
 #include "core/rng.hpp"
-#include "solvers/core/crossover.hpp"
+#include "solvers/common/crossover.hpp"
 #include "solvers/search/late_acceptance.hpp"
 #include "solvers/search/operators/registry.hpp"
 

@@ -13,7 +13,7 @@
 #include <vector>
 
 #include "core/errors.hpp"
-#include "solvers/core/coin_stop.hpp"
+#include "solvers/common/coin_stop.hpp"
 
 namespace duet {
 

@@ -1,4 +1,5 @@
 // End-to-end: the command line on cells of three and four arms (issue "Three or more arms").
+#include <algorithm>
 #include <catch2/catch.hpp>
 #include <filesystem>
 #include <fstream>
@@ -89,19 +90,27 @@ TEST_CASE("cli: solve, verify and plot a three-arm cell; two-arm methods refuse"
   for (const char* method : {"sync-ga", "paper", "exact"}) {
     const auto refused = run_duet("solve --quiet " + c.inst + " --method " + method + c.cache);
     CHECK(refused.exit_code == 2);
-    CHECK(refused.err == std::string("duet: usage: --method: ") + method +
-                             " is one of the seed's two-arm methods; this cell has 3 arms (use "
-                             "memetic or relaxation)\n");
+    CHECK(refused.err.starts_with(std::string("duet: usage: --method: ") + method +
+                                  " is one of the seed's two-arm methods ("));
+    CHECK(refused.err.ends_with("); this cell has 3 arms (use memetic or relaxation)\n"));
+    CHECK(std::count(refused.err.begin(), refused.err.end(), '\n') == 1);  // one line
   }
 
   const auto reproduce = run_duet("reproduce --quiet " + c.inst + c.cache);
   CHECK(reproduce.exit_code == 2);
   CHECK(reproduce.err ==
         "duet: usage: reproduce: the seed's pipeline plans two arms; this cell has 3\n");
-  const auto layout = run_duet("layout " + c.inst + " --out " + c.dir + "/moved.json");
-  CHECK(layout.exit_code == 2);
-  CHECK(layout.err.find("layout design places the two arms of a two-arm cell; this cell has 3 "
-                        "arms") != std::string::npos);
+  // Layout design places all three arms; the written cell's plan verifies there.
+  const std::string moved = c.dir + "/moved.json", moved_plan = c.dir + "/moved-plan.json";
+  const auto layout = run_duet("layout --json --quiet " + c.inst + " --out " + moved + " --plan " +
+                               moved_plan + " --evaluations 40 --rounds 1 --solve-time 2");
+  REQUIRE(layout.exit_code == 0);
+  const auto lj = nlohmann::json::parse(layout.out);
+  CHECK(nlohmann::json::parse(read_text(moved))["arms"].size() == 3);
+  const auto moved_check = run_duet("verify --json " + moved + " " + moved_plan);
+  CHECK(moved_check.exit_code == 0);
+  CHECK(nlohmann::json::parse(moved_check.out)["valid"] == true);
+  CHECK(lj.dump().find("C.mount_deg") != std::string::npos);
 
   // Figures: three Gantt lanes, the coordination diagram of a chosen pair.
   const std::string svg = c.dir + "/f.svg";

@@ -6,13 +6,13 @@
 #include <limits>
 #include <string>
 
-#include "app/plot/figures.hpp"
-#include "app/plot/svg.hpp"
 #include "model/conflict.hpp"
 #include "model/plan_file.hpp"
 #include "model/problem_builder.hpp"
 #include "solvers/timing/coordination.hpp"
 #include "tests/support.hpp"
+#include "viz/figures.hpp"
+#include "viz/svg.hpp"
 
 namespace {
 
@@ -67,13 +67,13 @@ struct TinyCase {
 }  // namespace
 
 TEST_CASE("svg writer escapes text and formats numbers compactly", "[app][fast]") {
-  CHECK(plot::escape("a<b & \"c\" 'd'>") == "a&lt;b &amp; &quot;c&quot; &apos;d&apos;&gt;");
-  CHECK(plot::num(1.5) == "1.5");
-  CHECK(plot::num(2.0) == "2");
-  CHECK(plot::num(-0.0001) == "0");
-  CHECK(plot::nice_step(100.0, 10) == Approx(10.0));
-  CHECK(plot::nice_step(23.4, 12) == Approx(2.0));
-  plot::Svg svg(10, 10);
+  CHECK(viz::escape("a<b & \"c\" 'd'>") == "a&lt;b &amp; &quot;c&quot; &apos;d&apos;&gt;");
+  CHECK(viz::num(1.5) == "1.5");
+  CHECK(viz::num(2.0) == "2");
+  CHECK(viz::num(-0.0001) == "0");
+  CHECK(viz::nice_step(100.0, 10) == Approx(10.0));
+  CHECK(viz::nice_step(23.4, 12) == Approx(2.0));
+  viz::Svg svg(10, 10);
   svg.open_group({{"class", "x"}});
   svg.text(1, 2, "<&>");
   const std::string s = svg.str();  // the open group is closed
@@ -83,7 +83,7 @@ TEST_CASE("svg writer escapes text and formats numbers compactly", "[app][fast]"
 
 TEST_CASE("cell figure: every task id, one tool path per arm, step numbers", "[app]") {
   const TinyCase c;
-  const std::string svg = plot::cell_figure(c.instance, &c.plan);
+  const std::string svg = viz::cell_figure(c.instance, &c.plan);
   check_well_formed(svg);
   for (const auto& t : c.instance.tasks())
     CHECK(count(svg, "class=\"task-id\">" + std::to_string(t.id) + "</text>") == 1);
@@ -97,7 +97,7 @@ TEST_CASE("cell figure: every task id, one tool path per arm, step numbers", "[a
   CHECK(svg.find("href") == std::string::npos);
 
   // Without a plan: the tasks and reach regions, no paths.
-  const std::string bare = plot::cell_figure(c.instance, nullptr);
+  const std::string bare = viz::cell_figure(c.instance, nullptr);
   check_well_formed(bare);
   CHECK(count(bare, "class=\"toolpath\"") == 0);
   CHECK(count(bare, "class=\"task-id\"") == 6);
@@ -106,7 +106,7 @@ TEST_CASE("cell figure: every task id, one tool path per arm, step numbers", "[a
 TEST_CASE("reach mask agrees with the instance's reachability of its tasks", "[app]") {
   const TinyCase c;
   for (int t = 0; t < c.instance.num_tasks(); ++t) {
-    const int mask = plot::reach_mask(c.instance, c.instance.tasks()[t].point);
+    const int mask = viz::reach_mask(c.instance, c.instance.tasks()[t].point);
     for (int a = 0; a < 2; ++a) {
       if (!c.instance.tasks()[t].allowed[a]) continue;
       CHECK(((mask >> a) & 1) == (c.instance.nodes(a).node_of_task[t] >= 0 ? 1 : 0));
@@ -117,7 +117,7 @@ TEST_CASE("reach mask agrees with the instance's reachability of its tasks", "[a
 TEST_CASE("gantt figure: one rectangle per operation, waits, makespan", "[app]") {
   const TinyCase c;
   const Schedule s = c.sequential();
-  const std::string svg = plot::gantt_figure(c.instance, s);
+  const std::string svg = viz::gantt_figure(c.instance, s);
   check_well_formed(svg);
   const std::size_t ops = s.ops[0].size() + s.ops[1].size();
   CHECK(count(svg, "class=\"op move\"") + count(svg, "class=\"op work\"") == ops);
@@ -136,7 +136,7 @@ TEST_CASE("coordination path: elapsed busy times at every event", "[app]") {
   s.start_a = {0.0, 2.0};  // A waits 1 s at point 1
   s.start_b = {0.5};
   s.makespan = 4.0;
-  const auto path = plot::coordination_path(p, s);
+  const auto path = viz::coordination_path(p, s);
   // Events: 0, 0.5 (B starts), 1 (A arrives at point 1), 2 (A leaves), 3.5 (B done), 4.
   const std::vector<std::pair<double, double>> expected{{0.0, 0.0}, {0.5, 0.0}, {1.0, 0.5},
                                                         {1.0, 1.5}, {2.5, 3.0}, {3.0, 3.0}};
@@ -146,7 +146,7 @@ TEST_CASE("coordination path: elapsed busy times at every event", "[app]") {
     CHECK(path[k].second == Approx(expected[k].second));
   }
   s.start_a.pop_back();
-  CHECK_THROWS_AS(plot::coordination_path(p, s), std::invalid_argument);
+  CHECK_THROWS_AS(viz::coordination_path(p, s), std::invalid_argument);
 }
 
 TEST_CASE("coordination figure: one obstacle element per listed conflict", "[app]") {
@@ -156,7 +156,7 @@ TEST_CASE("coordination figure: one obstacle element per listed conflict", "[app
   REQUIRE(p.conflicts().size() > 0);
   const TimedEventSchedule s = CoordinationSolver().solve(p);
   REQUIRE(s.has_schedule());
-  const std::string svg = plot::coordination_figure(p, &s);
+  const std::string svg = viz::coordination_figure(p, &s);
   check_well_formed(svg);
   const auto& k = p.conflicts();
   CHECK(count(svg, "class=\"obstacle ") == k.size());
@@ -165,7 +165,7 @@ TEST_CASE("coordination figure: one obstacle element per listed conflict", "[app
   CHECK(count(svg, "class=\"obstacle op_point\"") == k.op_point.size());
   CHECK(count(svg, "class=\"obstacle point_point\"") == k.point_point.size());
   CHECK(count(svg, "class=\"schedule-path\"") == 1);
-  CHECK(count(plot::coordination_figure(p, nullptr), "class=\"schedule-path\"") == 0);
+  CHECK(count(viz::coordination_figure(p, nullptr), "class=\"schedule-path\"") == 0);
 
   // Hand-made problem with every kind.
   TimedEventConflicts hand;
@@ -174,7 +174,7 @@ TEST_CASE("coordination figure: one obstacle element per listed conflict", "[app
   hand.op_point = {{2, 1}};
   hand.point_point = {{0, 2}, {2, 0}};
   const TimedEventProblem q({1.0, 2.0}, {2.0, 1.0}, hand);
-  const std::string hs = plot::coordination_figure(q, nullptr);
+  const std::string hs = viz::coordination_figure(q, nullptr);
   check_well_formed(hs);
   CHECK(count(hs, "class=\"obstacle ") == 6);
 }
@@ -241,7 +241,7 @@ TEST_CASE("plot: the Gantt time axis is bounded whatever the span", "[app]") {
     INFO(span);
     Schedule s(2);
     s.makespan = span;
-    const std::string svg = plot::gantt_figure(tiny, s);
+    const std::string svg = viz::gantt_figure(tiny, s);
     check_well_formed(svg);
     CHECK(svg.size() < 100000);
   }

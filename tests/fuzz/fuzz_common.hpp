@@ -14,6 +14,7 @@
 #include <string>
 #include <string_view>
 #include <typeinfo>
+#include <utility>
 #include <vector>
 
 #include "core/errors.hpp"
@@ -101,38 +102,37 @@ inline void check_message(const InputError& e) {
     finding(std::string("error message names no field: ") + e.what());
 }
 
-// Runs `f`; an InputError is an expected rejection, anything else a finding.
+// Runs `f`. Known and Finding pass through; with `inputs_may_fail` an InputError is an expected
+// rejection (its message checked), and every other exception is a finding named by `what`.
 template <class F>
-void expect_input_errors(F&& f) {
+void run_guarded(const char* what, bool inputs_may_fail, F&& f) {
   try {
     f();
   } catch (const Known&) {
     throw;
   } catch (const Finding&) {
     throw;
-  } catch (const InputError& e) {
-    check_message(e);
   } catch (const std::exception& e) {
-    finding(std::string("unexpected ") + typeid(e).name() + ": " + e.what());
+    const auto* input = dynamic_cast<const InputError*>(&e);
+    if (input && inputs_may_fail)
+      check_message(*input);
+    else
+      finding(std::string(what) + ": " + typeid(e).name() + ": " + e.what());
   } catch (...) {
-    finding("unexpected non-std exception");
+    finding(std::string(what) + ": non-std exception");
   }
+}
+
+// Runs `f` on untrusted input: an InputError is an expected rejection, anything else a finding.
+template <class F>
+void expect_input_errors(F&& f) {
+  run_guarded("unexpected", true, std::forward<F>(f));
 }
 
 // Runs `f` on data an accepted input produced: every exception is a finding.
 template <class F>
 void expect_no_error(const char* what, F&& f) {
-  try {
-    f();
-  } catch (const Known&) {
-    throw;
-  } catch (const Finding&) {
-    throw;
-  } catch (const std::exception& e) {
-    finding(std::string(what) + ": " + typeid(e).name() + ": " + e.what());
-  } catch (...) {
-    finding(std::string(what) + ": non-std exception");
-  }
+  run_guarded(what, false, std::forward<F>(f));
 }
 
 // Whether some JSON object in `text` (valid JSON) repeats a key: a parser that accepts such a

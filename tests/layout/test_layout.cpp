@@ -25,7 +25,7 @@ std::vector<std::vector<int>> relaxation_tours(const Instance& cell, long iterat
 
 double max_travel_difference(const Instance& a, const Instance& b) {
   double worst = 0.0;
-  for (int arm = 0; arm < kLayoutArms; ++arm) {
+  for (int arm = 0; arm < a.num_arms(); ++arm) {
     if (a.nodes(arm).travel.size() != b.nodes(arm).travel.size()) return 1e300;
     for (std::size_t k = 0; k < a.nodes(arm).travel.size(); ++k)
       worst = std::max(worst, std::abs(a.nodes(arm).travel[k] - b.nodes(arm).travel[k]));
@@ -153,17 +153,27 @@ TEST_CASE("layout spec: ranges, fixed variables and one-line errors naming the f
 }
 
 TEST_CASE("fixed-sequence NLP: analytic Jacobian matches finite differences", "[layout][fast]") {
-  const Instance today = paper102();
-  const auto tours = relaxation_tours(today);
-  for (const LayoutVary vary : {LayoutVary::Bases, LayoutVary::Board}) {
-    INFO(to_string(vary));
-    const LayoutSpace space(today, vary);
-    const FixedSequenceNlp nlp(today, space, tours, space.today());
-    std::vector<double> x = nlp.start();
-    CHECK(worst_jacobian_error(nlp, x) < 1e-5);
-    // Away from the start too (the layout part moved, t and z as they are).
-    for (int k = 0; k < space.size(); ++k) x[k] += 0.01 * (k % 2 ? 1 : -1);
-    CHECK(worst_jacobian_error(nlp, x) < 1e-5);
+  // Two arms, three in a row and four around a table (a separation row for each pair).
+  for (const Instance& today : {paper102(), line_cell(3, 12, 1, 0.0), table_cell(4, 12, 1, 0.0)}) {
+    const auto tours = relaxation_tours(today);
+    for (const LayoutVary vary : {LayoutVary::Bases, LayoutVary::Board}) {
+      INFO(today.name() << ", " << to_string(vary));
+      const LayoutSpace space(today, vary);
+      const FixedSequenceNlp nlp(today, space, tours, space.today());
+      std::vector<double> x = nlp.start();
+      CHECK(worst_jacobian_error(nlp, x) < 1e-5);
+      // Away from the start too (the layout part moved, t and z as they are).
+      for (int k = 0; k < space.size(); ++k) x[k] += 0.01 * (k % 2 ? 1 : -1);
+      CHECK(worst_jacobian_error(nlp, x) < 1e-5);
+      const int pairs = today.num_arms() * (today.num_arms() - 1) / 2;
+      if (vary == LayoutVary::Bases) CHECK(space.size() == 3 * today.num_arms());
+      int rows = 0;  // moves x 2 joints, one per arm, 2 per tour task, the pairs' separations
+      for (const auto& tour : tours) {
+        const int n = static_cast<int>(tour.size());
+        rows += (n > 0 ? 2 * (n + 1) : 0) + 1 + 2 * n;
+      }
+      CHECK(nlp.num_constraints() == rows + (vary == LayoutVary::Bases ? pairs : 0));
+    }
   }
 }
 
@@ -176,10 +186,12 @@ TEST_CASE("fixed-sequence NLP: its angles are the moved cell's IK, homes include
   nlohmann::json j = point_home.to_json();
   j["arms"]["A"]["home"] = {{"joints_deg", {120.0, -90.0}}};
   const Instance joint_home = Instance::from_json(j);
-  for (const Instance* today : {&point_home, &joint_home}) {
+  const Instance line = line_cell(3, 15, 2, 0.0), table = table_cell(4, 16, 2, 0.0);
+  for (const Instance* today : {&point_home, &joint_home, &line, &table}) {
     const auto tours = relaxation_tours(*today);
     for (const LayoutVary vary : {LayoutVary::Bases, LayoutVary::Board}) {
-      INFO(to_string(vary) << (today == &joint_home ? ", joint home" : ", point home"));
+      INFO(today->name() << ", " << to_string(vary)
+                         << (today == &joint_home ? ", joint home" : ", point home"));
       const LayoutSpace space(*today, vary);
       const FixedSequenceNlp nlp(*today, space, tours, space.today(), 1e-9);
       CHECK(nlp_violation(nlp, nlp.start()) <= 1e-12);
@@ -407,6 +419,36 @@ TEST_CASE("design_layout: never worse than today's verified makespan; the cell v
     const ConflictRelation relation(back, {});
     CHECK(verify_schedule(back, relation, chosen.solve->file->plan, chosen.solve->file->schedule)
               .ok());
+  }
+}
+
+TEST_CASE("design_layout places every arm of a K-arm cell; its plan verifies there", "[layout]") {
+  for (const Instance& today : {line_cell(3, 14, 1, 0.0), table_cell(4, 14, 1, 0.0)}) {
+    INFO(today.name());
+    const LayoutSpace space(today, LayoutVary::Bases);
+    REQUIRE(space.size() == 3 * today.num_arms());
+    CHECK(space.names().back() == today.arm_name(today.num_arms() - 1) + ".mount_deg");
+    LayoutOptions o;
+    o.evaluations = 60;
+    o.solve_time = 1.0;
+    o.rounds = 1;
+    o.local_starts = 1;
+    const LayoutResult r = design_layout(today, space, o, {});
+    CHECK(r.rounds.size() == 1);  // the local stage ran on K arms
+    REQUIRE(r.today.solve);
+    REQUIRE(r.chosen);
+    const CellReport& chosen = r.chosen_report();
+    REQUIRE(chosen.solve);
+    CHECK(chosen.solve->makespan() <= r.today.solve->makespan());
+    REQUIRE(r.chosen->num_arms() == today.num_arms());
+    const Instance back = Instance::from_text(r.chosen->to_json().dump());
+    CHECK(back.fingerprint() == r.chosen->fingerprint());
+    const CellConflicts conflicts(back, ConflictOptions{});
+    CHECK(verify_schedule(back, conflicts, chosen.solve->file->plan, chosen.solve->file->schedule)
+              .ok());
+    // Every arm may move: the region has a block per arm, by name.
+    const nlohmann::json region = space.region_json()["region"];
+    for (int a = 0; a < today.num_arms(); ++a) CHECK(region.contains(today.arm_name(a)));
   }
 }
 

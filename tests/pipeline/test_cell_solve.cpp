@@ -82,7 +82,7 @@ TEST_CASE("cell solve: the same seed gives the same plan file", "[pipeline][cell
 TEST_CASE("cell solve: the seed's two-arm methods refuse K arms in one line naming --method",
           "[pipeline][cells]") {
   const KCell& c = line3();
-  for (const Method m : {Method::SyncGa, Method::Paper, Method::Exact}) {
+  for (const Method m : {Method::SyncGa, Method::SeedHeuristic, Method::Exact}) {
     INFO(to_string(m));
     for (int way = 0; way < 2; ++way) {
       try {
@@ -97,6 +97,9 @@ TEST_CASE("cell solve: the seed's two-arm methods refuse K arms in one line nami
         CHECK(what.find('\n') == std::string::npos);
         CHECK(what.find(std::string(to_string(m))) != std::string::npos);
         CHECK(what.find("3 arms") != std::string::npos);
+        // The spec says why the method stops at two arms, and the refusal quotes it.
+        REQUIRE_FALSE(method_spec(m).arms_reason.empty());
+        CHECK(what.find(std::string(method_spec(m).arms_reason)) != std::string::npos);
       }
     }
   }

@@ -34,7 +34,19 @@ TEST_CASE("methods: one row per method, names round-trip, the table lists them a
     CHECK(specs[k].max_arms <= kMaxArms);
     CHECK(table.find("| " + name + " | ") != std::string::npos);
   }
-  CHECK(std::count(table.begin(), table.end(), '\n') == static_cast<long>(specs.size()) + 2);
+  // The rows, then a line for each method with an arm limit saying why.
+  long limited = 0;
+  for (const MethodSpec& s : specs) {
+    CHECK(s.arms_reason.empty() == (s.max_arms == kMaxArms));
+    if (!s.arms_reason.empty()) {
+      ++limited;
+      CHECK(table.find(std::string(s.arms_reason)) != std::string::npos);
+    }
+  }
+  const std::string rows = table.substr(0, table.find("\n\n") + 1);
+  CHECK(std::count(rows.begin(), rows.end(), '\n') == static_cast<long>(specs.size()) + 2);
+  CHECK(std::count(table.begin(), table.end(), '\n') ==
+        static_cast<long>(specs.size()) + 2 + 2 * limited);
   CHECK_THROWS_AS(method_from_string("fast"), UsageError);
 }
 

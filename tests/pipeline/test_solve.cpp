@@ -186,7 +186,7 @@ TEST_CASE("solve: options are validated with errors naming the option", "[pipeli
       CHECK(e.option() == option);
     }
   };
-  SolveOptions o = quick_solve(Method::Paper);
+  SolveOptions o = quick_solve(Method::SeedHeuristic);
   o.plans = 0;
   rejects(o, "--plans");
   o = quick_solve(Method::SyncGa);
@@ -257,7 +257,7 @@ TEST_CASE(
   // The GA's first plan used to be built however long it took (minutes on a large cell);
   // now the solve's own limit, or a signal, abandons it.
   const Cell& c = cell();
-  for (const Method m : {Method::SyncGa, Method::Paper, Method::Exact, Method::Memetic}) {
+  for (const Method m : {Method::SyncGa, Method::SeedHeuristic, Method::Exact, Method::Memetic}) {
     INFO(to_string(m));
     for (const StopReason reason : {StopReason::TimeLimit, StopReason::Interrupted}) {
       SolveOptions o = quick_solve(m);

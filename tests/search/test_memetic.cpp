@@ -4,8 +4,8 @@
 #include "core/errors.hpp"
 #include "model/generators.hpp"
 #include "model/verify.hpp"
-#include "solvers/paper/sync_ga.hpp"
 #include "solvers/search/memetic.hpp"
+#include "solvers/seed/sync_ga.hpp"
 
 using namespace duet;
 

@@ -9,10 +9,10 @@
 
 #include "bench/random_problems.hpp"
 #include "model/generators.hpp"
-#include "solvers/paper/sync_ga.hpp"
 #include "solvers/search/memetic.hpp"
 #include "solvers/search/operators/busy_time.hpp"
 #include "solvers/search/operators/registry.hpp"
+#include "solvers/seed/sync_ga.hpp"
 
 using namespace duet;
 
@@ -336,7 +336,6 @@ TEST_CASE("ruin and recreate: puts the removed tasks back where they cost least"
     CHECK(p == before);
   }
 }
-
 
 TEST_CASE("every move on a three-arm line: valid plans, exact deltas, tasks between eligible arms",
           "[search][fast][cells]") {

@@ -69,17 +69,28 @@ TEST_CASE("exact solver agrees with the brute-force search on random problems", 
   CHECK(compared > 9000);
 }
 
+namespace {
+
+// A small random problem: 1..max_size events per chain, a density among the first
+// `densities`, a zero-duration share in [0, max_zero], dyadic durations with chance `dyadic`.
+TimedEventProblem small_problem(Rng& rng, int max_size, int densities, double max_zero,
+                                double dyadic) {
+  bench::RandomTimingSpec spec;
+  spec.n = 1 + rng.index(max_size);
+  spec.m = 1 + rng.index(max_size);
+  spec.density = kDensities[rng.index(densities)];
+  spec.zero_share = rng.uniform(0.0, max_zero);
+  spec.dyadic = rng.chance(dyadic);
+  return bench::random_timing_problem(rng, spec);
+}
+
+}  // namespace
+
 TEST_CASE("brute-force search agrees with full enumeration of orientations", "[timing][fast]") {
   Rng rng(77);
   int compared = 0;
   for (int trial = 0; trial < 600; ++trial) {
-    bench::RandomTimingSpec spec;
-    spec.n = 1 + rng.index(4);
-    spec.m = 1 + rng.index(4);
-    spec.density = kDensities[rng.index(9)];
-    spec.zero_share = rng.uniform(0.0, 0.5);
-    spec.dyadic = rng.chance(0.5);
-    const auto p = bench::random_timing_problem(rng, spec);
+    const auto p = small_problem(rng, 4, 9, 0.5, 0.5);
     const auto all = enumerate_orientations(p, 11);
     if (all.status == SolveStatus::IterationLimit) continue;
     const auto bb = brute_force(p);
@@ -96,13 +107,7 @@ TEST_CASE("exact solver agrees with the CBC MILP on small random problems", "[ti
   Rng rng(4242);
   int optimal = 0;
   for (int trial = 0; trial < 300; ++trial) {
-    bench::RandomTimingSpec spec;
-    spec.n = 1 + rng.index(7);
-    spec.m = 1 + rng.index(7);
-    spec.density = kDensities[rng.index(7)];
-    spec.zero_share = rng.uniform(0.0, 0.4);
-    spec.dyadic = rng.chance(0.3);
-    const auto p = bench::random_timing_problem(rng, spec);
+    const auto p = small_problem(rng, 7, 7, 0.4, 0.3);
     const auto exact = solver.solve(p);
     TimingMilpOptions opt;
     opt.stop = Termination::after_seconds(20.0);

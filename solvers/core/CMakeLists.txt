@@ -1,5 +1,0 @@
-# What every solver family shares: CLP and CBC under termination conditions (core/), the plan
-# crossover.
-add_library(duet_solver_core STATIC crossover.cpp coin_stop.cpp)
-target_include_directories(duet_solver_core PUBLIC ${DUET_ROOT})
-target_link_libraries(duet_solver_core PUBLIC duet_model PkgConfig::COIN)
