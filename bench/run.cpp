@@ -199,12 +199,14 @@ void run_layout(const std::string& dir, const Sweep& sweep, const Job& job, cons
   if (!result.chosen || !chosen.solve || !chosen.solve->has_plan())
     throw NoSolution("layout: no verified plan of the written cell", result.status);
   const Instance& cell = *result.chosen;
-  // The written cell's plan, verified again on a relation built here for that cell.
+  // The written cell's plan, verified again on relations built here for that cell (every pair of
+  // a K-arm cell; dense within a share of a solve's time, else on demand: the same answers).
   RelationOptions rel;
   rel.conflict = setup.conflict;
   rel.cache_dir = dir + "/cache";
-  const LoadedRelation loaded = load_relation(cell, rel);
-  const VerifyReport check = verify_schedule(cell, *loaded.relation, chosen.solve->file->plan,
+  if (cell.num_arms() > 2) rel.time_limit = setup.layout.solve_time;
+  const LoadedCell loaded = load_cell(cell, rel);
+  const VerifyReport check = verify_schedule(cell, *loaded.conflicts, chosen.solve->file->plan,
                                              chosen.solve->file->schedule);
   const json report = layout_json(space, result);
   r["status"] = report["status"];

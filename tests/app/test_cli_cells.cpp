@@ -149,14 +149,19 @@ TEST_CASE("cli: coordinate times three chains; the committed K-arm instances loa
   }
 }
 
-TEST_CASE("cli: a sweep over a three-arm cell records verified plans", "[app][cells]") {
+TEST_CASE("cli: a sweep over a three-arm cell records verified plans (solves and a layout)",
+          "[app][cells]") {
   const Line3 c;
   const nlohmann::json spec = {
       {"name", "cells"},
       {"instances", {{{"file", c.inst}}}},
       {"methods",
        {{{"name", "memetic"}, {"solve", {{"method", "memetic"}, {"children", 20}}}},
-        {{"name", "relaxation"}, {"solve", {{"method", "relaxation"}}}}}},
+        {{"name", "relaxation"}, {"solve", {{"method", "relaxation"}}}},
+        // Layout on three arms: the written cell's plan verified against its three pairs.
+        {{"name", "layout"},
+         {"layout",
+          {{"evaluations", 30}, {"rounds", 1}, {"local_starts", 1}, {"solve_time", 2}}}}}},
       {"seeds", 1u},
       {"time_limits", {30}}};
   std::ofstream(c.dir + "/spec.json") << spec.dump();
@@ -174,5 +179,6 @@ TEST_CASE("cli: a sweep over a three-arm cell records verified plans", "[app][ce
     CHECK(r["makespan"].is_number());
     ++records;
   }
-  CHECK(records == 2);
+  CHECK(records == 3);
+  CHECK(report.out.find("| layout |") != std::string::npos);
 }
