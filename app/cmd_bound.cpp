@@ -1,6 +1,8 @@
 // duet bound: proven lower and heuristic upper bounds for the collision-free relaxation
 // (min-max multi-vehicle routing), of a cell INSTANCE (each arm a vehicle with its own
 // travel times) or of a TSPLIB file (--tsplib, node 1 the shared depot, mTSPLib reading).
+// With --collisions, a cell also gets the bound that counts collisions (the relaxation's LP with
+// conflict-clique cuts, solvers/bounds/collision_cuts.hpp), a bound on every plan's makespan.
 #include <cstdio>
 #include <memory>
 #include <stdexcept>
@@ -10,9 +12,11 @@
 #include "app/command.hpp"
 #include "app/common.hpp"
 
+#include "model/conflict_cache.hpp"
 #include "model/relaxation.hpp"
 #include "model/tsplib.hpp"
 #include "solvers/bounds/bounds.hpp"
+#include "solvers/bounds/collision_cuts.hpp"
 
 namespace duet::app {
 namespace {
@@ -24,6 +28,9 @@ struct BoundFlags {
   bool json = false;
   std::string out;
   BoundOptions options;
+  bool collisions = false;
+  double collision_share = 0.5;
+  RelationOptions relation;  // the defaults: the relation cache, all cores
 };
 
 nlohmann::json report_json(const BoundReport& r) {
@@ -70,10 +77,39 @@ void run(const BoundFlags& f) {
   }
   const RoutingProblem& p = *problem;
   validate_options(f.options);
-  const BoundReport r = compute_bounds(p, f.options, stop);
+  if (f.collisions && !cell) throw UsageError("--collisions", "needs a cell INSTANCE");
+  // With --collisions the relaxation's bounds get their share first, the collision LP the rest.
+  BoundOptions relaxed = f.options;
+  if (f.collisions) relaxed.time_limit *= 1.0 - f.collision_share;
+  const BoundReport r =
+      compute_bounds(p, relaxed, Termination::after_seconds(relaxed.time_limit) || stop);
   nlohmann::json j = report_json(r);
   j["instance"] = name;
   j["vehicles"] = vehicles;
+  std::optional<CollisionBoundResult> collision;
+  if (f.collisions) {
+    RelationOptions relation = f.relation;
+    relation.time_limit = f.options.time_limit;
+    const LoadedCell loaded = load_cell(*cell, relation);
+    collision = collision_bound(*cell, *loaded.conflicts, r.tours, f.options.branch_and_cut, stop);
+    const double plan_bound = std::max(r.lower_bound, collision->bound);
+    j["collision"] = {
+        {"lower_bound", collision->bound},
+        {"method", collision->method},
+        {"lp_bound", collision->lp.bound},
+        {"lp_status", std::string(to_string(collision->lp.status))},
+        {"rounds", collision->lp.rounds},
+        {"cuts", collision->lp.cuts},
+        {"clique_cuts", collision->clique_cuts},
+        {"bc_nodes", collision->bc ? collision->bc->nodes : 0},
+        {"bc_status", collision->bc ? nlohmann::json(std::string(to_string(collision->bc->status)))
+                                    : nlohmann::json(nullptr)},
+        {"cap", collision->cap},
+        {"seconds", collision->seconds}};
+    j["lower_bounds"]["conflict_clique_lp"] = collision->lp.bound;
+    if (collision->bc) j["lower_bounds"]["conflict_clique_bc"] = collision->bc->lower_bound;
+    j["plan_lower_bound"] = plan_bound;
+  }
   if (!f.out.empty()) {
     nlohmann::json t = j;
     t["tours"] = r.tours.tours;  // task indices (0-based)
@@ -101,6 +137,17 @@ void run(const BoundFlags& f) {
               name.c_str(), vehicles, r.lower_bound, r.lower_method.c_str(), r.upper_bound,
               100.0 * r.gap, std::string(to_string(r.status)).c_str(), r.seconds);
   for (const auto& b : r.lower_bounds) std::printf("  %-16s %.4f\n", b.method.c_str(), b.value);
+  if (collision) {
+    std::printf("with collisions: lower bound %.4f on every plan (%s), %.1f s\n",
+                std::max(r.lower_bound, collision->bound), collision->method.c_str(),
+                collision->seconds);
+    std::printf("  %-18s %.4f (%d rounds, %d clique cuts)\n", "conflict_clique_lp",
+                collision->lp.bound, collision->lp.rounds, collision->clique_cuts);
+    if (collision->bc)
+      std::printf("  %-18s %.4f (%ld nodes, %s)\n", "conflict_clique_bc",
+                  collision->bc->lower_bound, collision->bc->nodes,
+                  std::string(to_string(collision->bc->status)).c_str());
+  }
 }
 
 const CommandRegistrar reg{
@@ -114,6 +161,13 @@ const CommandRegistrar reg{
       sub->add_option("--vehicles", f->vehicles, "number of identical vehicles (>= 2)")
           ->capture_default_str();
       add_options(sub, f->options.table());
+      sub->add_flag("--collisions", f->collisions,
+                    "a cell: also the bound that counts collisions (LP with conflict-clique cuts)");
+      sub->add_option("--collision-share", f->collision_share,
+                      "with --collisions: share of the time limit for it (the rest: the "
+                      "relaxation's bounds)")
+          ->check(CLI::Range(0.0, 0.95))
+          ->capture_default_str();
       sub->add_flag("--json", f->json, "machine-readable output");
       sub->add_option("--out", f->out, "write the report and the tours (JSON) to this file");
       interruptible(sub, [f] { run(*f); });

@@ -27,7 +27,7 @@ struct GenerateFlags {
 const CommandRegistrar reg{
     10, [](CLI::App& app) {
       auto* gen = app.add_subcommand(
-          "generate", "write an instance file (paper102, a random, line or table cell)");
+          "generate", "write an instance file (paper102, a random, crossing, line or table cell)");
       gen->require_subcommand(1);
       for (const Generator& g : generators()) {
         auto flags = std::make_shared<GenerateFlags>();

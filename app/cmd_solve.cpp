@@ -57,14 +57,23 @@ void run(const SolveFlags& f) {
   if (r.ga) std::cout << "; best GA plan " << r.ga->makespans[0] << " s";
   std::cout << "; " << to_string(r.status) << ")" << (f.out.empty() ? "" : ", written to " + f.out)
             << "\n";
-  // The bound is the collision-free relaxation's, proven within the solve's bound budget
-  // (--bound-time): say which, and where a stronger one comes from.
-  if (r.lower_bound)
-    std::cout << "proven lower bound " << *r.lower_bound << " s (collision-free relaxation, "
-              << r.lower_bound_method << "), gap " << std::fixed << std::setprecision(2)
-              << 100.0 * r.gap().value_or(0.0) << std::defaultfloat << std::setprecision(6)
-              << " %; `duet bound " << f.instance
-              << " --time-limit 120` proves more of the relaxation\n";
+  // Say which bound it is (proven within the solve's bound budget, --bound-time), and where a
+  // stronger one comes from.
+  if (r.lower_bound) {
+    const std::string& m = r.lower_bound_method;
+    const char* source = m == "plan_search"                   ? "the plan search's"
+                         : m.rfind("conflict_clique", 0) == 0 ? "counting collisions"
+                                                              : "collision-free relaxation";
+    std::cout << "proven lower bound " << *r.lower_bound << " s (" << source << ", " << m
+              << "), gap " << std::fixed << std::setprecision(2) << 100.0 * r.gap().value_or(0.0)
+              << std::defaultfloat << std::setprecision(6) << " %";
+    if (m.rfind("conflict_clique", 0) == 0)
+      std::cout << "; `duet bound " << f.instance << " --time-limit 120 --collisions` proves more";
+    else if (m != "plan_search")
+      std::cout << "; `duet bound " << f.instance
+                << " --time-limit 120` proves more of the relaxation";
+    std::cout << "\n";
+  }
 }
 
 const CommandRegistrar reg{

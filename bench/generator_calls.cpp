@@ -16,9 +16,19 @@ void add_generator_options(CLI::App& sub, const Generator& generator, GeneratorA
       ->check(CLI::Range(1, 100000))
       ->capture_default_str();
   sub.add_option("--seed", args.seed, "random seed")->capture_default_str();
-  sub.add_option("--restricted", args.restricted, std::string(generator.restricted_help))
-      ->check(CLI::Range(0.0, 1.0))
-      ->capture_default_str();
+  if (!generator.restricted_help.empty())
+    sub.add_option("--restricted", args.restricted, std::string(generator.restricted_help))
+        ->check(CLI::Range(0.0, 1.0))
+        ->capture_default_str();
+  args.cross = generator.default_cross;
+  if (!generator.cross_help.empty())
+    sub.add_option("--cross", args.cross, std::string(generator.cross_help))
+        ->check(CLI::Range(0.0, 1.0))
+        ->capture_default_str();
+  if (generator.band)
+    sub.add_option("--band", args.band, "width of the band of tasks, mm (|x| <= band / 2)")
+        ->check(CLI::Range(0.0, 2100.0))
+        ->capture_default_str();
 }
 
 Instance generate_call(const std::string& call, const std::string& field) {

@@ -9,8 +9,8 @@
 
 namespace duet::bench {
 
-// Adds the generator's options (--arms, --tasks, --seed, --restricted, as it takes them) to
-// `sub`, writing into `args` (arms preset to the generator's default).
+// Adds the generator's options (--arms, --tasks, --seed, --restricted, --cross, --band, as it
+// takes them) to `sub`, writing into `args` (arms and cross preset to the generator's defaults).
 void add_generator_options(CLI::App& sub, const Generator& generator, GeneratorArgs& args);
 
 // One call, ranges already expanded: "random --tasks 200 --seed 3 --restricted 0.3". Throws

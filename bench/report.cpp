@@ -37,6 +37,10 @@ RunRow row_of(const json& r, const Sweep& sweep, const Job& job) {
   row.makespan = number(r, "makespan");
   row.lower_bound = number(r, "lower_bound");
   row.upper_bound = number(r, "upper_bound");
+  if (r.contains("lower_bound_method") && r["lower_bound_method"].is_string()) {
+    const std::string m = r["lower_bound_method"].get<std::string>();
+    row.plans_only_bound = m == "plan_search" || m.rfind("conflict_clique", 0) == 0;
+  }
   if (r.contains("counters") && r["counters"].is_object())
     row.lower_seconds = number(r["counters"], "lower_seconds");
   for (const json& p : r["history"])
@@ -220,6 +224,8 @@ void check_bounds(const Report& rep, const std::string& dir, const Sweep& sweep)
   struct Fact {
     std::string cell, job;
     std::optional<double> lower, upper;
+    bool plans_only = false;  // `lower` bounds plans only (it counts collisions)
+    bool plan = true;         // `upper` is a plan's makespan (else a relaxation's value)
   };
   std::vector<Fact> facts;
   for (const RunRow& row : rep.runs) {
@@ -227,30 +233,40 @@ void check_bounds(const Report& rep, const std::string& dir, const Sweep& sweep)
     const std::string inst =
         to_hex(sweep.instances[static_cast<std::size_t>(row.job->instance)].fingerprint);
     if (row.kind == RunKind::Layout) {
-      facts.push_back({row.cell, row.job->id, row.lower_bound, row.makespan});
-      facts.push_back({inst, row.job->id, row.today_lower, row.today_makespan});
+      facts.push_back({row.cell, row.job->id, row.lower_bound, row.makespan, true, true});
+      facts.push_back({inst, row.job->id, row.today_lower, row.today_makespan, true, true});
     } else {
-      facts.push_back({inst, row.job->id, row.lower_bound, row.makespan});
-      if (row.upper_bound) facts.push_back({inst, row.job->id, std::nullopt, row.upper_bound});
+      facts.push_back(
+          {inst, row.job->id, row.lower_bound, row.makespan, row.plans_only_bound, true});
+      // A bound run's upper value is the relaxation's: below no bound that counts collisions.
+      if (row.upper_bound)
+        facts.push_back({inst, row.job->id, std::nullopt, row.upper_bound, false, false});
     }
   }
-  // Per cell the highest bound and the lowest upper value decide: one pass, any sweep size.
-  std::map<std::string, std::pair<const Fact*, const Fact*>> extremes;
+  // Per cell the highest bound and the lowest upper value decide, once over every bound against
+  // the plans and once over the relaxation's bounds against every value: one pass, any size.
+  struct Extremes {
+    const Fact *lb = nullptr, *ub = nullptr, *relaxation_lb = nullptr, *plan_ub = nullptr;
+  };
+  std::map<std::string, Extremes> extremes;
+  const auto higher = [](const Fact* x, const Fact& f) { return !x || *f.lower > *x->lower; };
+  const auto lower = [](const Fact* x, const Fact& f) { return !x || *f.upper < *x->upper; };
   for (const Fact& f : facts) {
-    auto& [lb, ub] = extremes[f.cell];
-    if (f.lower && (!lb || *f.lower > *lb->lower)) lb = &f;
-    if (f.upper && (!ub || *f.upper < *ub->upper)) ub = &f;
+    Extremes& e = extremes[f.cell];
+    if (f.lower && higher(e.lb, f)) e.lb = &f;
+    if (f.lower && !f.plans_only && higher(e.relaxation_lb, f)) e.relaxation_lb = &f;
+    if (f.upper && lower(e.ub, f)) e.ub = &f;
+    if (f.upper && f.plan && lower(e.plan_ub, f)) e.plan_ub = &f;
   }
-  for (const auto& [cell, e] : extremes) {
-    const auto [lb, ub] = e;
-    if (lb && ub && *lb->lower > *ub->upper + 1e-9 * std::max(1.0, *ub->upper)) {
-      char buf[160];
-      std::snprintf(buf, sizeof buf, "its lower bound %.9g exceeds %.9g, found by job ", *lb->lower,
-                    *ub->upper);
-      throw InputError(dir + "/records/" + lb->job + ".json",
-                       buf + ub->job + ": a bound that is no bound");
-    }
-  }
+  for (const auto& [cell, e] : extremes)
+    for (const auto& [lb, ub] : {std::pair{e.lb, e.plan_ub}, std::pair{e.relaxation_lb, e.ub}})
+      if (lb && ub && *lb->lower > *ub->upper + 1e-9 * std::max(1.0, *ub->upper)) {
+        char buf[160];
+        std::snprintf(buf, sizeof buf, "its lower bound %.9g exceeds %.9g, found by job ",
+                      *lb->lower, *ub->upper);
+        throw InputError(dir + "/records/" + lb->job + ".json",
+                         buf + ub->job + ": a bound that is no bound");
+      }
   // Against the spec's best-known values (rounded to 0.01): a bound above one is a false proof.
   for (const RunRow& row : rep.runs) {
     const auto& bk = sweep.instances[static_cast<std::size_t>(row.job->instance)].best_known;

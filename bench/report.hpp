@@ -26,6 +26,9 @@ struct RunRow {
   std::string status;  // a solve status, or "error"
   std::string error;
   std::optional<double> makespan, lower_bound, upper_bound;
+  // A solve's bound that counts collisions (conflict_clique_*, plan_search) bounds plans only: a
+  // bound run's upper value, a relaxation's, may lie below it.
+  bool plans_only_bound = false;
   std::vector<std::pair<double, double>> history;  // (seconds since the command's start, value)
   std::optional<double> lower_seconds;             // bound runs: when the lower bound was proven
   double wall = 0.0, cpu = 0.0, memory_mb = 0.0;

@@ -107,6 +107,7 @@ void run_solve(const std::string& dir, const Sweep& sweep, const Job& job, const
   r["verified"] = check.ok();
   if (!check.ok()) r["verify_error"] = check.errors.front();
   r["lower_bound"] = s["lower_bound"];
+  if (s.contains("lower_bound_method")) r["lower_bound_method"] = s["lower_bound_method"];
   r["gap"] = s["gap"];
   r["phases"] = s["phases"];
   r["timing"] = s["timing"];

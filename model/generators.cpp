@@ -62,16 +62,35 @@ void check_counts(int arms, int count, double restricted, int min_arms, int max_
     throw UsageError("--restricted", "must be in [0, 1]");
 }
 
+void check_cross(double restricted, double cross) {
+  if (!(cross >= 0.0 && cross <= 1.0)) throw UsageError("--cross", "must be in [0, 1]");
+  if (restricted + cross > 1.0 + 1e-12)
+    throw UsageError("--cross",
+                     "plus --restricted must be at most 1 (both are fractions of the "
+                     "shared tasks)");
+}
+
+// Of the arms in `reach`, the one whose base is farthest from p (the first on a tie).
+int far_arm(const std::vector<CellArm>& arms, const std::vector<int>& reach, const Vec2& p) {
+  int far = reach.front();
+  for (int a : reach)
+    if ((p - arms[a].model.base).norm() > (p - arms[far].model.base).norm()) far = a;
+  return far;
+}
+
 // Draws `count` task points uniformly from [x0, x1] x [y0, y1] (rounded to 0.1 mm, so that
 // the file shows what was drawn), keeping a point only when some arm may serve it: `may(a, p)`
 // says whether arm a is eligible, and an eligible arm serves p when it reaches p with a pose
-// that clears every other arm's base disc (such a pose could never be taken). Then
-// `restricted` of the tasks (random_cell: of all tasks; shared_only: of those with two or more
-// arms) are given to one of their arms, chosen at random.
+// that clears every other arm's base disc (such a pose could never be taken). Then, over the
+// tasks in a random order (random_cell: all tasks; shared_only: those with two or more arms),
+// the first `restricted` of them are given to one of their arms, chosen at random, and the next
+// `cross` of them to the far arm (far_arm; no random draw, so cross = 0 draws as before). Points
+// fewer than `min_reach` arms reach are drawn again.
 template <class May>
 std::vector<Task> draw_tasks(const std::vector<CellArm>& arms, int count, std::uint64_t seed,
                              double restricted, double x0, double x1, double y0, double y1,
-                             const May& may, bool shared_only) {
+                             const May& may, bool shared_only, double cross = 0.0,
+                             std::size_t min_reach = 1) {
   Rng rng(seed);
   std::vector<Task> tasks;
   std::vector<std::vector<int>> reach;
@@ -93,7 +112,7 @@ std::vector<Task> draw_tasks(const std::vector<CellArm>& arms, int count, std::u
         for (const auto& c : mine) clear = clear && clearance(c, other_base) > 0.0;
       }
     }
-    if (reaches.empty() || !clear) continue;
+    if (reaches.size() < min_reach || !clear) continue;
     Task t;
     t.id = static_cast<int>(tasks.size());
     t.point = p;
@@ -115,6 +134,11 @@ std::vector<Task> draw_tasks(const std::vector<CellArm>& arms, int count, std::u
     const int arm = r.size() > 1 ? r[rng.index(static_cast<int>(r.size()))] : r[0];
     tasks[pool[k]].allowed = ArmSet::only(arm);
   }
+  const auto cross_count =
+      std::min(static_cast<int>(pool.size()) - restricted_count,
+               static_cast<int>(std::lround(cross * static_cast<double>(pool.size()))));
+  for (int k = restricted_count; k < restricted_count + cross_count; ++k)
+    tasks[pool[k]].allowed = ArmSet::only(far_arm(arms, reach[pool[k]], tasks[pool[k]].point));
   return tasks;
 }
 
@@ -158,8 +182,23 @@ Instance random_cell(int count, std::uint64_t seed, double restricted) {
           true};
 }
 
-Instance line_cell(int count_arms, int count, std::uint64_t seed, double restricted) {
+Instance cross_cell(int count, std::uint64_t seed, double cross, double band) {
+  check_counts(2, count, 0.0, 2, 2);
+  check_cross(0.0, cross);
+  if (!(band > 0.0 && band <= 2100.0)) throw UsageError("--band", "must be in (0, 2100] mm");
+  const auto arms = paper102_cell_arms();
+  auto tasks = draw_tasks(
+      arms, count, seed, 0.0, -band / 2.0, band / 2.0, 300.0, 650.0,
+      [](int, const Vec2&) { return true; }, true, cross, 2);
+  std::string name = cell_name("cross", count, seed, 0.0);
+  if (cross != 1.0) name += "-c" + std::to_string(cross).substr(0, 4);
+  if (band != 500.0) name += "-w" + std::to_string(std::lround(band));
+  return {name, arms, std::move(tasks), Millimetres(0.0), true};
+}
+
+Instance line_cell(int count_arms, int count, std::uint64_t seed, double restricted, double cross) {
   check_counts(count_arms, count, restricted, 2, kMaxArms);
+  check_cross(restricted, cross);
   const auto paper = paper102_arms();
   std::vector<CellArm> arms;
   const double first = -300.0 * (count_arms - 1);
@@ -180,10 +219,11 @@ Instance line_cell(int count_arms, int count, std::uint64_t seed, double restric
   const double last = -first;
   auto tasks = draw_tasks(
       arms, count, seed, restricted, first - 340.0, last + 340.0, 250.0, 650.0,
-      [&](int a, const Vec2& p) { return std::abs(p.x() - arms[a].model.base.x()) <= 450.0; },
-      true);
-  return {cell_name("line" + std::to_string(count_arms) + "-", count, seed, restricted),
-          std::move(arms), std::move(tasks), Millimetres(0.0), true};
+      [&](int a, const Vec2& p) { return std::abs(p.x() - arms[a].model.base.x()) <= 450.0; }, true,
+      cross);
+  std::string name = cell_name("line" + std::to_string(count_arms) + "-", count, seed, restricted);
+  if (cross > 0.0) name += "-x" + std::to_string(cross).substr(0, 4);
+  return {name, std::move(arms), std::move(tasks), Millimetres(0.0), true};
 }
 
 Instance table_cell(int count_arms, int count, std::uint64_t seed, double restricted) {
@@ -215,20 +255,44 @@ Instance table_cell(int count_arms, int count, std::uint64_t seed, double restri
 
 const std::vector<Generator>& generators() {
   static const std::vector<Generator> table{
-      {"paper102", "the default cell of model.md section 6", false, 0, "", "",
-       [](const GeneratorArgs&) { return paper102(); }},
-      {"random", "random task points over both arms' reach (paper102's arms)", true, 0, "",
-       "fraction of tasks given to one arm only",
-       [](const GeneratorArgs& a) { return random_cell(a.tasks, a.seed, a.restricted); }},
-      {"line",
-       "K arms of paper102's geometry in a row, neighbours sharing a middle region, tasks on a "
-       "board in front",
-       true, 3, "number of arms K (2..16)",
-       "fraction of the shared tasks given to one of their arms only",
-       [](const GeneratorArgs& a) { return line_cell(a.arms, a.tasks, a.seed, a.restricted); }},
-      {"table", "four arms of paper102's geometry around one square table", true, 4,
-       "number of arms (4)", "fraction of the shared tasks given to one of their arms only",
-       [](const GeneratorArgs& a) { return table_cell(a.arms, a.tasks, a.seed, a.restricted); }},
+      {.name = "paper102",
+       .help = "the default cell of model.md section 6",
+       .make = [](const GeneratorArgs&) { return paper102(); }},
+      {.name = "random",
+       .help = "random task points over both arms' reach (paper102's arms)",
+       .random = true,
+       .restricted_help = "fraction of tasks given to one arm only",
+       .make = [](const GeneratorArgs& a) { return random_cell(a.tasks, a.seed, a.restricted); }},
+      {.name = "cross",
+       .help = "random task points between paper102's arms, given to the arm on the far side: "
+               "the arms must reach past each other",
+       .random = true,
+       .cross_help = "fraction of the tasks given to the far arm (the others are open to both)",
+       .default_cross = 1.0,
+       .band = true,
+       .make = [](const GeneratorArgs& a) { return cross_cell(a.tasks, a.seed, a.cross, a.band); }},
+      {.name = "line",
+       .help = "K arms of paper102's geometry in a row, neighbours sharing a middle region, "
+               "tasks on a board in front",
+       .random = true,
+       .default_arms = 3,
+       .arms_help = "number of arms K (2..16)",
+       .restricted_help = "fraction of the shared tasks given to one of their arms only",
+       .cross_help = "fraction of the shared tasks given to the far one of their arms",
+       .make =
+           [](const GeneratorArgs& a) {
+             return line_cell(a.arms, a.tasks, a.seed, a.restricted, a.cross);
+           }},
+      {.name = "table",
+       .help = "four arms of paper102's geometry around one square table",
+       .random = true,
+       .default_arms = 4,
+       .arms_help = "number of arms (4)",
+       .restricted_help = "fraction of the shared tasks given to one of their arms only",
+       .make =
+           [](const GeneratorArgs& a) {
+             return table_cell(a.arms, a.tasks, a.seed, a.restricted);
+           }},
   };
   return table;
 }

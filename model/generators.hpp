@@ -1,7 +1,8 @@
 #pragma once
 // Instance generators: the default paper102 cell (model.md section 6), random cells of the
-// same arms for scaling studies, and cells of K arms of the same geometry: in a row along a
-// board (`line`) or around a square table (`table`).
+// same arms for scaling studies, cells whose tool assignment forces the arms to cross
+// (`cross`), and cells of K arms of the same geometry: in a row along a board (`line`) or around
+// a square table (`table`).
 #include <cstdint>
 #include <string_view>
 #include <vector>
@@ -24,6 +25,14 @@ Instance paper102();
 // arms that reach it.
 Instance random_cell(int tasks, std::uint64_t seed, double restricted);
 
+// Cells where collisions decide the makespan: `tasks` points drawn uniformly (duet::Rng, `seed`)
+// from the band between paper102's arms, |x| <= band / 2 mm, 300 <= y <= 650 mm, kept where both
+// arms reach them (each with a pose that clears the other's base, as in random_cell). Then a
+// fraction `cross` (in [0, 1]) of the tasks, at random, go to the arm on the far side, the one
+// whose base is farther (x > 0 to A, x < 0 to B), as a cell with one tool per arm often is: the
+// arms must reach past each other. The other tasks stay open to both.
+Instance cross_cell(int tasks, std::uint64_t seed, double cross, double band);
+
 // `arms` (2..kMaxArms) arms of paper102's geometry in a row, bases 600 mm apart on y = 0 (as
 // paper102's), named A, B, ...: the first is paper102's A and the last paper102's B (moved
 // along x); the arms between are A's kind (elbow negative, q1 in [-60, 240] deg) with their
@@ -33,8 +42,10 @@ Instance random_cell(int tasks, std::uint64_t seed, double restricted);
 // right of the last. A task may be served by each arm within 450 mm in x of it that reaches
 // it (and whose pose clears the other bases): next to a base only that arm, between two
 // neighbours both (their shared middle region, 300 mm wide); never two arms apart. Then
-// `restricted` (a fraction in [0, 1]) of the shared tasks, at random, go to one of the two.
-Instance line_cell(int arms, int tasks, std::uint64_t seed, double restricted);
+// `restricted` (a fraction in [0, 1]) of the shared tasks, at random, go to one of the two, and
+// a further fraction `cross` of them to the far one of the two (the neighbour whose base is
+// farther: it must reach past the nearer arm); restricted + cross <= 1.
+Instance line_cell(int arms, int tasks, std::uint64_t seed, double restricted, double cross = 0.0);
 
 // Four arms of paper102's geometry around a square table of side 900 mm centred at the
 // origin, each base 650 mm from the centre facing it, in the middle of a side (A at the
@@ -52,14 +63,19 @@ struct GeneratorArgs {
   int tasks = 100;
   std::uint64_t seed = 1;
   double restricted = 0.0;
+  double cross = 0.0;   // the generator's default_cross unless given
+  double band = 500.0;  // mm
 };
 struct Generator {
-  std::string_view name;
-  std::string_view help;
-  bool random = false;   // takes --tasks, --seed and --restricted
+  std::string_view name = {};
+  std::string_view help = {};
+  bool random = false;   // takes --tasks and --seed
   int default_arms = 0;  // takes --arms when > 0
-  std::string_view arms_help;
-  std::string_view restricted_help;
+  std::string_view arms_help = {};
+  std::string_view restricted_help = {};  // takes --restricted unless empty
+  std::string_view cross_help = {};       // takes --cross unless empty
+  double default_cross = 0.0;
+  bool band = false;  // takes --band
   Instance (*make)(const GeneratorArgs& args) = nullptr;
 };
 const std::vector<Generator>& generators();

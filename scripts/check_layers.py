@@ -20,14 +20,16 @@ LAYERS = {
     "solvers/seed": ["core", "model", "solvers/common"],
     "solvers/bounds": ["core", "model", "solvers/common"],
     "solvers/search": ["core", "model", "solvers/common", "solvers/timing", "solvers/bounds"],
+    # the exact solver of small cells (branch and bound over plans)
+    "solvers/optimal": ["core", "model", "solvers/common", "solvers/timing", "solvers/bounds"],
     "solvers/pipeline": ["core", "model", "solvers/common", "solvers/timing", "solvers/seed",
-                         "solvers/bounds", "solvers/search"],
+                         "solvers/bounds", "solvers/search", "solvers/optimal"],
     "solvers/layout": ["core", "model", "solvers/common", "solvers/bounds", "solvers/pipeline"],
     "viz": ["core", "model"],  # SVG figures
     "bench": ["core", "model", "solvers/common", "solvers/timing", "solvers/seed",
-              "solvers/bounds", "solvers/search", "solvers/pipeline", "solvers/layout", "viz"],
+              "solvers/bounds", "solvers/search", "solvers/optimal", "solvers/pipeline", "solvers/layout", "viz"],
     "app": ["core", "model", "solvers/common", "solvers/timing", "solvers/seed",
-            "solvers/bounds", "solvers/search", "solvers/pipeline", "solvers/layout", "viz",
+            "solvers/bounds", "solvers/search", "solvers/optimal", "solvers/pipeline", "solvers/layout", "viz",
             "bench"],
 }
 SOURCES = ("core", "model", "solvers", "viz", "bench", "app")

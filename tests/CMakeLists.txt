@@ -42,7 +42,7 @@ endif()
 file(GLOB DUET_FUZZ_CHECKS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/fuzz/fuzz_*.cpp)
 add_executable(duet_tests main.cpp ${DUET_TEST_SOURCES} ${DUET_FUZZ_CHECKS})
 target_include_directories(duet_tests PRIVATE ${DUET_ROOT})
-target_link_libraries(duet_tests PRIVATE duet_model duet_viz duet_timing duet_seed duet_bounds duet_search duet_pipeline duet_layout duet_bench Catch2::Catch2)
+target_link_libraries(duet_tests PRIVATE duet_model duet_viz duet_timing duet_seed duet_bounds duet_search duet_optimal duet_pipeline duet_layout duet_bench Catch2::Catch2)
 # The independent re-check (scripts/recheck): required whenever the tests are built.
 target_compile_definitions(duet_tests PRIVATE
   DUET_SOURCE_DIR="${DUET_ROOT}" DUET_BINARY="$<TARGET_FILE:duet>"
@@ -55,13 +55,13 @@ if(DUET_SANITIZE)
   # small problems and its cross-checks, the verifier, the CLI's error paths, the committed fuzz
   # corpora; not the long search and pipeline runs. A sanitizer report aborts (so a CLI test
   # sees a signal, not an exit code it may expect).
-  foreach(tag model timing seed bounds search layout sweep app)
+  foreach(tag model timing seed bounds search optimal layout sweep app)
     add_test(NAME fast-${tag} COMMAND duet_tests "[fast][${tag}]" -w NoTests)
     set_tests_properties(fast-${tag} PROPERTIES ENVIRONMENT
       "ASAN_OPTIONS=abort_on_error=1:detect_leaks=1;UBSAN_OPTIONS=abort_on_error=1:print_stacktrace=1")
   endforeach()
 else()
-  foreach(tag model timing seed bounds search pipeline layout sweep app slurm)
+  foreach(tag model timing seed bounds search optimal pipeline layout sweep app slurm)
     add_test(NAME ${tag} COMMAND duet_tests "[${tag}]" -w NoTests)
   endforeach()
   # The measured tables of README.md and papers/: stamped, in one document, current against the

@@ -18,6 +18,7 @@
 #include <chrono>
 #include <cmath>
 #include <limits>
+#include <stdexcept>
 
 #include "solvers/bounds/formulation.hpp"
 #include "solvers/common/coin_stop.hpp"
@@ -32,12 +33,18 @@ constexpr double kCutoffIncrement = 1e-6;
 // A separation cut short by `stop` may miss the cut of a subtour; CBC then stops at its next
 // event (limit_cbc), an incumbent with a subtour is refused by decode(), and the
 // reported bound is min(best possible, incumbent), so a missed cut never makes it unsafe.
+// The extra separators' cuts (collision_cuts.hpp) are added alike, at every node and on every
+// integer solution.
 class GsecGenerator : public CglCutGenerator {
  public:
-  GsecGenerator(const RoutingFormulation& f, const Termination& stop) : f_(&f), stop_(stop) {}
+  GsecGenerator(const RoutingFormulation& f, const Termination& stop,
+                const std::vector<const CutSeparator*>& extra)
+      : f_(&f), stop_(stop), extra_(extra) {}
   void generateCuts(const OsiSolverInterface& si, OsiCuts& cs,
                     const CglTreeInfo /*info*/ = CglTreeInfo()) override {
     for (auto& cut : f_->separate(si.getColSolution(), 1e-6, stop_)) cs.insert(cut);
+    for (const CutSeparator* family : extra_)
+      for (auto& cut : family->separate(*f_, si.getColSolution(), 1e-6, stop_)) cs.insert(cut);
   }
   CglCutGenerator* clone() const override { return new GsecGenerator(*this); }
   bool mayGenerateRowCutsInTree() const override { return true; }
@@ -45,6 +52,7 @@ class GsecGenerator : public CglCutGenerator {
  private:
   const RoutingFormulation* f_;
   Termination stop_;
+  std::vector<const CutSeparator*> extra_;
 };
 
 // CBC accepts integer solutions found inside strong branching without calling the cut
@@ -76,7 +84,7 @@ RoutingSolution start_solution(const RoutingProblem& p,
 // relaxation. Returns the bound of the last root LP solved to optimality (a resolve cut short
 // may leave weaker duals).
 double separate_root(OsiClpSolverInterface& si, const RoutingFormulation& f,
-                     const Termination& halt) {
+                     const Termination& halt, const std::vector<const CutSeparator*>& extra) {
   double root = 0.0;
   auto take_root = [&] {
     if (si.isProvenOptimal()) root = std::max(root, safe_dual_bound(si) - f.bound_slack());
@@ -85,7 +93,11 @@ double separate_root(OsiClpSolverInterface& si, const RoutingFormulation& f,
   si.initialSolve();
   take_root();
   for (int round = 0; round < 1000 && si.isProvenOptimal() && !halt.should_stop(); ++round) {
-    const auto cuts = f.separate(si.getColSolution(), 1e-6, halt);
+    auto cuts = f.separate(si.getColSolution(), 1e-6, halt);
+    for (const CutSeparator* family : extra) {
+      auto more = family->separate(f, si.getColSolution(), 1e-6, halt);
+      cuts.insert(cuts.end(), more.begin(), more.end());
+    }
     if (cuts.empty() || halt.should_stop()) break;
     std::vector<const OsiRowCut*> ptrs;
     for (const auto& c : cuts) ptrs.push_back(&c);
@@ -119,8 +131,10 @@ void set_branching(CbcModel& model, const RoutingFormulation& f, const BranchCut
 // What CBC's finished (or stopped) search proves: a better incumbent, if it found one, and
 // the lower bound. True when they meet and CBC proved it.
 bool take_cbc_result(CbcModel& model, const RoutingProblem& p, const RoutingFormulation& f,
-                     double found_at, BranchCutResult& r) {
-  if (model.bestSolution() != nullptr) {
+                     double found_at, bool with_extra, BranchCutResult& r) {
+  // With extra cuts the objective is not the tours' routing makespan: no tours are taken, the
+  // upper bound stays the given cap.
+  if (model.bestSolution() != nullptr && !with_extra) {
     if (auto tours = f.decode(model.bestSolution())) {
       try {
         const double mk = evaluate(p, *tours).makespan;
@@ -144,6 +158,9 @@ bool take_cbc_result(CbcModel& model, const RoutingProblem& p, const RoutingForm
   if (proven && model.bestSolution() == nullptr) best_possible = r.upper_bound;
   r.lower_bound = std::max(
       0.0, best_possible - kCutoffIncrement - 1e-6 * std::abs(best_possible) - f.bound_slack());
+  // With extra cuts a finished search has solved the strengthened relaxation, whose optimum is
+  // below the cap.
+  if (with_extra) return proven;
   const bool closed = r.upper_bound - r.lower_bound <= 1e-5 * std::max(1.0, r.upper_bound);
   return closed && proven;
 }
@@ -152,13 +169,17 @@ bool take_cbc_result(CbcModel& model, const RoutingProblem& p, const RoutingForm
 
 BranchCutResult branch_and_cut(const RoutingProblem& p,
                                const std::optional<RoutingSolution>& initial,
-                               const BranchCutOptions& options, const Termination& stop) {
+                               const BranchCutOptions& options, const Termination& stop,
+                               const std::vector<const CutSeparator*>& extra, double cap) {
   const auto start = std::chrono::steady_clock::now();
   BranchCutResult r;
   // The time limit covers the root separation and CBC itself.
   const Termination halt = Termination::after_seconds(options.time_limit) || stop;
   r.solution = start_solution(p, initial);
-  const double ub = evaluate(p, *r.solution).makespan;
+  const bool with_extra = !extra.empty();
+  if (with_extra && !(cap >= evaluate(p, *r.solution).makespan && std::isfinite(cap)))
+    throw std::logic_error("branch_and_cut: extra cuts need a finite cap above the start tours");
+  const double ub = with_extra ? cap : evaluate(p, *r.solution).makespan;
   r.upper_bound = ub;
 
   const RoutingFormulation f(p, ub * (1 + 1e-9) + 1e-9, options.symmetry_breaking, halt);
@@ -174,7 +195,7 @@ BranchCutResult branch_and_cut(const RoutingProblem& p,
     r.seconds = seconds();
     return r;
   }
-  const double root = separate_root(si, f, halt);
+  const double root = separate_root(si, f, halt, extra);
   if (halt.should_stop()) {
     // No time left for CBC (whose setup alone copies the model): the root LP's bound is the
     // one proof there is.
@@ -188,7 +209,7 @@ BranchCutResult branch_and_cut(const RoutingProblem& p,
   model.setLogLevel(options.log_level);
   model.messageHandler()->setLogLevel(options.log_level);
   model.solver()->messageHandler()->setLogLevel(0);
-  GsecGenerator gsec(f, halt);
+  GsecGenerator gsec(f, halt, extra);
   model.addCutGenerator(&gsec, 1, "GSEC", true, true);
   model.cutGenerator(0)->setMustCallAgain(true);
   model.cutGenerator(0)->setGlobalCuts(true);
@@ -213,12 +234,13 @@ BranchCutResult branch_and_cut(const RoutingProblem& p,
   double found_at = -1.0;
   limit_cbc(model, halt, [&] { found_at = seconds(); });
   if (r.solution) {
-    const auto x = f.encode(*r.solution);
+    auto x = f.encode(*r.solution);
+    if (with_extra) x[0] = cap;  // above every cut: a cut's terms are parts of the tours' times
     model.setBestSolution(x.data(), f.num_cols(), x[0], false);
   }
   model.branchAndBound();
   r.nodes = model.getNodeCount();
-  const bool optimal = take_cbc_result(model, p, f, found_at, r);
+  const bool optimal = take_cbc_result(model, p, f, found_at, with_extra, r);
   r.status = optimal ? SolveStatus::Optimal : halt.status_if_stopped(SolveStatus::TimeLimit);
   r.seconds = seconds();
   return r;

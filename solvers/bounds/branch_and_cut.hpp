@@ -4,10 +4,12 @@
 // solution (so a solution with a subtour is cut off, never accepted), symmetry broken for
 // identical vehicles, branching on assignments (y, u) before edges.
 #include <optional>
+#include <vector>
 
 #include "core/status.hpp"
 #include "core/termination.hpp"
 #include "model/routing.hpp"
+#include "solvers/bounds/cut_separator.hpp"
 
 namespace duet {
 
@@ -31,9 +33,15 @@ struct BranchCutResult {
   double solution_seconds = -1.0;  // when CBC found its last incumbent (-1: none found)
 };
 
-// `initial` (e.g. the heuristic's tours) is passed to CBC as its first incumbent.
+// `initial` (e.g. the heuristic's tours) is passed to CBC as its first incumbent. With `extra`
+// separators (e.g. conflict-clique cuts) their cuts are separated alike; the objective then is
+// the makespan under those cuts, `cap` (finite, at least `initial`'s makespan and above every
+// extra cut at `initial`: e.g. the tours' summed times) is the start incumbent's value and the
+// upper bound, and no tours are returned beyond `initial`. Symmetry breaking must be off then.
 BranchCutResult branch_and_cut(const RoutingProblem& p,
                                const std::optional<RoutingSolution>& initial,
-                               const BranchCutOptions& options = {}, const Termination& stop = {});
+                               const BranchCutOptions& options = {}, const Termination& stop = {},
+                               const std::vector<const CutSeparator*>& extra = {},
+                               double cap = 0.0);
 
 }  // namespace duet

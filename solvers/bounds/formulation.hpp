@@ -66,11 +66,25 @@ class RoutingFormulation {
   // not raise the makespan), up to an error bound_slack() = 2 K (n + 1) v that every bound
   // from this formulation subtracts.
   [[nodiscard]] bool forces_all_vehicles() const { return force_all_; }
+  [[nodiscard]] bool breaks_symmetry() const { return symmetry_; }
   [[nodiscard]] double bound_slack() const { return slack_; }
 
- private:
-  [[nodiscard]] int x_index(int k, int la, int lb) const;
+  // The columns, for separators of other cut families (collision_cuts.hpp). Vehicle k's local
+  // nodes are 0 (its depot) and its eligible tasks; vehicle_nodes(k)[la] is the problem node.
+  [[nodiscard]] const std::vector<int>& vehicle_nodes(int k) const {
+    return nodes_[static_cast<std::size_t>(k)];
+  }
+  [[nodiscard]] int x_index(int k, int la, int lb) const;  // la != lb
+  [[nodiscard]] int y_index(int k, int la) const {         // la >= 1
+    return y_col_[static_cast<std::size_t>(k)][static_cast<std::size_t>(la)];
+  }
+  [[nodiscard]] double edge_cost(int k, int la, int lb) const {
+    const auto m = nodes_[static_cast<std::size_t>(k)].size();
+    return cost_[static_cast<std::size_t>(k)]
+                [static_cast<std::size_t>(la) * m + static_cast<std::size_t>(lb)];
+  }
 
+ private:
   const RoutingProblem* p_;
   double z_upper_;
   bool symmetry_;

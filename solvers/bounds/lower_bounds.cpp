@@ -133,7 +133,7 @@ double dedicated_tasks_bound(const RoutingProblem& p, const Termination& stop) {
 }
 
 LpBoundResult lp_bound(const RoutingProblem& p, double z_upper, const LpBoundOptions& options,
-                       const Termination& stop) {
+                       const Termination& stop, const std::vector<const CutSeparator*>& extra) {
   LpBoundResult r;
   const RoutingFormulation f(p, z_upper, options.symmetry_breaking, stop);
   OsiClpSolverInterface si;
@@ -164,7 +164,12 @@ LpBoundResult lp_bound(const RoutingProblem& p, double z_upper, const LpBoundOpt
       r.status = stop.status_if_stopped(SolveStatus::IterationLimit);
       break;
     }
-    const auto cuts = f.separate(si.getColSolution(), options.violation, stop);
+    auto cuts = f.separate(si.getColSolution(), options.violation, stop);
+    for (const CutSeparator* family : extra) {
+      auto more = family->separate(f, si.getColSolution(), options.violation, stop);
+      r.extra_cuts += static_cast<int>(more.size());
+      cuts.insert(cuts.end(), more.begin(), more.end());
+    }
     if (stop.should_stop()) {  // an unfinished round: its cuts are not all there
       r.status = stop.status_if_stopped(SolveStatus::TimeLimit);
       break;

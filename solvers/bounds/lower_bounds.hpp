@@ -5,6 +5,7 @@
 #include "core/status.hpp"
 #include "core/termination.hpp"
 #include "model/routing.hpp"
+#include "solvers/bounds/cut_separator.hpp"
 
 namespace duet {
 
@@ -29,13 +30,16 @@ struct LpBoundResult {
   double bound = 0.0;     // proven: safe dual bound - formulation slack
   double lp_value = 0.0;  // CLP's objective (not itself a proof)
   int rounds = 0, cuts = 0;
+  int extra_cuts = 0;                          // of `cuts`, from the extra separators
   SolveStatus status = SolveStatus::Feasible;  // Optimal: separation converged
 };
 
 // LP relaxation of the three-index formulation (see formulation.hpp), GSECs separated
-// exactly by min cut until none is violated by more than `violation`. `z_upper` must be
-// at least the optimum (a heuristic makespan).
+// exactly by min cut, and the cuts of each `extra` separator, until none is violated by more
+// than `violation`. `z_upper` must be at least the optimum (a heuristic makespan); with extra
+// separators, any finite value (the LP's value never exceeds it, so it bounds what lies above).
 LpBoundResult lp_bound(const RoutingProblem& p, double z_upper, const LpBoundOptions& options = {},
-                       const Termination& stop = {});
+                       const Termination& stop = {},
+                       const std::vector<const CutSeparator*>& extra = {});
 
 }  // namespace duet

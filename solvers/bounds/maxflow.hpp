@@ -13,6 +13,8 @@ class DenseMaxFlow {
     cap_[idx(a, b)] += c;
     cap_[idx(b, a)] += c;
   }
+  // Directed edge a -> b of capacity c.
+  void add_directed(int a, int b, double c) { cap_[idx(a, b)] += c; }
   // Max flow from s to t; afterwards source_side() is the set reachable from s in the
   // residual graph (the s-side of a minimum cut).
   double solve(int s, int t);

@@ -14,23 +14,27 @@ const std::vector<MethodSpec>& specs() {
       {Method::Memetic, "memetic",
        "search on the exact makespan from the relaxation's tours (and, with two arms, the GA's "
        "plans)",
-       2, kMaxArms, NeedsClosedTours::BeyondTwoArms, true, true,
+       2, kMaxArms, NeedsClosedTours::BeyondTwoArms, "closed tours", true,
        "exact-async (K arms: branch-and-bound when the re-timing is cut short)"},
       {Method::SyncGa, "sync-ga", "the seed's synchronized GA, its best plan in synchronized steps",
-       2, 2, NeedsClosedTours::Never, false, false, "sync",
+       2, 2, NeedsClosedTours::Never, "", false, "sync",
        "its synchronized steps align two sequences by dynamic programming over the collision "
        "matrix of task pairs; K sequences would need a K-dimensional alignment, exponential in K"},
       {Method::SeedHeuristic, "paper",
        "the GA's N best plans through the seed's partially asynchronous heuristic", 2, 2,
-       NeedsClosedTours::Never, false, false, "paper-async",
+       NeedsClosedTours::Never, "", false, "paper-async",
        "it starts from the GA's synchronized two-arm plans, and the seed's cases I-IV (Eq. 3-11) "
        "shift one arm's start against the other's"},
       {Method::Exact, "exact", "the GA's N best plans' sequences, each timed optimally", 2, 2,
-       NeedsClosedTours::Never, false, false, "exact-async",
+       NeedsClosedTours::Never, "", false, "exact-async",
        "it times the GA's plans, which are two-arm (see sync-ga)"},
       {Method::Relaxation, "relaxation", "the collision-free relaxation's tours, timed exactly", 2,
-       kMaxArms, NeedsClosedTours::Always, false, false,
+       kMaxArms, NeedsClosedTours::Always, "", false,
        "exact-async (K arms: branch-and-bound when the re-timing is cut short)"},
+      {Method::Optimal, "optimal",
+       "small cells: branch and bound over assignments, sequences and timings from the memetic's "
+       "plan; proves the optimum, or reports the best bound when stopped",
+       2, kMaxArms, NeedsClosedTours::BeyondTwoArms, "always", true, "exact-async"},
   };
   return table;
 }
@@ -103,8 +107,10 @@ std::string method_table() {
                                  ? std::to_string(s.min_arms)
                                  : std::to_string(s.min_arms) + "-" + std::to_string(s.max_arms);
     o << "| " << to_string(s.method) << " | " << arms << " | " << closed << " | "
-      << (s.proves_bound ? "yes (closed tours)" : "no") << " | " << (s.anytime ? "yes" : "no")
-      << " | " << s.timing << " | " << s.summary << " |\n";
+      << (s.proves_bound.empty()       ? std::string("no")
+          : s.proves_bound == "always" ? std::string("yes")
+                                       : "yes (" + std::string(s.proves_bound) + ")")
+      << " | " << (s.anytime ? "yes" : "no") << " | " << s.timing << " | " << s.summary << " |\n";
   }
   for (const MethodSpec& s : specs())
     if (!s.arms_reason.empty())

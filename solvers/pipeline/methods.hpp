@@ -13,7 +13,7 @@
 
 namespace duet {
 
-enum class Method { Memetic, SyncGa, SeedHeuristic, Exact, Relaxation };
+enum class Method { Memetic, SyncGa, SeedHeuristic, Exact, Relaxation, Optimal };
 std::string_view to_string(Method m);
 Method method_from_string(const std::string& name);  // throws UsageError naming --method
 const std::vector<std::string>& method_names();
@@ -32,9 +32,11 @@ struct MethodSpec {
   int min_arms = 2;
   int max_arms = kMaxArms;
   NeedsClosedTours closed_tours = NeedsClosedTours::Never;
-  bool proves_bound = false;  // also reports a proven lower bound (closed tours only)
-  bool anytime = false;       // improves its plan until its limit (it has a default limit)
-  std::string_view timing;    // how its plans are timed: the plan file's "timing"
+  // Where it also reports a proven lower bound: "" (never), "closed tours" (the relaxation's
+  // bound needs them), "always".
+  std::string_view proves_bound;
+  bool anytime = false;     // improves its plan until its limit (it has a default limit)
+  std::string_view timing;  // how its plans are timed: the plan file's "timing"
   // Why it plans no more than max_arms arms (the refusal says it), or "" when it plans any.
   std::string_view arms_reason = {};
 };

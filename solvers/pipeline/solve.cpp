@@ -7,6 +7,7 @@
 #include <sstream>
 
 #include "core/hash.hpp"
+#include "solvers/optimal/plan_search.hpp"
 #include "solvers/pipeline/stages.hpp"
 #include "solvers/search/plan_timer.hpp"
 #include "solvers/timing/multi_chain.hpp"
@@ -60,6 +61,9 @@ class Solver {
         break;
       case Method::Memetic:
         memetic();
+        break;
+      case Method::Optimal:
+        optimal();
         break;
     }
     res_.seconds = elapsed();
@@ -300,6 +304,7 @@ class Solver {
     so.bound.branch_and_cut = false;
     so.relaxation = opt_.relaxation;
     so.memetic = opt_.memetic;
+    so.conflicts = &cell_;
     // Every phase's budget also ends with the whole solve's; the children are the search's
     // iterations.
     MemeticStage stage = run_memetic_stage(
@@ -308,14 +313,14 @@ class Solver {
         [&] { return within(std::min(opt_.relaxation_share * limit_, limit_ - elapsed())); },
         [&] {
           return within(std::max(0.0, limit_ - elapsed() - reserve)) ||
-                 Termination::after_iterations(static_cast<std::uint64_t>(opt_.children));
+                 Termination::after_iterations(children_limit_);
         },
         ctl_.progress);
     for (const PhaseTime& p : stage.phases) res_.phases.push_back(p);
     mark_ = elapsed();
-    if (stage.bound && stage.bound->lower_bound > 0) {
-      res_.lower_bound = stage.bound->lower_bound;
-      res_.lower_bound_method = stage.bound->lower_method;
+    if (stage.lower_bound > 0) {
+      res_.lower_bound = stage.lower_bound;
+      res_.lower_bound_method = stage.lower_method;
     }
     const MemeticResult& r = stage.result;
     if (!r.has_plan()) {
@@ -356,9 +361,47 @@ class Solver {
       res_.history.emplace_back(elapsed(), res_.makespan());
   }
 
+  // Small cells: the memetic search's plan (start_share of the limit) is the incumbent of the
+  // branch and bound over plans (solvers/optimal/plan_search.hpp), which gets the rest and
+  // decides the status: optimal when it ends, else the stop's, with its bound.
+  void optimal() {
+    const double full = limit_;
+    limit_ = opt_.start_share * full;
+    children_limit_ = std::min(children_limit_, static_cast<std::uint64_t>(opt_.start_children));
+    memetic();
+    limit_ = full;
+    std::vector<Plan> starts;
+    if (res_.file) starts.push_back(res_.file->plan);
+    const PlanSearchResult r = search_plans(inst_, cell_, starts, within(limit_ - elapsed()));
+    phase("plan_search");
+    res_.status = r.status;
+    const nlohmann::json stats = {
+        {"nodes", r.nodes}, {"leaves", r.leaves}, {"root_bound", r.root_bound}};
+    meta_["plan_search"] = stats;
+    if (std::isfinite(r.lower) && (!res_.lower_bound || r.lower > *res_.lower_bound)) {
+      res_.lower_bound = r.lower;
+      res_.lower_bound_method = "plan_search";
+    }
+    if (r.plan && (!res_.file || r.upper < res_.makespan())) {
+      res_.message.clear();
+      write(*r.plan, schedule_from_starts(inst_, *r.plan, r.timing.start),
+            r.timing.status == SolveStatus::Optimal ? "exact-async" : "branch-and-bound");
+      res_.history.emplace_back(elapsed(), res_.makespan());
+      res_.seconds_to_best = elapsed();
+    } else if (res_.file) {
+      res_.file->meta["status"] = to_string(res_.status);
+      res_.file->meta["plan_search"] = stats;
+    } else if (r.status == SolveStatus::Infeasible) {
+      no_plan(r.status, "every plan deadlocks (the plan search proved it)");
+    } else {
+      no_plan(r.status, "no plan found");
+    }
+  }
+
   const SolveOptions& opt_;
   const SolveControl& ctl_;
   double limit_ = 0.0;
+  std::uint64_t children_limit_ = static_cast<std::uint64_t>(opt_.children);  // the memetic's
   double mark_ = 0.0;
   nlohmann::json meta_;
   SolveResult res_;
@@ -378,11 +421,12 @@ OptionTable SolveOptions::table() {
               "sync-ga: the synchronized GA; paper: GA then the partially asynchronous heuristic "
               "on the N best plans; exact: GA then the optimal timing of the N best plans' "
               "sequences; relaxation: the collision-free relaxation's tours, timed exactly; "
-              "memetic: search on the exact makespan from both")
+              "memetic: search on the exact makespan from both; optimal: branch and bound over "
+              "plans from the memetic's (small cells)")
       .integer("seed", seed, "random seed of the whole solve")
       .number("time_limit", time_limit,
               "wall-clock limit in seconds for the whole solve (the best plan so far is kept; "
-              "memetic default 60 unless --children is given)",
+              "memetic default 60 unless --children is given; optimal default 60)",
               0.0, 1e9, true, true, "s")
       .integer("plans", plans, "N: GA plans handed to the heuristic, the exact timing, the search",
                1, 100000)
@@ -395,7 +439,11 @@ OptionTable SolveOptions::table() {
       .number("relaxation_share", relaxation_share,
               "memetic: share of the time limit for the relaxation's start tours", 0.0, 1.0, true)
       .number("bound_share", bound_share, "memetic: share of the time limit for the lower bound",
-              0.0, 1.0, true);
+              0.0, 1.0, true)
+      .number("start_share", start_share,
+              "optimal: share of the time limit for the memetic's start plan", 0.0, 1.0, true)
+      .integer("start_children", start_children,
+               "optimal: at most this many memetic children for the start plan", 1, 1e18);
 }
 
 std::vector<OptionTable> SolveOptions::tables() {
@@ -420,13 +468,16 @@ nlohmann::json SolveOptions::settings() const {
   SolveOptions c = *this;
   nlohmann::json j = c.table().to_json();
   if (method != Method::Relaxation) j["ga"] = c.ga.table().to_json();
-  if (method == Method::Relaxation || method == Method::Memetic)
-    j["relaxation"] = c.relaxation.table().to_json();
-  if (method == Method::Memetic) j["memetic"] = c.memetic.table().to_json();
+  const bool searches = method == Method::Memetic || method == Method::Optimal;
+  if (method == Method::Relaxation || searches) j["relaxation"] = c.relaxation.table().to_json();
+  if (searches) j["memetic"] = c.memetic.table().to_json();
   return j;
 }
 
 double SolveOptions::effective_time_limit() const {
+  // optimal: the children limit its start only, never the branch and bound.
+  if (method == Method::Optimal && !(time_limit < std::numeric_limits<double>::infinity()))
+    return kDefaultMemeticLimit;
   if (method == Method::Memetic && !children_limited() &&
       !(time_limit < std::numeric_limits<double>::infinity()))
     return kDefaultMemeticLimit;

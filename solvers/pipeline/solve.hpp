@@ -14,7 +14,9 @@
 //   relaxation  the collision-free relaxation's tours (routing heuristic), each timed by the
 //               cell's plan timer (plan_timer.hpp);
 //   memetic     the memetic search on that makespan from the relaxation's tours (and, on two
-//               arms, the GA's plans).
+//               arms, the GA's plans);
+//   optimal     small cells: the memetic's plan, then the branch and bound over whole plans
+//               (solvers/optimal/plan_search.hpp), which proves the optimum or bounds it.
 // One lane for every cell: the plan timer is the coordination diagram on two arms and the
 // K-chain branch and bound within a node budget beyond; where it did not prove its timing, the
 // chosen plan is re-timed by the branch and bound without the budget, within a reserve of the
@@ -47,7 +49,7 @@ struct SolveOptions {
   Method method = Method::Memetic;
   std::uint64_t seed = 1;
   // Seconds for the whole solve (from SolveControl::start). +inf: none; for the memetic
-  // search, none means kDefaultMemeticLimit unless a children limit is set.
+  // search and optimal, none means kDefaultMemeticLimit unless a children limit is set.
   double time_limit = std::numeric_limits<double>::infinity();
   static constexpr double kDefaultMemeticLimit = 60.0;
   long children = 1000000000;  // memetic: limit on children (deterministic with a seed)
@@ -58,6 +60,10 @@ struct SolveOptions {
   double ga_share = 0.1;
   double relaxation_share = 0.5;
   double bound_share = 0.1;
+  // optimal: the memetic's share of the limit and its children, for the start plan (a small cell
+  // needs a fraction of a second of it; the branch and bound gets the rest).
+  double start_share = 0.2;
+  long start_children = 20000;
   SyncGaOptions ga;
   RelaxationSeedOptions relaxation;
   MemeticOptions memetic;

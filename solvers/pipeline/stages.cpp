@@ -90,7 +90,16 @@ MemeticStage run_memetic_stage(PlanTimer& timer, const std::vector<SyncPlan>& ga
   // Not even started once its time is up: its first heuristic run and round-trip pass cannot be
   // cut short, and on a 3 000-task cell they overran a spent limit by 1.6 s.
   if (!bound_stop.should_stop()) out.bound = relaxation_bound(instance, bopt, bound_stop);
-  const double lb = out.bound ? out.bound->lower_bound : 0.0;
+  if (out.bound)
+    out.lower_bound = out.bound->lower_bound, out.lower_method = out.bound->lower_method;
+  if (out.bound && options.conflicts && !bound_stop.should_stop()) {
+    // The LP only: it fits the bound phase's seconds (CBC would take what is left of them).
+    out.collision =
+        collision_bound(instance, *options.conflicts, out.bound->tours, false, bound_stop);
+    if (out.collision->bound > out.lower_bound)
+      out.lower_bound = out.collision->bound, out.lower_method = out.collision->method;
+  }
+  const double lb = out.lower_bound;
   phase("bound");
   RelaxationSeedOptions so = options.relaxation;
   so.seed = derive_seed(options.seed, kRelaxationSeed);

@@ -15,6 +15,7 @@
 #include "model/plan_file.hpp"
 #include "model/timed_event.hpp"
 #include "solvers/bounds/bounds.hpp"
+#include "solvers/bounds/collision_cuts.hpp"
 #include "solvers/pipeline/solve.hpp"
 #include "solvers/search/memetic.hpp"
 #include "solvers/search/plan_timer.hpp"
@@ -73,13 +74,19 @@ struct MemeticStageOptions {
   // Also time the relaxation's tours on their own (reproduce's "ideal, exactly timed" row);
   // on large cells that costs as much as the search's own start, so solve does not.
   bool time_relaxation_tours = false;
+  // The cell's conflicts: with them (and closed tours) the bound phase also proves the bound that
+  // counts collisions (collision_cuts.hpp) in the time the relaxation's bounds leave.
+  const CellConflicts* conflicts = nullptr;
 };
 struct MemeticStage {
-  std::optional<BoundReport> bound;  // none for open paths
-  std::size_t relaxation_plans = 0;  // how many start plans came from the relaxation
-  double relaxation_exact = 0.0;     // their best exact makespan (+inf: all deadlock or untimed)
-  MemeticResult result;              // without a plan when none was timed (its status says why)
-  MultiChainSchedule timing;         // of result.best, by the timer (when result.has_plan())
+  std::optional<BoundReport> bound;               // none for open paths
+  std::optional<CollisionBoundResult> collision;  // with MemeticStageOptions::conflicts
+  double lower_bound = 0.0;                       // the best of them: on every plan's makespan
+  std::string lower_method;                       // the method that proved it
+  std::size_t relaxation_plans = 0;               // how many start plans came from the relaxation
+  double relaxation_exact = 0.0;  // their best exact makespan (+inf: all deadlock or untimed)
+  MemeticResult result;           // without a plan when none was timed (its status says why)
+  MultiChainSchedule timing;      // of result.best, by the timer (when result.has_plan())
   std::vector<PhaseTime> phases;
   std::chrono::steady_clock::time_point search_start;  // result.history counts from here
 };

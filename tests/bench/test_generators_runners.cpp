@@ -14,9 +14,21 @@ TEST_CASE("a sweep's generator call makes what the generator's table row makes",
     args.arms = g.default_arms;
     args.tasks = 12;
     args.seed = 5;
-    args.restricted = 0.25;
-    const std::string call =
-        std::string(g.name) + (g.random ? " --tasks 12 --seed 5 --restricted 0.25" : "");
+    std::string call(g.name);
+    if (g.random) call += " --tasks 12 --seed 5";
+    if (!g.restricted_help.empty()) {
+      args.restricted = 0.25;
+      call += " --restricted 0.25";
+    }
+    args.cross = g.default_cross;
+    if (!g.cross_help.empty()) {
+      args.cross = 0.5;
+      call += " --cross 0.5";
+    }
+    if (g.band) {
+      args.band = 400.0;
+      call += " --band 400";
+    }
     INFO(call);
     const Instance made = bench::generate_call(call, "instances[0].generate");
     CHECK(made.fingerprint() == g.make(args).fingerprint());
@@ -29,7 +41,9 @@ TEST_CASE("a sweep's generator call makes what the generator's table row makes",
 TEST_CASE("a bad generator call is an error naming the spec field", "[sweep][fast]") {
   for (const char* call :
        {"circle --tasks 3", "random --tasks 0", "random --arms 3", "line --arms 40 --tasks 10",
-        "table --arms 3", "paper102 --seed 1", "random --restricted 2"}) {
+        "table --arms 3", "paper102 --seed 1", "random --restricted 2", "random --cross 0.5",
+        "cross --restricted 0.5", "cross --cross 1.5", "cross --band 0",
+        "line --restricted 0.6 --cross 0.6"}) {
     INFO(call);
     try {
       bench::generate_call(call, "instances[2].generate");

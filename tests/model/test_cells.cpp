@@ -160,6 +160,58 @@ TEST_CASE("generators: line and table cells", "[model][cells][fast]") {
   CHECK_THROWS_AS(line_cell(17, 10, 1, 0.0), UsageError);
 }
 
+TEST_CASE("generators: crossing cells give shared tasks to the far arm", "[model][cells][fast]") {
+  const Instance all = cross_cell(60, 1, 1.0, 500.0);
+  REQUIRE(all.num_tasks() == 60);
+  CHECK(all.name() == "cross60-s1");
+  CHECK(cross_cell(60, 1, 1.0, 500.0).fingerprint() == all.fingerprint());
+  for (int t = 0; t < all.num_tasks(); ++t) {
+    const Vec2 p = all.tasks()[t].point;
+    CHECK(std::abs(p.x()) <= 250.0);
+    CHECK((p.y() >= 300.0 && p.y() <= 650.0));
+    // Only points both arms reach are drawn, and every one goes to the arm whose base is farther.
+    CHECK(all.serves(0, t) == (p.x() > 0.0));
+    CHECK(all.serves(1, t) == (p.x() <= 0.0));
+  }
+  // Half of them: 30 crossed (one arm, the far one), 30 open to both.
+  const Instance half = cross_cell(60, 1, 0.5, 400.0);
+  CHECK(half.name() == "cross60-s1-c0.50-w400");
+  int open = 0;
+  for (int t = 0; t < half.num_tasks(); ++t) {
+    const Vec2 p = half.tasks()[t].point;
+    CHECK(std::abs(p.x()) <= 200.0);
+    if (half.serves(0, t) && half.serves(1, t)) {
+      ++open;
+    } else {
+      CHECK(half.serves(0, t) == (p.x() > 0.0));
+    }
+  }
+  CHECK(open == 30);
+  // On a line, crossed shared tasks go to the neighbour whose base is farther; none crossed
+  // draws the cell of before.
+  const Instance line = line_cell(3, 80, 2, 0.0, 1.0);
+  CHECK(line.name() == "line3-80-s2-x1.00");
+  const Instance open_line = line_cell(3, 80, 2, 0.0);
+  CHECK(line_cell(3, 80, 2, 0.0, 0.0).fingerprint() == open_line.fingerprint());
+  for (int t = 0; t < line.num_tasks(); ++t) {
+    const Vec2 p = line.tasks()[t].point;
+    int by = 0;
+    for (int a = 0; a < 3; ++a) by += line.serves(a, t);
+    REQUIRE(by == 1);
+    int shared_by = 0;
+    for (int a = 0; a < 3; ++a) shared_by += open_line.serves(a, t);
+    if (shared_by < 2) continue;
+    for (int a = 0; a < 3; ++a)
+      if (open_line.serves(a, t) && !line.serves(a, t))
+        for (int b = 0; b < 3; ++b)
+          if (line.serves(b, t))
+            CHECK((p - line.arm(b).base).norm() >= (p - line.arm(a).base).norm());
+  }
+  CHECK_THROWS_AS(cross_cell(10, 1, 1.5, 500.0), UsageError);
+  CHECK_THROWS_AS(cross_cell(10, 1, 1.0, 0.0), UsageError);
+  CHECK_THROWS_AS(line_cell(3, 10, 1, 0.6, 0.6), UsageError);
+}
+
 TEST_CASE("per-pair relations: each equals its two-arm cell's, far pairs are skipped soundly",
           "[model][cells]") {
   const Instance& cell = line3();

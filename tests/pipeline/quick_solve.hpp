@@ -26,6 +26,7 @@ inline SolveOptions quick_solve(Method m, std::uint64_t seed = 1) {
   o.memetic.population = 4;
   o.memetic.local_search_moves = 60;
   o.bound_time = 1.0;
+  if (m == Method::Optimal) o.time_limit = 2.0;  // its branch and bound runs until the limit
   return o;
 }
 
