@@ -119,12 +119,16 @@ ReproduceResult reproduce(const Instance& instance, const ConflictRelation& rela
   so.relaxation = options.relaxation;
   so.memetic = options.memetic;
   so.time_relaxation_tours = true;
+  so.conflicts = &cell;
   ExactPlanTimer timer(instance, relation);
   MemeticStage stage = run_memetic_stage(
       timer, r.ga.best, so, control.stop, [&] { return control.stop; },
       [&] { return Termination::after_seconds(options.memetic_time) || control.stop; }, nullptr);
   r.bound = stage.bound.value_or(BoundReport{});
-  const double lb = r.bound.lower_bound;
+  r.collision = stage.collision;
+  r.lower_bound = stage.lower_bound;
+  r.lower_method = stage.lower_method;
+  const double lb = r.lower_bound;
   r.relaxation_runs = so.relaxation.runs;
   r.tours_exact = stage.relaxation_exact;
   r.memetic = std::move(stage.result);
@@ -152,7 +156,7 @@ ReproduceResult reproduce(const Instance& instance, const ConflictRelation& rela
 std::string reproduction_markdown(const Instance& instance, const ReproduceResult& res,
                                   const ReproduceOptions& options, const std::string& command) {
   const auto& rows = res.rows;
-  const double lb = res.bound.lower_bound;
+  const double lb = res.lower_bound;
   std::vector<ReproduceRow> by_paper = rows;
   std::stable_sort(by_paper.begin(), by_paper.end(),
                    [](const ReproduceRow& a, const ReproduceRow& b) { return a.paper < b.paper; });
@@ -208,8 +212,14 @@ std::string reproduction_markdown(const Instance& instance, const ReproduceResul
      << "| the relaxation's tours (" << res.relaxation_runs << " heuristic runs), exactly timed | "
      << (std::isfinite(res.tours_exact) ? fmt(res.tours_exact) + " s" : std::string("all deadlock"))
      << " |\n"
-     << "| proven lower bound of the relaxation | " << fmt(lb) << " s (" << bound.lower_method
-     << ", " << to_string(bound.status) << ", gap " << fmt(100.0 * bound.gap, 2) << " %) |\n\n"
+     << "| proven lower bound of the relaxation | " << fmt(bound.lower_bound) << " s ("
+     << bound.lower_method << ", " << to_string(bound.status) << ", gap "
+     << fmt(100.0 * bound.gap, 2) << " %) |\n";
+  if (res.collision)
+    md << "| proven lower bound counting collisions, on every plan | " << fmt(res.collision->bound)
+       << " s (" << res.collision->method << ", " << res.collision->clique_cuts
+       << " clique cuts) |\n";
+  md << "\n"
      << table(rows, "Table 3: by GA rank", lb)
      << table(by_paper, "Table 4: by heuristic result", lb);
   return md.str();

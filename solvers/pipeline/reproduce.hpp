@@ -9,6 +9,7 @@
 #include "model/instance.hpp"
 #include "model/plan_file.hpp"
 #include "solvers/bounds/bounds.hpp"
+#include "solvers/bounds/collision_cuts.hpp"
 #include "solvers/pipeline/solve.hpp"
 
 namespace duet {
@@ -48,7 +49,10 @@ struct ReproduceResult {
   std::size_t best_paper = 0, best_exact = 0;
   int exceptional_plans = 0;
   SyncGaResult ga;
-  BoundReport bound;
+  BoundReport bound;                              // the collision-free relaxation's
+  std::optional<CollisionBoundResult> collision;  // the bound that counts collisions (its LP)
+  double lower_bound = 0.0;                       // the better of the two: on every plan's makespan
+  std::string lower_method;
   MemeticResult memetic;
   double tours_exact = 0.0;  // the relaxation's tours, best exact timing (+inf: all deadlock)
   int relaxation_runs = 0;

@@ -94,8 +94,11 @@ MemeticStage run_memetic_stage(PlanTimer& timer, const std::vector<SyncPlan>& ga
     out.lower_bound = out.bound->lower_bound, out.lower_method = out.bound->lower_method;
   if (out.bound && options.conflicts && !bound_stop.should_stop()) {
     // The LP only: it fits the bound phase's seconds (CBC would take what is left of them).
-    out.collision =
-        collision_bound(instance, *options.conflicts, out.bound->tours, false, bound_stop);
+    // Within what the bound phase's own limit leaves (the caller's stop may have none).
+    const double spent = std::chrono::duration<double>(Clock::now() - mark).count();
+    out.collision = collision_bound(
+        instance, *options.conflicts, out.bound->tours, false,
+        bound_stop || Termination::after_seconds(std::max(0.0, bopt.time_limit - spent)));
     if (out.collision->bound > out.lower_bound)
       out.lower_bound = out.collision->bound, out.lower_method = out.collision->method;
   }

@@ -244,10 +244,16 @@ TEST_CASE("reproduce: the tables agree with solve on the same GA plans", "[pipel
   const SolveResult s = solve(c.instance, c.relation, quick_solve(Method::Exact), no_progress());
   CHECK(s.makespan() == Approx(r.rows[r.best_exact].exact).epsilon(1e-12));
   CHECK(r.bound.lower_bound <= r.memetic.makespan + 1e-9);
+  // The bound that counts collisions is reported beside the relaxation's; the tables use the
+  // better, which no plan undercuts.
+  REQUIRE(r.collision);
+  CHECK(r.lower_bound == std::max(r.bound.lower_bound, r.collision->bound));
+  CHECK(r.lower_bound <= r.memetic.makespan + 1e-9);
   for (const PlanFile* f : {&r.best_sync, &r.best_paper_file, &r.best_exact_file, &r.best_memetic})
     CHECK(verify_schedule(c.instance, c.relation, f->plan, f->schedule).ok());
   const std::string md = reproduction_markdown(c.instance, r, o, "duet reproduce x");
   CHECK(md.find("### Table 3") != std::string::npos);
+  CHECK(md.find("proven lower bound counting collisions") != std::string::npos);
   CHECK(reproduction_csv(r).find("ga_rank,") == 0);
 }
 
