@@ -16,14 +16,20 @@ constexpr double kInf = std::numeric_limits<double>::infinity();
 // How far the arm's travel times fall short of the triangle inequality (0 in exact arithmetic,
 // model.md section 2; a rounding error in floating point): t(u, w) <= t(u, v) + t(v, w) + slack.
 // The bounds below use the inequality only with this slack, once per task a path may still visit.
-double metric_slack(const ArmNodes& nodes) {
-  double slack = 0.0;
+// O(n^3): when `stop` fires first (a large cell), the arm's longest travel time, which every
+// triple satisfies (the bounds get weaker, not wrong).
+double metric_slack(const ArmNodes& nodes, const Termination& stop) {
+  double slack = 0.0, longest = 0.0;
   const int n = nodes.size();
   for (int u = 0; u < n; ++u)
+    for (int v = 0; v < n; ++v) longest = std::max(longest, nodes.travel_time(u, v).value());
+  for (int u = 0; u < n; ++u) {
+    if (stop.should_stop()) return longest;
     for (int v = 0; v < n; ++v)
       for (int w = 0; w < n; ++w)
         slack = std::max(slack, nodes.travel_time(u, w).value() - nodes.travel_time(u, v).value() -
                                     nodes.travel_time(v, w).value());
+  }
   return slack;
 }
 
@@ -48,7 +54,7 @@ class Search {
         prefix_(static_cast<std::size_t>(arms_)),
         assigned_(static_cast<std::size_t>(instance.num_tasks()), 0),
         remaining_(instance.num_tasks()) {
-    for (int k = 0; k < arms_; ++k) slack_.push_back(metric_slack(instance.nodes(k)));
+    for (int k = 0; k < arms_; ++k) slack_.push_back(metric_slack(instance.nodes(k), stop));
   }
 
   PlanSearchResult run(const std::vector<Plan>& starts) {
