@@ -3,12 +3,13 @@
 // travel times) or of a TSPLIB file (--tsplib, node 1 the shared depot, mTSPLib reading).
 // With --collisions, a cell also gets the bound that counts collisions (the relaxation's LP with
 // conflict-clique cuts, solvers/bounds/collision_cuts.hpp), a bound on every plan's makespan.
+#include <chrono>
 #include <cstdio>
 #include <memory>
+#include <optional>
 #include <stdexcept>
 #include <string>
 
-#include <optional>
 #include "app/command.hpp"
 #include "app/common.hpp"
 
@@ -30,12 +31,12 @@ struct BoundFlags {
   BoundOptions options;
   bool collisions = false;
   double collision_share = 0.5;
-  RelationOptions relation;  // the defaults: the relation cache, all cores
 };
 
 nlohmann::json report_json(const BoundReport& r) {
   nlohmann::json lbs = nlohmann::json::object();
-  for (const auto& b : r.lower_bounds) lbs[b.method] = b.value;
+  nlohmann::json when = nlohmann::json::object();
+  for (const auto& b : r.lower_bounds) lbs[b.method] = b.value, when[b.method] = b.seconds;
   return {{"lower_bound", r.lower_bound},
           {"upper_bound", r.upper_bound},
           {"gap", r.gap},
@@ -43,6 +44,7 @@ nlohmann::json report_json(const BoundReport& r) {
           {"method", r.lower_method},
           {"upper_method", r.upper_method},
           {"lower_bounds", lbs},
+          {"lower_bound_seconds", when},
           {"vehicle_times", r.evaluation.vehicle_times},
           {"bc_nodes", r.bc_nodes},
           {"seconds", r.seconds},
@@ -81,18 +83,24 @@ void run(const BoundFlags& f) {
   // With --collisions the relaxation's bounds get their share first, the collision LP the rest.
   BoundOptions relaxed = f.options;
   if (f.collisions) relaxed.time_limit *= 1.0 - f.collision_share;
+  const auto t0 = std::chrono::steady_clock::now();
   const BoundReport r =
       compute_bounds(p, relaxed, Termination::after_seconds(relaxed.time_limit) || stop);
   nlohmann::json j = report_json(r);
   j["instance"] = name;
   j["vehicles"] = vehicles;
   std::optional<CollisionBoundResult> collision;
+  double plan_bound = r.lower_bound;  // with --collisions: the best bound on every plan
+  std::string plan_method = r.lower_method;
   if (f.collisions) {
-    RelationOptions relation = f.relation;
+    RelationOptions relation;  // the defaults (the relation cache, all cores), within the limit
     relation.time_limit = f.options.time_limit;
     const LoadedCell loaded = load_cell(*cell, relation);
+    const double start =
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
     collision = collision_bound(*cell, *loaded.conflicts, r.tours, f.options.branch_and_cut, stop);
-    const double plan_bound = std::max(r.lower_bound, collision->bound);
+    if (collision->bound > plan_bound)
+      plan_bound = collision->bound, plan_method = collision->method;
     j["collision"] = {
         {"lower_bound", collision->bound},
         {"method", collision->method},
@@ -107,8 +115,13 @@ void run(const BoundFlags& f) {
         {"cap", collision->cap},
         {"seconds", collision->seconds}};
     j["lower_bounds"]["conflict_clique_lp"] = collision->lp.bound;
-    if (collision->bc) j["lower_bounds"]["conflict_clique_bc"] = collision->bc->lower_bound;
+    j["lower_bound_seconds"]["conflict_clique_lp"] = start + collision->lp_seconds;
+    if (collision->bc) {
+      j["lower_bounds"]["conflict_clique_bc"] = collision->bc->lower_bound;
+      j["lower_bound_seconds"]["conflict_clique_bc"] = start + collision->seconds;
+    }
     j["plan_lower_bound"] = plan_bound;
+    j["plan_lower_method"] = plan_method;
   }
   if (!f.out.empty()) {
     nlohmann::json t = j;
@@ -138,9 +151,8 @@ void run(const BoundFlags& f) {
               100.0 * r.gap, std::string(to_string(r.status)).c_str(), r.seconds);
   for (const auto& b : r.lower_bounds) std::printf("  %-16s %.4f\n", b.method.c_str(), b.value);
   if (collision) {
-    std::printf("with collisions: lower bound %.4f on every plan (%s), %.1f s\n",
-                std::max(r.lower_bound, collision->bound), collision->method.c_str(),
-                collision->seconds);
+    std::printf("with collisions: lower bound %.4f on every plan (%s), %.1f s\n", plan_bound,
+                plan_method.c_str(), collision->seconds);
     std::printf("  %-18s %.4f (%d rounds, %d clique cuts)\n", "conflict_clique_lp",
                 collision->lp.bound, collision->lp.rounds, collision->clique_cuts);
     if (collision->bc)

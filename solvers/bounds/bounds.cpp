@@ -106,15 +106,16 @@ BoundReport compute_bounds(const RoutingProblem& p, const BoundOptions& options,
   }
 
   auto offer = [&](const std::string& method, double value) {
-    rep.lower_bounds.push_back({method, value});
+    rep.lower_bounds.push_back({method, value, elapsed()});
     if (rep.lower_method.empty() || value > rep.lower_bound) {
       rep.lower_bound = value;
       rep.lower_method = method;
-      rep.lower_seconds = elapsed();
+      rep.lower_seconds = rep.lower_bounds.back().seconds;
     }
   };
   offer("round_trip", round_trip);
-  rep.lower_seconds = pass;  // the first bound offered, proven before the heuristic ran
+  // The first bound offered, proven before the heuristic ran.
+  rep.lower_seconds = rep.lower_bounds.back().seconds = pass;
   // The Lagrangian bound costs O(n^2) per iteration and no LP: at most 15 % of what is left.
   if (!deadline.should_stop()) {
     double sum_upper = 0.0;

@@ -37,6 +37,7 @@ struct BoundOptions {
 struct NamedBound {
   std::string method;
   double value = 0.0;
+  double seconds = 0.0;  // when its method ended, from the call's start
 };
 
 struct BoundReport {

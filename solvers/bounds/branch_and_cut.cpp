@@ -42,9 +42,7 @@ class GsecGenerator : public CglCutGenerator {
       : f_(&f), stop_(stop), extra_(extra) {}
   void generateCuts(const OsiSolverInterface& si, OsiCuts& cs,
                     const CglTreeInfo /*info*/ = CglTreeInfo()) override {
-    for (auto& cut : f_->separate(si.getColSolution(), 1e-6, stop_)) cs.insert(cut);
-    for (const CutSeparator* family : extra_)
-      for (auto& cut : family->separate(*f_, si.getColSolution(), 1e-6, stop_)) cs.insert(cut);
+    for (auto& cut : separate_all(*f_, si.getColSolution(), 1e-6, stop_, extra_)) cs.insert(cut);
   }
   CglCutGenerator* clone() const override { return new GsecGenerator(*this); }
   bool mayGenerateRowCutsInTree() const override { return true; }
@@ -93,11 +91,7 @@ double separate_root(OsiClpSolverInterface& si, const RoutingFormulation& f,
   si.initialSolve();
   take_root();
   for (int round = 0; round < 1000 && si.isProvenOptimal() && !halt.should_stop(); ++round) {
-    auto cuts = f.separate(si.getColSolution(), 1e-6, halt);
-    for (const CutSeparator* family : extra) {
-      auto more = family->separate(f, si.getColSolution(), 1e-6, halt);
-      cuts.insert(cuts.end(), more.begin(), more.end());
-    }
+    auto cuts = separate_all(f, si.getColSolution(), 1e-6, halt, extra);
     if (cuts.empty() || halt.should_stop()) break;
     std::vector<const OsiRowCut*> ptrs;
     for (const auto& c : cuts) ptrs.push_back(&c);

@@ -14,6 +14,12 @@
 // (weights c_e x*_e, w_i y*_i) is a minimum cut away (Konig). The cut found is then lifted
 // greedily by every state of the two arms that conflicts with the whole other side (dense
 // relations only: on-demand ones would pay a geometric test per lookup).
+//
+// The lead term: the cut's intervals are disjoint, both arms start and end at home, so the first
+// starts after its arm has travelled there and the last ends before its arm travels back. With
+// every state of the cut at least theta from home (shortest travel over the edge costs), the cut
+// gains 2 theta g, where g (a pose's y, or half the cut's edges at one node) is at most 1 on
+// every plan and 0 on a plan that uses no state of the cut (papers/bounds.md).
 #include <optional>
 #include <string>
 #include <vector>
@@ -40,11 +46,17 @@ class CollisionCuts final : public CutSeparator {
     int col = 0;     // x or y column
     double coef = 0.0;
     double weight = 0.0;  // coef x its LP value
+    int u = 0, v = 0;     // the formulation's local nodes: the edge's ends, or the pose's twice
+    double reach = 0.0;   // the least travel time from home to the state (to u or v)
   };
   [[nodiscard]] std::vector<Member> states(const RoutingFormulation& f, const double* sol, int k,
                                            bool support_only) const;
   void lift(const RoutingFormulation& f, int k, std::vector<Member>& mine,
-            const std::vector<Member>& other, int l) const;
+            const std::vector<Member>& other, int l, const std::vector<double>& reach,
+            double theta) const;
+  // The least travel time from vehicle k's depot to each of its local nodes over the
+  // formulation's edge costs (a lower bound on any sequence of moves there, and back).
+  [[nodiscard]] static std::vector<double> home_distances(const RoutingFormulation& f, int k);
   [[nodiscard]] bool all_conflict(int k, ArmState s, int l, const std::vector<Member>& other) const;
 
   const Instance& inst_;
@@ -58,6 +70,7 @@ struct CollisionBoundResult {
   int clique_cuts = 0;  // of lp.cuts
   std::optional<BranchCutResult> bc;  // CBC on the same formulation and cuts, when run
   double cap = 0.0;                   // the makespan cap both used
+  double lp_seconds = 0.0;            // when the LP ended, from the call's start
   double seconds = 0.0;
 };
 

@@ -25,4 +25,12 @@ class CutSeparator {
                                                         const Termination& stop) const = 0;
 };
 
+// One separation round, as the LP bound, the branch and cut's root and its cut generator all
+// do it: the GSECs of `f` (exact, by min cut), then each `extra` family's cuts. When given,
+// `extra_count` gains the number of cuts that came from the extra families.
+[[nodiscard]] std::vector<OsiRowCut> separate_all(const RoutingFormulation& f, const double* sol,
+                                                  double eps, const Termination& stop,
+                                                  const std::vector<const CutSeparator*>& extra,
+                                                  int* extra_count = nullptr);
+
 }  // namespace duet

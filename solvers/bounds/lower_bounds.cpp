@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "solvers/bounds/formulation.hpp"
+#include "solvers/bounds/shortest_paths.hpp"
 #include "solvers/common/coin_stop.hpp"
 
 namespace duet {
@@ -42,27 +43,10 @@ std::optional<std::vector<std::vector<double>>> closure(const RoutingProblem& p,
   return d;
 }
 
-// Shortest paths of vehicle k from its depot to every node (Dijkstra on the dense graph,
-// O(n^2)): all the round-trip bound needs of the closure.
+// Shortest paths of vehicle k from its depot to every node: all the round-trip bound needs of
+// the closure.
 std::vector<double> from_depot(const RoutingProblem& p, int k) {
-  const int m = p.num_tasks() + 1;
-  std::vector<double> dist(static_cast<std::size_t>(m), std::numeric_limits<double>::infinity());
-  std::vector<char> done(static_cast<std::size_t>(m), 0);
-  dist[0] = 0.0;
-  for (int round = 0; round < m; ++round) {
-    int u = -1;
-    for (int v = 0; v < m; ++v)
-      if (!done[static_cast<std::size_t>(v)] &&
-          (u < 0 || dist[static_cast<std::size_t>(v)] < dist[static_cast<std::size_t>(u)]))
-        u = v;
-    done[static_cast<std::size_t>(u)] = 1;
-    for (int v = 0; v < m; ++v)
-      if (!done[static_cast<std::size_t>(v)])
-        dist[static_cast<std::size_t>(v)] =
-            std::min(dist[static_cast<std::size_t>(v)],
-                     dist[static_cast<std::size_t>(u)] + edge(p, k, u, v));
-  }
-  return dist;
+  return dense_shortest_paths(p.num_tasks() + 1, 0, [&](int u, int v) { return edge(p, k, u, v); });
 }
 
 void quiet(OsiClpSolverInterface& si) {
@@ -164,12 +148,7 @@ LpBoundResult lp_bound(const RoutingProblem& p, double z_upper, const LpBoundOpt
       r.status = stop.status_if_stopped(SolveStatus::IterationLimit);
       break;
     }
-    auto cuts = f.separate(si.getColSolution(), options.violation, stop);
-    for (const CutSeparator* family : extra) {
-      auto more = family->separate(f, si.getColSolution(), options.violation, stop);
-      r.extra_cuts += static_cast<int>(more.size());
-      cuts.insert(cuts.end(), more.begin(), more.end());
-    }
+    auto cuts = separate_all(f, si.getColSolution(), options.violation, stop, extra, &r.extra_cuts);
     if (stop.should_stop()) {  // an unfinished round: its cuts are not all there
       r.status = stop.status_if_stopped(SolveStatus::TimeLimit);
       break;

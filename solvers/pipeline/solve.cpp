@@ -372,7 +372,10 @@ class Solver {
     limit_ = full;
     std::vector<Plan> starts;
     if (res_.file) starts.push_back(res_.file->plan);
-    const PlanSearchResult r = search_plans(inst_, cell_, starts, within(limit_ - elapsed()));
+    const PlanSearchResult r = search_plans(
+        inst_, cell_, starts,
+        within(limit_ - elapsed()) ||
+            Termination::after_iterations(static_cast<std::uint64_t>(opt_.node_limit)));
     phase("plan_search");
     res_.status = r.status;
     const nlohmann::json stats = {
@@ -443,7 +446,11 @@ OptionTable SolveOptions::table() {
       .number("start_share", start_share,
               "optimal: share of the time limit for the memetic's start plan", 0.0, 1.0, true)
       .integer("start_children", start_children,
-               "optimal: at most this many memetic children for the start plan", 1, 1e18);
+               "optimal: at most this many memetic children for the start plan", 1, 1e18)
+      .integer("node_limit", node_limit,
+               "optimal: at most this many nodes of the branch and bound (deterministic with "
+               "--start-children and time enough)",
+               1, 1e18);
 }
 
 std::vector<OptionTable> SolveOptions::tables() {

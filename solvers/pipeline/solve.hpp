@@ -64,6 +64,9 @@ struct SolveOptions {
   // needs a fraction of a second of it; the branch and bound gets the rest).
   double start_share = 0.2;
   long start_children = 20000;
+  // optimal: at most this many nodes of the branch and bound; with the start's children limit
+  // (and time enough for both) the same result on any machine, where a time limit depends on it.
+  long node_limit = 1000000000000000000;
   SyncGaOptions ga;
   RelaxationSeedOptions relaxation;
   MemeticOptions memetic;

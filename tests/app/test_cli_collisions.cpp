@@ -55,7 +55,17 @@ TEST_CASE("solve --method optimal proves a tiny crossing cell's optimum", "[app]
   CHECK(counted > jb["lower_bound"].get<double>());
   CHECK(counted <= optimum + 1e-9);
   CHECK(jb["plan_lower_bound"].get<double>() == Approx(counted));
+  CHECK(jb["plan_lower_method"] == jb["collision"]["method"]);
   CHECK(jb["lower_bounds"].contains("conflict_clique_lp"));
+  // Each bound with the time its method ended, in the order computed.
+  for (const auto& [method, value] : jb["lower_bounds"].items()) {
+    INFO(method);
+    REQUIRE(jb["lower_bound_seconds"].contains(method));
+    CHECK(jb["lower_bound_seconds"][method].get<double>() >= 0.0);
+    CHECK(jb["lower_bound_seconds"][method].get<double>() <= 10.0 + 1.0);
+  }
+  CHECK(jb["lower_bound_seconds"]["conflict_clique_lp"].get<double>() >=
+        jb["lower_bound_seconds"]["round_trip"].get<double>());
   CHECK(jb["collision"]["clique_cuts"].get<int>() > 0);
   // A time limit ends the search with its status, a plan and a bound below it.
   const auto cut = run_duet("solve " + source_path("instances/cross60-s1.json") +
@@ -65,6 +75,42 @@ TEST_CASE("solve --method optimal proves a tiny crossing cell's optimum", "[app]
   CHECK(jc["status"] == "time_limit");
   CHECK(jc["lower_bound"].get<double>() <= jc["makespan"].get<double>());
   CHECK(jc["seconds"].get<double>() < 6.0);
+}
+
+TEST_CASE("bound --collisions: the lead term closes random6-s1", "[app]") {
+  // Collisions decide this cell's optimum (3.990 s against 3.594 s without them), and no single
+  // biclique shows it; the lead-in and lead-out of papers/bounds.md do.
+  const std::string inst = source_path("instances/tiny/random6-s1.json");
+  const std::string cache = " --cache-dir " + duet::test::temp_dir("lead") + "/cache";
+  const auto o =
+      run_duet("solve " + inst + " --method optimal --time-limit 20 --quiet --json" + cache);
+  REQUIRE(o.exit_code == 0);
+  const auto jo = nlohmann::json::parse(o.out);
+  REQUIRE(jo["status"] == "optimal");
+  const double optimum = jo["makespan"].get<double>();
+  const auto b = run_duet("bound " + inst + " --time-limit 10 --collisions --json");
+  REQUIRE(b.exit_code == 0);
+  const auto jb = nlohmann::json::parse(b.out);
+  CHECK(jb["lower_bound"].get<double>() < 0.95 * optimum);
+  CHECK(jb["plan_lower_bound"].get<double>() >= 0.99 * optimum);
+  CHECK(jb["plan_lower_bound"].get<double>() <= optimum * (1 + 1e-9));
+}
+
+TEST_CASE("solve --method optimal with a node limit gives the same result twice", "[app]") {
+  // The limits that count (children, nodes) rather than the clock's: a machine's speed then does
+  // not decide where the search stops.
+  const std::string cmd = "solve " + source_path("instances/tiny/cross10-s1.json") +
+                          " --method optimal --start-children 300 --node-limit 40 --time-limit 60 "
+                          "--quiet --json --cache-dir " +
+                          duet::test::temp_dir("optimal-nodes") + "/cache";
+  const auto a = run_duet(cmd), b = run_duet(cmd);
+  REQUIRE(a.exit_code == 0);
+  REQUIRE(b.exit_code == 0);
+  const auto ja = nlohmann::json::parse(a.out), jb = nlohmann::json::parse(b.out);
+  CHECK(ja["status"] == "iteration_limit");
+  CHECK(ja["makespan"] == jb["makespan"]);
+  CHECK(ja["lower_bound"] == jb["lower_bound"]);
+  CHECK(ja["lower_bound"].get<double>() <= ja["makespan"].get<double>());
 }
 
 TEST_CASE("bound --collisions needs a cell", "[app][fast]") {

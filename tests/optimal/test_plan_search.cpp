@@ -162,7 +162,7 @@ TEST_CASE("plan search: the optimum of a full enumeration on 200 small cells", "
   // The crossing cells are why the solver exists: in many of them collisions decide, and the
   // conflict-clique cuts lift the bound above the collision-free optimum in some.
   CHECK(tally.collisions_bind >= 50);
-  CHECK(tally.cuts_help >= 10);
+  CHECK(tally.cuts_help >= 60);  // 91 with the lead term, 30-odd without it
   WARN(cells << " cells (" << tally.plans << " plans enumerated): collisions decide the optimum in "
              << tally.collisions_bind
              << ", the conflict-clique LP is above the collision-free optimum in "
