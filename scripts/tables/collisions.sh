@@ -32,7 +32,7 @@ work, limit, large, tiny = sys.argv[1], sys.argv[2], sys.argv[3].split(), sys.ar
 def load(name):
     return json.load(open(f"{work}/{name}"))
 print(f"| cell | arms, tasks | best plan ({limit} s, `duet verify`) | collision-free bound "
-      f"| counting collisions ({limit} s) | gap |")
+      f"| counting collisions ({limit} s) | gap (plan - bound) / plan |")
 print("| --- | --- | --- | --- | --- | --- |")
 for c in large:
     s, b, v, info = load(f"{c}.solve"), load(f"{c}.bound"), load(f"{c}.verify"), load(f"{c}.info")
