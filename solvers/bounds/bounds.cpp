@@ -15,6 +15,7 @@
 #include "solvers/bounds/heuristic.hpp"
 #include "solvers/bounds/lagrangian.hpp"
 #include "solvers/bounds/lower_bounds.hpp"
+#include "solvers/bounds/route_bound.hpp"
 
 namespace duet {
 namespace {
@@ -134,6 +135,19 @@ BoundReport compute_bounds(const RoutingProblem& p, const BoundOptions& options,
       deadline.remaining_seconds() >= 5.0 * pass) {
     const LpBoundResult lp = lp_bound(p, rep.upper_bound * (1 + 1e-9) + 1e-9, {}, deadline);
     offer("lp_gsec", lp.bound);
+  }
+
+  // The route bound: whole routes, not the vehicles' average load (which is all the two-index
+  // LP sees), so it is what bounds three or more vehicles.
+  if (options.route_share > 0.0 && (p.num_vehicles() >= 3 || options.route_two) &&
+      rep.lower_bound < rep.upper_bound * (1 - 1e-9) && !deadline.should_stop()) {
+    const Termination route_stop =
+        Termination::after_seconds(options.route_share * deadline.remaining_seconds()) ||
+        deadline;
+    const RouteBoundResult rb =
+        route_bound(p, rep.lower_bound, rep.upper_bound, rep.tours, {}, route_stop);
+    if (rb.proofs > 0) offer("route", rb.bound);
+    rep.route_probes = rb.probes;
   }
 
   // Nothing left to prove when a bound already meets the tours (e.g. the round trip).

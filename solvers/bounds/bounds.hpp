@@ -22,6 +22,10 @@ struct BoundOptions {
   int heuristic_runs = 2;  // run k seeded by derive_seed(seed, "run k"); the best is kept
   int threads = 1;         // heuristic runs at once (each deterministic by its seed)
   bool branch_and_cut = true;
+  // The route bound (route_bound.hpp) before branch and cut, with at most this share of the
+  // time left; 0 switches it off. With two vehicles it runs only when asked (route_two).
+  double route_share = 0.5;
+  bool route_two = false;
 
   OptionTable table() {
     return OptionTable("bound")
@@ -30,7 +34,10 @@ struct BoundOptions {
         .integer("iterations", heuristic_iterations, "heuristic iterations per run", 0, 1e12)
         .integer("heuristic_runs", heuristic_runs, "heuristic runs (the best is kept)", 1, 1000)
         .integer("threads", threads, "heuristic runs in parallel", 1, 256)
-        .flag("branch_and_cut", branch_and_cut, "branch and cut after the LP bound");
+        .flag("branch_and_cut", branch_and_cut, "branch and cut after the LP bound")
+        .number("route_share", route_share, "share of the time left for the route bound", 0.0,
+                1.0)
+        .flag("route_two", route_two, "the route bound with two vehicles too");
   }
 };
 
@@ -51,6 +58,7 @@ struct BoundReport {
   double gap = 0.0;                            // (UB - LB) / UB, 0 when UB = 0
   SolveStatus status = SolveStatus::Feasible;  // Optimal when the gap is closed
   long bc_nodes = 0;
+  int route_probes = 0;  // makespan targets the route bound tried
   double seconds = 0.0;
   double upper_seconds = 0.0;  // when `tours` were found, from the call's start
   double lower_seconds = 0.0;  // when `lower_bound` was proven (its method ended)
