@@ -140,10 +140,14 @@ BoundReport compute_bounds(const RoutingProblem& p, const BoundOptions& options,
   // The route bound: whole routes, not the vehicles' average load (which is all the two-index
   // LP sees), so it is what bounds three or more vehicles.
   if (options.route_share > 0.0 && (p.num_vehicles() >= 3 || options.route_two) &&
+      p.num_tasks() <= options.route_tasks_per_vehicle * p.num_vehicles() &&
       rep.lower_bound < rep.upper_bound * (1 - 1e-9) && !deadline.should_stop()) {
-    const Termination route_stop =
-        Termination::after_seconds(options.route_share * deadline.remaining_seconds()) ||
-        deadline;
+    // Most of a short run (branch and cut stalls at its root beyond two vehicles), less of a
+    // long one (where branch and cut goes on to close rows the route bound cannot).
+    const double left = deadline.remaining_seconds();
+    const Termination route_stop = Termination::after_seconds(std::min(
+                                       options.route_share * left, std::max(20.0, 0.3 * left))) ||
+                                   deadline;
     const RouteBoundResult rb =
         route_bound(p, rep.lower_bound, rep.upper_bound, rep.tours, {}, route_stop);
     if (rb.proofs > 0) offer("route", rb.bound);

@@ -23,9 +23,13 @@ struct BoundOptions {
   int threads = 1;         // heuristic runs at once (each deterministic by its seed)
   bool branch_and_cut = true;
   // The route bound (route_bound.hpp) before branch and cut, with at most this share of the
-  // time left; 0 switches it off. With two vehicles it runs only when asked (route_two).
-  double route_share = 0.5;
+  // time left, and no more than the larger of 20 s and 30 % of it; 0 switches it off. With two
+  // vehicles it runs only when asked (route_two).
+  double route_share = 0.8;
   bool route_two = false;
+  // Nor beyond this many tasks per vehicle: there the pricing's labelling does not finish (the
+  // 150- and 200-task cells with three and four arms proved nothing in 60 s).
+  int route_tasks_per_vehicle = 40;
 
   OptionTable table() {
     return OptionTable("bound")
@@ -35,9 +39,11 @@ struct BoundOptions {
         .integer("heuristic_runs", heuristic_runs, "heuristic runs (the best is kept)", 1, 1000)
         .integer("threads", threads, "heuristic runs in parallel", 1, 256)
         .flag("branch_and_cut", branch_and_cut, "branch and cut after the LP bound")
-        .number("route_share", route_share, "share of the time left for the route bound", 0.0,
-                1.0)
-        .flag("route_two", route_two, "the route bound with two vehicles too");
+        .number("route_share", route_share,
+                "share of the time left for the route bound (at most 20 s or 30 %)", 0.0, 1.0)
+        .flag("route_two", route_two, "the route bound with two vehicles too")
+        .integer("route_tasks_per_vehicle", route_tasks_per_vehicle,
+                 "no route bound beyond this many tasks per vehicle", 0, 1e9);
   }
 };
 

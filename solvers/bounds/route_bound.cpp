@@ -4,9 +4,6 @@
 #include <OsiClpSolverInterface.hpp>
 
 #include <algorithm>
-#include <chrono>
-#include <cstdio>
-#include <cstdlib>
 #include <cmath>
 #include <limits>
 #include <map>
@@ -132,25 +129,29 @@ class RouteMaster {
       for (std::size_t r = 0; r < rows; ++r) out[r] = std::max(0.0, dual[r]);
       int added = 0;
       bool exact = true;
+      const bool have_center = !center.empty();
       for (int pass = 0; pass < 3 && added == 0; ++pass) {
-        // pass 0: smoothed, quick labelling; 1: smoothed, full; 2: the master's duals, full.
-        const double alpha = center.empty() || pass == 2 ? 0.0 : options_.smoothing;
+        // 0: smoothed prizes, a quick labelling; 1: smoothed, the full labelling (its bound is
+        // the certificate that counts); 2: the master's own duals, full (a smoothed search may
+        // miss what they price out: Wentges' misprice).
+        const double alpha = have_center && pass < 2 ? options_.smoothing : 0.0;
+        if (pass == 2 && !have_center) break;  // pass 1 was at the duals already
         for (std::size_t r = 0; r < rows; ++r)
           in[r] = alpha > 0.0 ? alpha * center[r] + (1.0 - alpha) * out[r] : out[r];
         PricingOptions po = options_.pricing;
-        if (pass == 0) po.max_labels = std::min(po.max_labels, options_.quick_labels);
+        if (pass == 0) {
+          po.max_labels = std::min(po.max_labels, options_.quick_labels);
+          po.bidirectional = false;
+        }
         double sum_pi = 0.0, denominator = 0.0;
         for (int t = 0; t < n; ++t) sum_pi += in[static_cast<std::size_t>(t)];
         exact = true;
-        labels_ = 0;
         for (int c = 0; c < C; ++c) {
           const double mu_in = in[static_cast<std::size_t>(n + c)];
           const double mu_out = out[static_cast<std::size_t>(n + c)];
-          const auto t0 = std::chrono::steady_clock::now();
           PricingResult pr = price_routes(cls(c).net, in, T, std::min(mu_in, mu_out), po, stop);
-          price_seconds_ += std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
           ++result_.pricings;
-          labels_ += pr.labels;
+          result_.labels += pr.labels;
           exact = exact && pr.exact;
           denominator += cls(c).count * pr.upper;
           for (PricedRoute& r : pr.routes) {
@@ -165,12 +166,9 @@ class RouteMaster {
           }
         }
         if (stop.should_stop()) return Probe::Unknown;
-        if (pass > 0) result_.pricing_exact = result_.pricing_exact && exact;
+        if (pass >= 1) result_.pricing_exact = result_.pricing_exact && exact;
         // The certificate: the prizes scaled by 1 / sum_c m_c M_c are dual feasible.
         const double ratio = denominator > 0.0 ? sum_pi / denominator : 0.0;
-        if (std::getenv("DUET_ROUTE_DEBUG"))
-          std::fprintf(stderr, "T %.4f pass %d rmp %.6f ratio %.6f best %.6f added %d exact %d labels %ld price %.2fs\n",
-                       T, pass, t_master, ratio, best_ratio, added, exact ? 1 : 0, labels_, price_seconds_);
         if (ratio > best_ratio || center.empty()) {
           best_ratio = std::max(best_ratio, ratio);
           center.assign(in.begin(), in.end());
@@ -219,8 +217,6 @@ class RouteMaster {
   std::vector<Column> pool_;
   std::map<std::vector<int>, int> index_;
   std::vector<Column> seed_tours_;
-  long labels_ = 0;
-  double price_seconds_ = 0.0;
   std::vector<double> center_;  // the best certificate's prizes (and class duals) so far
 };
 
@@ -259,14 +255,18 @@ RouteBoundResult route_bound(const RoutingProblem& p, double lower, double upper
   master.set_class_of(class_of);
   if (static_cast<int>(seed.tours.size()) == K) master.seed(seed);
 
+  // Low targets first (short routes: quick pricing, and far from the LP's limit, quick
+  // proofs) until a target is not proven; then bisection. A probe gets at most 40 % of the
+  // time left, so a target too hard to settle gives way to a lower one.
   double lo = lower, hi = upper;
+  bool bisect = false;
   while (hi - lo > options.precision * hi) {
     if (stop.should_stop()) break;
-    const double T = 0.5 * (lo + hi);
+    const double T = lo + (bisect ? 0.5 : 0.25) * (hi - lo);
     ++res.probes;
-    const Probe r = master.probe(T, stop);
-    if (std::getenv("DUET_ROUTE_DEBUG"))
-      std::fprintf(stderr, "probe T %.4f -> %d\n", T, static_cast<int>(r));
+    const Termination probe_stop =
+        Termination::after_seconds(0.4 * stop.remaining_seconds()) || stop;
+    const Probe r = master.probe(T, probe_stop);
     if (r == Probe::Proven) {
       ++res.proofs;
       lo = T;
@@ -274,6 +274,7 @@ RouteBoundResult route_bound(const RoutingProblem& p, double lower, double upper
       if (r == Probe::Unknown && stop.should_stop()) break;
       if (r == Probe::Covered) res.covered_at = std::min(res.covered_at, T);
       hi = T;
+      bisect = true;
     }
   }
   res.bound = std::max(lower, lo);

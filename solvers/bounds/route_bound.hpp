@@ -20,8 +20,8 @@ namespace duet {
 
 struct RouteBoundOptions {
   PricingOptions pricing;
-  double precision = 1e-4;  // the bisection stops once (hi - lo) <= precision * hi
-  double smoothing = 0.5;   // Wentges' dual smoothing weight of the best certificate's prizes
+  double precision = 1e-4;   // the bisection stops once (hi - lo) <= precision * hi
+  double smoothing = 0.5;    // Wentges' dual smoothing weight of the best certificate's prizes
   long quick_labels = 5000;  // the cheap pricing's label limit (the full one: pricing.max_labels)
 };
 
@@ -31,8 +31,8 @@ struct RouteBoundResult {
   // bound cannot prove more than T (+infinity if no probe got there).
   double covered_at = 0.0;
   int probes = 0, proofs = 0;  // targets tried, and proven infeasible
-  long columns = 0, pricings = 0;
-  bool pricing_exact = true;  // every pricing finished its labelling
+  long columns = 0, pricings = 0, labels = 0;
+  bool pricing_exact = true;                   // every pricing finished its labelling
   SolveStatus status = SolveStatus::Feasible;  // Optimal: the bisection converged
 };
 

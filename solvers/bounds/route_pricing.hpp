@@ -50,9 +50,10 @@ struct PricedRoute {
 };
 
 struct PricingOptions {
-  long max_labels = 200000;  // labels created before the labelling stops with a bound
-  int max_routes = 60;       // routes returned (the best first)
-  int ng = 8;                // ng-route neighbourhood: the nearest tasks a route remembers
+  long max_labels = 200000;    // labels created before the labelling stops with a bound
+  int max_routes = 60;         // routes returned (the best first)
+  int ng = 8;                  // ng-route neighbourhood: the nearest tasks a route remembers
+  bool bidirectional = false;  // halves joined (exact searches); false: best first (quick ones)
 };
 
 struct PricingResult {
@@ -66,8 +67,8 @@ struct PricingResult {
 // prize: one entry per problem task (>= 0; tasks outside the network are ignored). Labels
 // whose completion bound is at most max(floor, best prize found) are pruned: routes of prize
 // <= floor are not wanted (a column with them has no negative reduced cost).
-PricingResult price_routes(const RouteNetwork& net, const std::vector<double>& prize,
-                           double budget, double floor, const PricingOptions& options = {},
+PricingResult price_routes(const RouteNetwork& net, const std::vector<double>& prize, double budget,
+                           double floor, const PricingOptions& options = {},
                            const Termination& stop = {});
 
 }  // namespace duet
