@@ -3,7 +3,8 @@
 // work, clustered conflicts), and its speed against the CBC MILP of the same problems (same optimum
 // checked); with --instance also on the plans of a cell: the sync GA's best plans, neighbours of
 // the best one, random plans (cells of three or more arms: the K-chain priority timing and branch
-// and bound on the K-arm search's plans). Markdown tables.
+// and bound on the K-arm search's plans); with --search-plan the local search's timings of one
+// plan's moves. Markdown tables.
 #include <memory>
 
 #include "app/command.hpp"
@@ -32,6 +33,15 @@ const CommandRegistrar reg{
       sub->add_flag("--multi-chain", f->multi_chain,
                     "only the K-chain table: the branch and bound on random cell-like problems of "
                     "3 and 4 chains (--problems a row)");
+      sub->add_option("--search-plan", f->search_plan,
+                      "only the local-search table: --problems moves of this plan file's plan "
+                      "(of --instance) timed as the memetic search times them")
+          ->check(CLI::ExistingFile);
+      sub->add_option("--search-cutoff", f->search_cutoff,
+                      "with --search-plan: moves are timed with a cutoff this share above the "
+                      "plan's makespan (a late-acceptance threshold)")
+          ->check(CLI::Range(0.0, 1.0))
+          ->capture_default_str();
       add_options(sub, f->relation.table());
       sub->add_option("--seed", f->seed, "random seed")->capture_default_str();
       sub->add_option("--time-limit", f->time_limit, "seconds for the GA");

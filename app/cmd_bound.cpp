@@ -4,6 +4,7 @@
 // With --collisions, a cell also gets the bound that counts collisions (the relaxation's LP with
 // conflict-clique cuts, solvers/bounds/collision_cuts.hpp), a bound on every plan's makespan.
 #include <chrono>
+#include <cmath>
 #include <cstdio>
 #include <memory>
 #include <optional>
@@ -37,6 +38,17 @@ nlohmann::json report_json(const BoundReport& r) {
   nlohmann::json lbs = nlohmann::json::object();
   nlohmann::json when = nlohmann::json::object();
   for (const auto& b : r.lower_bounds) lbs[b.method] = b.value, when[b.method] = b.seconds;
+  nlohmann::json route = nullptr;  // null: the route bound did not run
+  if (r.route)
+    route = {{"probes", r.route->probes},
+             {"proofs", r.route->proofs},
+             {"columns", r.route->columns},
+             {"pricings", r.route->pricings},
+             {"labels", r.route->labels},
+             {"pricing_exact", r.route->pricing_exact},
+             {"covered_at", std::isfinite(r.route->covered_at) ? nlohmann::json(r.route->covered_at)
+                                                               : nlohmann::json(nullptr)},
+             {"status", std::string(to_string(r.route->status))}};
   return {{"lower_bound", r.lower_bound},
           {"upper_bound", r.upper_bound},
           {"gap", r.gap},
@@ -47,6 +59,7 @@ nlohmann::json report_json(const BoundReport& r) {
           {"lower_bound_seconds", when},
           {"vehicle_times", r.evaluation.vehicle_times},
           {"bc_nodes", r.bc_nodes},
+          {"route", route},
           {"seconds", r.seconds},
           {"upper_seconds", r.upper_seconds},
           {"lower_seconds", r.lower_seconds}};

@@ -16,9 +16,11 @@
 #include "core/rng.hpp"
 #include "core/termination.hpp"
 #include "model/plan.hpp"
+#include "model/plan_file.hpp"
 #include "model/problem_builder.hpp"
 #include "solvers/pipeline/stages.hpp"
 #include "solvers/search/operators/registry.hpp"
+#include "solvers/search/plan_timer.hpp"
 #include "solvers/search/seeding.hpp"
 #include "solvers/timing/coordination.hpp"
 #include "solvers/timing/milp.hpp"
@@ -331,9 +333,102 @@ void run_multi_chain(const TimingBenchOptions& f) {
   }
 }
 
+// The local search's timings (memetic.cpp, improve()): moves drawn from the plan as the search
+// draws them (an arm, a move, the move's own draws), skipped when their busy-time bound exceeds
+// the cutoff, the rest timed by the search's plan timer with its base at the plan and the cutoff
+// --search-cutoff above the plan's makespan (a late-acceptance threshold a little above the
+// current cost). With two arms the
+// first 20 timed moves are also timed from scratch, without a cutoff, by a fresh solver: the two
+// must agree (the optimum when it is within the cutoff, +infinity otherwise).
+void run_search_timings(const TimingBenchOptions& f, const Instance& instance) {
+  const PlanFile file = read_plan_file(instance, f.search_plan);
+  const Plan& base = file.plan;
+  const LoadedCell loaded = load_cell(instance, f.relation);
+  const auto timer = make_plan_timer(instance, *loaded.conflicts);
+  const auto tb = Clock::now();
+  const double makespan = timer->makespan(base);
+  const double base_ms = 1e3 * std::chrono::duration<double>(Clock::now() - tb).count();
+  // Building the plan's problem from scratch (two arms: what a child or a start plan costs
+  // before its timing), after the timing above has filled the relation's memo.
+  double build_ms = 0.0;
+  if (instance.num_arms() == 2) {
+    const auto t = Clock::now();
+    const TimedEventProblem q = timed_event_problem(instance, loaded.conflicts->two_arm(), base);
+    build_ms = 1e3 * std::chrono::duration<double>(Clock::now() - t).count();
+    if (q.n() < 0) std::printf("?");
+  }
+  if (!std::isfinite(makespan))
+    throw std::invalid_argument(f.search_plan + ": the plan's sequences deadlock");
+  timer->set_base(base);
+  const double cutoff = makespan * (1.0 + f.search_cutoff);
+  const auto moves = local_search_moves(instance);
+  ArmTimes busy0(instance.num_arms());
+  for (int a = 0; a < instance.num_arms(); ++a)
+    busy0[static_cast<std::size_t>(a)] =
+        timer->busy_time(a, base.tasks[static_cast<std::size_t>(a)]);
+  Rng rng(f.seed);
+  long drawn = 0, skipped = 0, timed = 0, within = 0, checked = 0, agree = 0;
+  double seconds = 0.0;
+  constexpr int kChecks = 20;
+  Plan cand;
+  for (int k = 0; k < f.problems; ++k) {
+    if (Termination::interrupted().should_stop()) break;
+    const int arm = rng.index(instance.num_arms());
+    const LocalMove& move =
+        *moves[static_cast<std::size_t>(rng.index(static_cast<int>(moves.size())))];
+    MoveDraw d;
+    if (!move.draw(base, arm, rng, d)) continue;
+    ++drawn;
+    ArmTimes busy = busy0;
+    move.evaluate(base, d, busy);
+    if (busy.max() > cutoff + 1e-9) {  // the search's --delta-margin
+      ++skipped;
+      continue;
+    }
+    cand = base;
+    move.apply(cand, d);
+    if (timer->relaxed(cand) > cutoff) {
+      ++skipped;
+      continue;
+    }
+    const auto t = Clock::now();
+    const double ms = timer->makespan(cand, cutoff);
+    seconds += std::chrono::duration<double>(Clock::now() - t).count();
+    ++timed;
+    if (std::isfinite(ms)) ++within;
+    if (instance.num_arms() == 2 && checked < kChecks) {
+      ++checked;
+      const ConflictRelation& rel = loaded.conflicts->two_arm();
+      const double fresh =
+          solve_timed_event_exact(timed_event_problem(instance, rel, cand)).makespan;
+      if (fresh <= cutoff ? ms == fresh : !std::isfinite(ms)) ++agree;
+    }
+  }
+  std::printf(
+      "\nLocal-search timings of %s on %s (one core; cutoff %.1f %% above its makespan)\n\n",
+      f.search_plan.c_str(), f.instance.c_str(), 100.0 * f.search_cutoff);
+  std::printf(
+      "| arms, tasks | makespan | timing the plan (ms) | building its problem (ms) | moves drawn | "
+      "skipped by the busy bound | "
+      "timed | within the cutoff | ms per timing (mean) | timings per second | fresh timings "
+      "agreeing |\n");
+  std::printf("|---|---|---|---|---|---|---|---|---|---|---|\n");
+  std::printf("| %d, %d | %.3f s | %.1f | %.1f | %ld | %ld | %ld | %ld | %.2f | %.1f | %ld/%ld |\n",
+              instance.num_arms(), instance.num_tasks(), makespan, base_ms, build_ms, drawn,
+              skipped, timed, within, timed ? 1e3 * seconds / static_cast<double>(timed) : 0.0,
+              seconds > 0 ? static_cast<double>(timed) / seconds : 0.0, agree, checked);
+  if (checked != agree)
+    throw std::runtime_error("bench-timing: " + std::to_string(checked - agree) +
+                             " incremental timings disagree with a fresh timing");
+}
+
 }  // namespace
 
 void run_timing_bench(const TimingBenchOptions& f) {
+  if (!f.search_plan.empty()) {
+    if (f.instance.empty()) throw std::invalid_argument("--search-plan needs --instance");
+    return run_search_timings(f, Instance::load(f.instance));
+  }
   if (f.multi_chain) return run_multi_chain(f);
   if (!f.cell_only) run(f);
   if (f.instance.empty()) return;

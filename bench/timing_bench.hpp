@@ -19,6 +19,10 @@ struct TimingBenchOptions {
   std::string instance;  // optional: also time the plans of this cell
   bool cell_only = false;
   bool multi_chain = false;  // only the K-chain table (random cell-like problems of 3-4 chains)
+  // Only the local-search table: --problems moves drawn from this plan file's plan (of
+  // `instance`) as the memetic search draws them, timed as it times them.
+  std::string search_plan;
+  double search_cutoff = 0.01;  // the cutoff: this share above the plan's makespan
   RelationOptions relation;
   SyncGaOptions ga;
   std::uint64_t seed = 1;

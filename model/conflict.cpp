@@ -469,6 +469,42 @@ bool ConflictRelation::conflict(ArmState a, ArmState b) const {
   return c;
 }
 
+void ConflictRelation::conflicts(int side, ArmState s, std::span<const ArmState> others,
+                                 std::uint8_t* out) const {
+  const std::uint32_t is = state_index(s);
+  if (never_) {
+    std::fill(out, out + others.size(), std::uint8_t{0});
+    return;
+  }
+  if (dense_) {
+    for (std::size_t k = 0; k < others.size(); ++k) {
+      const std::uint32_t io = state_index(others[k]);
+      const std::uint32_t ia = side == 0 ? is : io, ib = side == 0 ? io : is;
+      out[k] = (bits_[ia * row_words_ + ib / 64] >> (ib % 64)) & 1ULL;
+    }
+    return;
+  }
+  // The pairs the memo knows, under one lock; the rest through conflict() (which computes and
+  // memoizes them), after it is released.
+  std::vector<std::size_t> unknown;
+  {
+    std::lock_guard lock(memo_mutex_);
+    const std::uint64_t* fixed_row = side == 0 ? memo_row(is, false) : nullptr;
+    for (std::size_t k = 0; k < others.size(); ++k) {
+      const std::uint32_t io = state_index(others[k]);
+      const std::uint64_t* row = side == 0 ? fixed_row : memo_row(io, false);
+      const std::uint32_t ib = side == 0 ? io : is;
+      const std::uint64_t bit = 1ULL << (ib % 64);
+      if (row && (row[ib / 64] & bit))
+        out[k] = (row[row_words_ + ib / 64] & bit) != 0;
+      else
+        unknown.push_back(k);
+    }
+  }
+  for (const std::size_t k : unknown)
+    out[k] = side == 0 ? conflict(s, others[k]) : conflict(others[k], s);
+}
+
 std::uint64_t ConflictRelation::cache_key(const Instance& instance, ArmPair pair,
                                           const ConflictOptions& options) {
   Hasher h;

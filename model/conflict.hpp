@@ -22,6 +22,7 @@
 #include <cstdint>
 #include <memory>
 #include <mutex>
+#include <span>
 #include <vector>
 
 #include "model/instance.hpp"
@@ -155,6 +156,11 @@ class ConflictRelation {
   // The same answer as conflict(), without the on-demand memo: for one-off look-ups spread over
   // many A states (sampling), which would otherwise fill the memo with a row per sample.
   [[nodiscard]] bool conflict_unmemoized(ArmState a, ArmState b) const;
+  // conflict() of one state against many of the other side: out[k] = conflict(s, others[k])
+  // when s is an A state (side 0), conflict(others[k], s) when it is a B state (side 1). The
+  // same answers, with one look-up of the memo for the whole list rather than one per pair
+  // (the timed-event builders test every state of one chain against the other whole chain).
+  void conflicts(int side, ArmState s, std::span<const ArmState> others, std::uint8_t* out) const;
   // Dense relations only: the bits of A's state `a` against every B state, for callers that
   // test one A state against many B states (`row_conflict(row, state_index(b))`).
   [[nodiscard]] const std::uint64_t* dense_row(ArmState a) const {

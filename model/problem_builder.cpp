@@ -43,6 +43,14 @@ void TimedEventBuilder::set_base(const Plan& base) {
     }
     r.fixed_tasks = fixed;
     r.valid = true;
+    if (r.positions) {  // forget the old chain's positions
+      for (const ArmState st : r.position_states) {
+        r.point_at[state_index(st)] = -1;
+        r.op_at[state_index(st)] = -1;
+      }
+      r.position_states.clear();
+      r.positions = false;
+    }
   }
 }
 
@@ -110,9 +118,15 @@ const std::uint64_t* TimedEventBuilder::row(int side, ArmState s) {
     const std::size_t at = r.pool.size();
     r.pool.resize(at + 2 * r.words, 0);
     std::uint64_t* bits = &r.pool[at];
-    for (std::size_t j = 0; j < r.fixed.points.size(); ++j) {
-      if (conflict(side, s, r.fixed.points[j])) bits[j / 64] |= 1ULL << (j % 64);
-      if (j > 0 && conflict(side, s, r.fixed.ops[j])) bits[r.words + j / 64] |= 1ULL << (j % 64);
+    // The other chain's points 0..len-1, then its operations 1..len-1, in one look-up.
+    const std::size_t len = r.fixed.points.size();
+    others_.assign(r.fixed.points.begin(), r.fixed.points.end());
+    others_.insert(others_.end(), r.fixed.ops.begin() + 1, r.fixed.ops.end());
+    answers_.resize(others_.size());
+    relation_->conflicts(side, s, others_, answers_.data());
+    for (std::size_t j = 0; j < len; ++j) {
+      if (answers_[j]) bits[j / 64] |= 1ULL << (j % 64);
+      if (j > 0 && answers_[len + j - 1]) bits[r.words + j / 64] |= 1ULL << (j % 64);
     }
   }
   return &r.pool[static_cast<std::size_t>(r.slot[index]) * 2 * r.words];
@@ -138,7 +152,8 @@ TimedEventProblem TimedEventBuilder::build(const Plan& plan) {
     const Rows& r = rows_[static_cast<std::size_t>(k)];
     if (r.valid && r.fixed_tasks == plan.tasks[static_cast<std::size_t>(arm_of(1 - k))]) side = k;
   }
-  if (side < 0) return timed_event_problem(*instance_, *relation_, plan);
+  if (side < 0)
+    return rows_[0].valid ? build_both(plan) : timed_event_problem(*instance_, *relation_, plan);
   const Chain mine = chain(side, plan.tasks[static_cast<std::size_t>(arm_of(side))]);
   const Rows& r = rows_[static_cast<std::size_t>(side)];
   TimedEventConflicts c;
@@ -169,6 +184,75 @@ TimedEventProblem TimedEventBuilder::build(const Plan& plan) {
   return {std::move(a), std::move(b), std::move(c)};
 }
 
+TimedEventProblem TimedEventBuilder::build_both(const Plan& plan) {
+  Rows& r = rows_[0];  // A's states against B's base chain
+  if (!r.positions) {
+    r.point_at.resize(relation_->states(1), -1);
+    r.op_at.resize(relation_->states(1), -1);
+    for (std::size_t j = r.fixed.points.size(); j-- > 0;) {  // the first position wins
+      r.point_at[state_index(r.fixed.points[j])] = static_cast<std::int32_t>(j);
+      r.position_states.push_back(r.fixed.points[j]);
+      if (j == 0) continue;
+      r.op_at[state_index(r.fixed.ops[j])] = static_cast<std::int32_t>(j);
+      r.position_states.push_back(r.fixed.ops[j]);
+    }
+    r.positions = true;
+  }
+  const Chain mine = chain(0, plan.tasks[static_cast<std::size_t>(arm_of(0))]);
+  const Chain other = chain(1, plan.tasks[static_cast<std::size_t>(arm_of(1))]);
+  const std::size_t n1 = mine.points.size(), len = other.points.size();
+  // Where each of B's new states sat in the base chain (-1: a state the base did not have).
+  std::vector<std::int32_t> from_point(len), from_op(len, -1);
+  for (std::size_t j = 0; j < len; ++j) {
+    from_point[j] = r.point_at[state_index(other.points[j])];
+    if (j > 0) from_op[j] = r.op_at[state_index(other.ops[j])];
+  }
+  // B's states the base did not have, against all of A's states (points 0..n, ops 1..n).
+  std::vector<ArmState> a_states(mine.points.begin(), mine.points.end());
+  a_states.insert(a_states.end(), mine.ops.begin() + 1, mine.ops.end());
+  std::vector<std::uint8_t> fresh_point, fresh_op;  // (j, A state) answers, row by row
+  std::vector<std::int32_t> fresh_row_point(len, -1), fresh_row_op(len, -1);
+  auto look_up = [&](ArmState st, std::vector<std::uint8_t>& out) {
+    const std::size_t at = out.size();
+    out.resize(at + a_states.size());
+    relation_->conflicts(1, st, a_states, out.data() + at);
+    return static_cast<std::int32_t>(at);
+  };
+  for (std::size_t j = 0; j < len; ++j) {
+    if (from_point[j] < 0) fresh_row_point[j] = look_up(other.points[j], fresh_point);
+    if (j > 0 && from_op[j] < 0) fresh_row_op[j] = look_up(other.ops[j], fresh_op);
+  }
+  TimedEventConflicts c;
+  auto bit = [](const std::uint64_t* bits, std::int32_t b) {
+    return ((bits[static_cast<std::size_t>(b) / 64] >> (static_cast<std::size_t>(b) % 64)) &
+            1ULL) != 0;
+  };
+  // A's state number `a` (in a_states) with its rows: against B's points and against B's ops.
+  auto emit = [&](std::size_t a, const std::uint64_t* at_points, const std::uint64_t* at_ops,
+                  std::vector<ConflictPair>& with_points, std::vector<ConflictPair>& with_ops,
+                  int i) {
+    for (std::size_t j = 0; j < len; ++j) {
+      const int jj = static_cast<int>(j);
+      if (from_point[j] >= 0 ? bit(at_points, from_point[j])
+                             : fresh_point[static_cast<std::size_t>(fresh_row_point[j]) + a] != 0)
+        with_points.push_back({i, jj});
+      if (j > 0 && (from_op[j] >= 0 ? bit(at_ops, from_op[j])
+                                    : fresh_op[static_cast<std::size_t>(fresh_row_op[j]) + a] != 0))
+        with_ops.push_back({i, jj});
+    }
+  };
+  for (std::size_t k = 0; k < n1; ++k) {
+    const int kk = static_cast<int>(k);
+    // Row pointers are used before the next row() call, which may grow the pool.
+    const std::uint64_t* at_point = row(0, mine.points[k]);
+    emit(k, at_point, at_point + r.words, c.point_point, c.point_op, kk);
+    if (k == 0) continue;
+    const std::uint64_t* in_op = row(0, mine.ops[k]);
+    emit(n1 + k - 1, in_op, in_op + r.words, c.op_point, c.op_op, kk);
+  }
+  return {mine.durations, other.durations, std::move(c)};
+}
+
 TimedEventProblem timed_event_problem(const Instance& instance, const ConflictRelation& relation,
                                       const Plan& plan) {
   const ArmPair arms = relation.arms();
@@ -189,35 +273,28 @@ TimedEventProblem timed_event_problem(const Instance& instance, const ConflictRe
     const int node = i == 0 ? 0 : c[i - 1].to;
     return ArmState{node, node};
   };
-  // The search builds one problem per evaluated plan: a dense relation is read one A state's
-  // row at a time against B's precomputed state indices.
   const std::size_t n = ca.size(), m = cb.size();
   std::vector<ArmState> point_b(m + 1), op_b(m + 1);
-  std::vector<std::uint32_t> point_bi(m + 1), op_bi(m + 1);
   for (std::size_t j = 0; j <= m; ++j) {
     point_b[j] = point(cb, j);
     op_b[j] = j > 0 ? cb[j - 1].state() : point_b[j];
-    point_bi[j] = state_index(point_b[j]);
-    op_bi[j] = state_index(op_b[j]);
   }
-  auto conflicts_with = [&](ArmState s) {
-    const std::uint64_t* row = relation.dense() ? relation.dense_row(s) : nullptr;
-    return [&relation, s, row](ArmState other, std::uint32_t ib) {
-      return row ? ConflictRelation::row_conflict(row, ib) : relation.conflict(s, other);
-    };
-  };
+  // Each A state against B's points 0..m, then its operations 1..m, in one look-up.
+  std::vector<ArmState> others(point_b.begin(), point_b.end());
+  others.insert(others.end(), op_b.begin() + 1, op_b.end());
+  std::vector<std::uint8_t> at_point(others.size()), in_op(others.size());
   TimedEventConflicts conflicts;
   for (std::size_t i = 0; i <= n; ++i) {
-    const auto at_point = conflicts_with(point(ca, i));
-    const auto in_op = conflicts_with(i > 0 ? ca[i - 1].state() : point(ca, 0));
+    relation.conflicts(0, point(ca, i), others, at_point.data());
+    if (i > 0) relation.conflicts(0, ca[i - 1].state(), others, in_op.data());
     const int ii = static_cast<int>(i);
     for (std::size_t j = 0; j <= m; ++j) {
       const int jj = static_cast<int>(j);
-      if (at_point(point_b[j], point_bi[j])) conflicts.point_point.push_back({ii, jj});
-      if (i > 0 && in_op(point_b[j], point_bi[j])) conflicts.op_point.push_back({ii, jj});
+      if (at_point[j]) conflicts.point_point.push_back({ii, jj});
+      if (i > 0 && in_op[j]) conflicts.op_point.push_back({ii, jj});
       if (j == 0) continue;
-      if (i > 0 && in_op(op_b[j], op_bi[j])) conflicts.op_op.push_back({ii, jj});
-      if (at_point(op_b[j], op_bi[j])) conflicts.point_op.push_back({ii, jj});
+      if (i > 0 && in_op[m + j]) conflicts.op_op.push_back({ii, jj});
+      if (at_point[m + j]) conflicts.point_op.push_back({ii, jj});
     }
   }
   return {std::move(a), std::move(b), std::move(conflicts)};

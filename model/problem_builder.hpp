@@ -4,9 +4,11 @@
 // timed_event_problem() looks up all 4 (n+1)(m+1) pairs in the relation; this builder keeps,
 // for a base plan set by the caller, each seen state's conflict bits against the base's chain
 // of the other arm. A plan that differs from the base in one arm's sequence then costs
-// O(n + m + conflicts) word operations, plus O(n + m) lookups per state it has not seen yet;
-// a plan that changes both arms is built from scratch. When the base changes, rows of the base's
-// own states are carried over to the other arm's new chain (rebase) rather than recomputed.
+// O(n + m + conflicts) word operations, plus O(n + m) lookups per state it has not seen yet.
+// A plan that changes both arms (a move between arms) reads A's rows through the positions B's
+// states had in the base chain, so it costs O(n m) bit reads plus O(n) lookups per new B
+// state. When the base changes, rows of the base's own states are carried over to the other
+// arm's new chain (rebase) rather than recomputed.
 // The result equals timed_event_problem().
 #include <array>
 #include <cstdint>
@@ -61,6 +63,11 @@ class TimedEventBuilder {
     std::vector<std::int32_t> slot;   // per state index of arm `side`: row number, or -1
     std::vector<std::uint32_t> used;  // state indices with a row, to reset `slot`
     std::vector<std::uint64_t> pool;  // 2 * words per row: points, then operations
+    // Per state index of the other arm: its bit in a row (a position of `fixed`), or -1;
+    // points and operations apart. Made on first use for a fixed chain (build_both).
+    std::vector<std::int32_t> point_at, op_at;
+    std::vector<ArmState> position_states;  // the states set in them, to reset them
+    bool positions = false;
   };
 
   Chain chain(int side, const std::vector<int>& tasks) const;
@@ -69,12 +76,15 @@ class TimedEventBuilder {
     return side == 0 ? relation_->arms().first : relation_->arms().second;
   }
   void rebase(int side, const std::vector<int>& own_tasks, Chain next);
+  TimedEventProblem build_both(const Plan& plan);
   const std::uint64_t* row(int side, ArmState s);
   bool conflict(int side, ArmState mine, ArmState other) const;
 
   const Instance* instance_;
   const ConflictRelation* relation_;
   std::array<Rows, 2> rows_;
+  std::vector<ArmState> others_;  // row(): the states looked up, kept to save allocations
+  std::vector<std::uint8_t> answers_;
 };
 
 }  // namespace duet

@@ -151,7 +151,7 @@ BoundReport compute_bounds(const RoutingProblem& p, const BoundOptions& options,
     const RouteBoundResult rb =
         route_bound(p, rep.lower_bound, rep.upper_bound, rep.tours, {}, route_stop);
     if (rb.proofs > 0) offer("route", rb.bound);
-    rep.route_probes = rb.probes;
+    rep.route = rb;
   }
 
   // Nothing left to prove when a bound already meets the tours (e.g. the round trip).

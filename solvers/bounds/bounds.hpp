@@ -3,6 +3,7 @@
 // its tours), then every lower bound (round trip, dedicated tasks, LP with exact GSEC
 // separation, branch and cut), reporting the best of each and where it came from.
 #include <cstdint>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -10,6 +11,7 @@
 #include "core/status.hpp"
 #include "core/termination.hpp"
 #include "model/routing.hpp"
+#include "solvers/bounds/route_bound.hpp"
 
 namespace duet {
 
@@ -40,7 +42,8 @@ struct BoundOptions {
         .integer("threads", threads, "heuristic runs in parallel", 1, 256)
         .flag("branch_and_cut", branch_and_cut, "branch and cut after the LP bound")
         .number("route_share", route_share,
-                "share of the time left for the route bound (at most 20 s or 30 %)", 0.0, 1.0)
+                "share of the time left for the route bound (and at most max(20 s, 30 % of it))",
+                0.0, 1.0)
         .flag("route_two", route_two, "the route bound with two vehicles too")
         .integer("route_tasks_per_vehicle", route_tasks_per_vehicle,
                  "no route bound beyond this many tasks per vehicle", 0, 1e9);
@@ -64,7 +67,7 @@ struct BoundReport {
   double gap = 0.0;                            // (UB - LB) / UB, 0 when UB = 0
   SolveStatus status = SolveStatus::Feasible;  // Optimal when the gap is closed
   long bc_nodes = 0;
-  int route_probes = 0;  // makespan targets the route bound tried
+  std::optional<RouteBoundResult> route;  // the route bound's run, when it ran
   double seconds = 0.0;
   double upper_seconds = 0.0;  // when `tours` were found, from the call's start
   double lower_seconds = 0.0;  // when `lower_bound` was proven (its method ended)

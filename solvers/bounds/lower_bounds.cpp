@@ -21,25 +21,16 @@ double edge(const RoutingProblem& p, int k, int a, int b) {
   return std::min(p.travel(k, a, b), p.travel(k, b, a));
 }
 
-// All-pairs shortest paths (Floyd-Warshall) of vehicle k over depot + all tasks; nullopt when
-// `stop` fires first (O(n^3): a large problem may not get through it).
-std::optional<std::vector<std::vector<double>>> closure(const RoutingProblem& p, int k,
-                                                        const Termination& stop) {
-  const int m = p.num_tasks() + 1;
-  std::vector<std::vector<double>> d(static_cast<std::size_t>(m),
-                                     std::vector<double>(static_cast<std::size_t>(m)));
-  for (int a = 0; a < m; ++a)
-    for (int b = 0; b < m; ++b)
-      d[static_cast<std::size_t>(a)][static_cast<std::size_t>(b)] = a == b ? 0.0 : edge(p, k, a, b);
-  for (int c = 0; c < m; ++c) {
-    if (stop.should_stop()) return std::nullopt;
-    for (int a = 0; a < m; ++a)
-      for (int b = 0; b < m; ++b) {
-        auto& ab = d[static_cast<std::size_t>(a)][static_cast<std::size_t>(b)];
-        ab = std::min(ab, d[static_cast<std::size_t>(a)][static_cast<std::size_t>(c)] +
-                              d[static_cast<std::size_t>(c)][static_cast<std::size_t>(b)]);
-      }
-  }
+// All-pairs shortest paths of vehicle k over depot + all tasks, row-major; nullopt when `stop`
+// fires first (O(n^3): a large problem may not get through it).
+std::optional<std::vector<double>> closure(const RoutingProblem& p, int k,
+                                           const Termination& stop) {
+  const auto m = static_cast<std::size_t>(p.num_tasks() + 1);
+  std::vector<double> d(m * m, 0.0);
+  for (std::size_t a = 0; a < m; ++a)
+    for (std::size_t b = 0; b < m; ++b)
+      if (a != b) d[a * m + b] = edge(p, k, static_cast<int>(a), static_cast<int>(b));
+  if (!close_shortest_paths(d, m, stop)) return std::nullopt;
   return d;
 }
 
@@ -94,6 +85,7 @@ double dedicated_tasks_bound(const RoutingProblem& p, const Termination& stop) {
     const auto closed = closure(p, k, stop);
     if (!closed) break;  // the vehicles done so far still bound the makespan
     const auto& sp = *closed;
+    const auto all_nodes = static_cast<std::size_t>(n + 1);
     const std::size_t m = mine.size() + 1;
     VehicleData v;
     v.travel.assign(m, std::vector<double>(m, 0.0));
@@ -103,7 +95,8 @@ double dedicated_tasks_bound(const RoutingProblem& p, const Termination& stop) {
     for (int t : mine) work += p.work(t);
     for (std::size_t a = 0; a < m; ++a)
       for (std::size_t b = 0; b < m; ++b)
-        v.travel[a][b] = sp[static_cast<std::size_t>(node[a])][static_cast<std::size_t>(node[b])];
+        v.travel[a][b] =
+            sp[static_cast<std::size_t>(node[a]) * all_nodes + static_cast<std::size_t>(node[b])];
     RoutingProblem single({v}, std::vector<double>(mine.size(), 0.0), false);
     // Any tour of `single` is an upper bound for its z.
     std::vector<int> all(mine.size());

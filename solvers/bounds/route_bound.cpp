@@ -34,9 +34,9 @@ enum class Probe { Proven, Covered, Unknown };
 
 class RouteMaster {
  public:
-  RouteMaster(const RoutingProblem& p, std::vector<VehicleClass> classes,
-              const RouteBoundOptions& options, RouteBoundResult& result)
-      : p_(p), classes_(std::move(classes)), options_(options), result_(result) {}
+  RouteMaster(int num_tasks, std::vector<VehicleClass> classes, const RouteBoundOptions& options,
+              RouteBoundResult& result)
+      : num_tasks_(num_tasks), classes_(std::move(classes)), options_(options), result_(result) {}
 
   // Adds a column to the pool unless one with the same class and visits is as short.
   void offer(int cls, std::vector<int> tasks, double duration) {
@@ -70,7 +70,7 @@ class RouteMaster {
   // none (Proven), or neither (Unknown: stopped, or the pricing's bounds too loose)?
   Probe probe(double T, const Termination& stop) {
     const double cap = T * (1.0 + 1e-12) + 1e-12;
-    const int n = p_.num_tasks();
+    const int n = num_tasks_;
     const int C = static_cast<int>(classes_.size());
     add_seed_columns(cap);
     // Every task needs a route within T; one that has none proves T infeasible.
@@ -209,7 +209,7 @@ class RouteMaster {
     }
   }
 
-  const RoutingProblem& p_;
+  int num_tasks_;
   std::vector<VehicleClass> classes_;
   std::vector<int> class_of_;
   const RouteBoundOptions& options_;
@@ -251,7 +251,7 @@ RouteBoundResult route_bound(const RoutingProblem& p, double lower, double upper
     class_of[static_cast<std::size_t>(k)] = static_cast<int>(classes.size());
     classes.push_back(std::move(vc));
   }
-  RouteMaster master(p, std::move(classes), options, res);
+  RouteMaster master(p.num_tasks(), std::move(classes), options, res);
   master.set_class_of(class_of);
   if (static_cast<int>(seed.tours.size()) == K) master.seed(seed);
 
@@ -260,6 +260,7 @@ RouteBoundResult route_bound(const RoutingProblem& p, double lower, double upper
   // time left, so a target too hard to settle gives way to a lower one.
   double lo = lower, hi = upper;
   bool bisect = false;
+  bool undecided = false;  // a probe ran out of time: above its target nothing was decided
   while (hi - lo > options.precision * hi) {
     if (stop.should_stop()) break;
     const double T = lo + (bisect ? 0.5 : 0.25) * (hi - lo);
@@ -273,12 +274,13 @@ RouteBoundResult route_bound(const RoutingProblem& p, double lower, double upper
     } else {
       if (r == Probe::Unknown && stop.should_stop()) break;
       if (r == Probe::Covered) res.covered_at = std::min(res.covered_at, T);
+      undecided = undecided || r == Probe::Unknown;
       hi = T;
       bisect = true;
     }
   }
   res.bound = std::max(lower, lo);
-  res.status = hi - lo <= options.precision * hi && !stop.should_stop()
+  res.status = hi - lo <= options.precision * hi && !undecided && !stop.should_stop()
                    ? SolveStatus::Optimal
                    : stop.status_if_stopped(SolveStatus::Feasible);
   return res;

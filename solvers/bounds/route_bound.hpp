@@ -32,8 +32,10 @@ struct RouteBoundResult {
   double covered_at = 0.0;
   int probes = 0, proofs = 0;  // targets tried, and proven infeasible
   long columns = 0, pricings = 0, labels = 0;
-  bool pricing_exact = true;                   // every pricing finished its labelling
-  SolveStatus status = SolveStatus::Feasible;  // Optimal: the bisection converged
+  bool pricing_exact = true;  // every pricing finished its labelling
+  // Optimal: the bisection converged with every target decided (proven, or covered), so the
+  // bound is the route LP's own limit to the precision.
+  SolveStatus status = SolveStatus::Feasible;
 };
 
 // lower: a proven lower bound (returned if nothing better is proven); upper: a feasible

@@ -8,6 +8,8 @@
 #include <queue>
 #include <utility>
 
+#include "solvers/bounds/shortest_paths.hpp"
+
 namespace duet {
 
 std::optional<RouteNetwork> RouteNetwork::build(const RoutingProblem& p, int k,
@@ -28,17 +30,9 @@ std::optional<RouteNetwork> RouteNetwork::build(const RoutingProblem& p, int k,
       if (a != b)
         net.dist_[a * m + b] =
             std::min(p.travel(k, node(a), node(b)), p.travel(k, node(b), node(a)));
-  // Floyd-Warshall: the matrix need not be metric; dropping zero-prize tasks, the unreachable
+  // The closure: the matrix need not be metric; dropping zero-prize tasks, the unreachable
   // tasks and the bounds need the triangle inequality.
-  for (std::size_t c = 0; c < m; ++c) {
-    if (stop.should_stop()) return std::nullopt;
-    for (std::size_t a = 0; a < m; ++a) {
-      const double ac = net.dist_[a * m + c];
-      double* row = &net.dist_[a * m];
-      const double* via = &net.dist_[c * m];
-      for (std::size_t b = 0; b < m; ++b) row[b] = std::min(row[b], ac + via[b]);
-    }
-  }
+  if (!close_shortest_paths(net.dist_, m, stop)) return std::nullopt;
   return net;
 }
 

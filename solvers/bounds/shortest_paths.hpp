@@ -1,11 +1,16 @@
 #pragma once
-// Shortest paths from one node of a complete graph (Dijkstra without a heap, O(m^2), which is
-// optimal on a dense graph): the round-trip bound's depot distances (lower_bounds.cpp) and the
-// clique cuts' lead-in (collision_cuts.cpp). `cost(u, v)` must be >= 0.
+// Shortest paths on complete graphs. dense_shortest_paths: from one node (Dijkstra without a
+// heap, O(m^2), which is optimal on a dense graph): the round-trip bound's depot distances
+// (lower_bounds.cpp) and the clique cuts' lead-in (collision_cuts.cpp); `cost(u, v)` must be
+// >= 0. close_shortest_paths: all pairs (Floyd-Warshall, O(m^3)) in place: the closures of the
+// single-vehicle bound (lower_bounds.cpp) and of the route pricing (route_pricing.cpp), for
+// matrices that need not be metric.
 #include <algorithm>
 #include <cstddef>
 #include <limits>
 #include <vector>
+
+#include "core/termination.hpp"
 
 namespace duet {
 
@@ -27,6 +32,22 @@ std::vector<double> dense_shortest_paths(int m, int source, Cost cost) {
             dist[static_cast<std::size_t>(v)], dist[static_cast<std::size_t>(u)] + cost(u, v));
   }
   return dist;
+}
+
+// `d` is a row-major m x m matrix of arc lengths (>= 0); on return d[a m + b] is the shortest
+// path from a to b. False, with `d` partly closed, when `stop` fires first (polled once a
+// pivot).
+inline bool close_shortest_paths(std::vector<double>& d, std::size_t m, const Termination& stop) {
+  for (std::size_t c = 0; c < m; ++c) {
+    if (stop.should_stop()) return false;
+    const double* via = &d[c * m];
+    for (std::size_t a = 0; a < m; ++a) {
+      const double ac = d[a * m + c];
+      double* row = &d[a * m];
+      for (std::size_t b = 0; b < m; ++b) row[b] = std::min(row[b], ac + via[b]);
+    }
+  }
+  return true;
 }
 
 }  // namespace duet

@@ -197,32 +197,54 @@ class Memetic {
     return r;
   }
 
-  // Every initial plan is timed (its deadlocked ones dropped) while the stop allows; the best
-  // `population` of them start, so the result is never worse than the best initial plan.
+  // The best `population` initial plans by makespan (ties: the earlier plan), deadlocked ones
+  // dropped, so the result is never worse than the best initial plan. The same population as
+  // timing every plan, found faster (a 1 000-task cell has hundreds of start plans at 0.1 s a
+  // timing): plans are taken in order of their busy-time bound, which no timing beats; once the
+  // population is full, a plan whose bound exceeds its worst makespan cannot enter and is not
+  // timed, and the others are timed with that makespan as the cutoff.
   std::vector<Member> timed_starts(const std::vector<Plan>& initial, const Termination& stop,
                                    double& longest_timing) {
-    std::vector<Member> pop;
-    for (const Plan& p : initial) {
+    std::vector<std::pair<double, std::size_t>> order;  // (bound, index)
+    order.reserve(initial.size());
+    for (std::size_t k = 0; k < initial.size(); ++k)
+      order.emplace_back(timer_.relaxed(initial[k]), k);
+    std::sort(order.begin(), order.end());
+    const auto cap = static_cast<std::size_t>(std::max(1, opt_.population));
+    std::vector<std::pair<Member, std::size_t>> pop;  // sorted by (makespan, index)
+    for (const auto& [bound, k] : order) {
+      const double cutoff =
+          pop.size() < cap ? std::numeric_limits<double>::infinity() : pop.back().first.makespan;
+      // The bounds only grow from here (the margin: a bound summed in another order than the
+      // timing's durations).
+      if (bound > cutoff + 1e-9 * std::max(1.0, cutoff)) break;
       // Large cells: one timing takes a second or more. Stopped before a single start plan
       // had a timing, the search has nothing to return.
       if (stop.should_stop()) break;
       // Under a deadline, the next timing only if one more (and the final one) fits.
       if (!pop.empty() && stop.remaining_seconds() < 3.0 * longest_timing) break;
       const auto t = std::chrono::steady_clock::now();
-      Member m{p, timer_.makespan(p), ArmTimes(), 0.0};
-      longest_timing =
-          std::max(longest_timing,
-                   std::chrono::duration<double>(std::chrono::steady_clock::now() - t).count());
+      Member m{initial[k], timer_.makespan(initial[k], cutoff), ArmTimes(), 0.0};
+      const double seconds =
+          std::chrono::duration<double>(std::chrono::steady_clock::now() - t).count();
+      // Above the cutoff (or deadlocked): the plan does not enter.
       if (!std::isfinite(m.makespan)) continue;
+      longest_timing = std::max(longest_timing, seconds);
       time_busy(m);
-      pop.push_back(std::move(m));
+      const auto at = std::upper_bound(
+          pop.begin(), pop.end(), std::make_pair(m.makespan, k),
+          [](const std::pair<double, std::size_t>& key, const std::pair<Member, std::size_t>& e) {
+            return key.first < e.first.makespan ||
+                   (key.first == e.first.makespan && key.second < e.second);
+          });
+      pop.insert(at, {std::move(m), k});
+      if (pop.size() > cap) pop.pop_back();
     }
-    std::stable_sort(pop.begin(), pop.end(),
-                     [](const Member& p, const Member& q) { return p.makespan < q.makespan; });
-    if (static_cast<int>(pop.size()) > opt_.population)
-      pop.resize(static_cast<std::size_t>(opt_.population));
-    for (const auto& m : pop) note(m);
-    return pop;
+    std::vector<Member> out;
+    out.reserve(pop.size());
+    for (auto& [m, k] : pop) out.push_back(std::move(m));
+    for (const auto& m : out) note(m);
+    return out;
   }
 
   // Fills the population with perturbed copies of the start plans, then improves everyone.
