@@ -29,5 +29,5 @@ for plan in start searched; do
   bench "$duet" "$plan" >"$work/new-$plan"
   wait
   echo "| this | $plan $(cat "$work/new-$plan")"
-  [[ -n ${DUET_OLD:-} ]] && echo "| old | $plan $(cat "$work/old-$plan")"
+  if [[ -n ${DUET_OLD:-} ]]; then echo "| old | $plan $(cat "$work/old-$plan")"; fi
 done
