@@ -118,15 +118,21 @@ const std::uint64_t* TimedEventBuilder::row(int side, ArmState s) {
     const std::size_t at = r.pool.size();
     r.pool.resize(at + 2 * r.words, 0);
     std::uint64_t* bits = &r.pool[at];
-    // The other chain's points 0..len-1, then its operations 1..len-1, in one look-up.
     const std::size_t len = r.fixed.points.size();
-    others_.assign(r.fixed.points.begin(), r.fixed.points.end());
-    others_.insert(others_.end(), r.fixed.ops.begin() + 1, r.fixed.ops.end());
-    answers_.resize(others_.size());
-    relation_->conflicts(side, s, others_, answers_.data());
-    for (std::size_t j = 0; j < len; ++j) {
-      if (answers_[j]) bits[j / 64] |= 1ULL << (j % 64);
-      if (j > 0 && answers_[len + j - 1]) bits[r.words + j / 64] |= 1ULL << (j % 64);
+    if (relation_->dense()) {
+      for (std::size_t j = 0; j < len; ++j) {
+        if (conflict(side, s, r.fixed.points[j])) bits[j / 64] |= 1ULL << (j % 64);
+        if (j > 0 && conflict(side, s, r.fixed.ops[j])) bits[r.words + j / 64] |= 1ULL << (j % 64);
+      }
+    } else {  // the other chain's points 0..len-1, then its operations 1..len-1, in one look-up
+      others_.assign(r.fixed.points.begin(), r.fixed.points.end());
+      others_.insert(others_.end(), r.fixed.ops.begin() + 1, r.fixed.ops.end());
+      answers_.resize(others_.size());
+      relation_->conflicts(side, s, others_, answers_.data());
+      for (std::size_t j = 0; j < len; ++j) {
+        if (answers_[j]) bits[j / 64] |= 1ULL << (j % 64);
+        if (j > 0 && answers_[len + j - 1]) bits[r.words + j / 64] |= 1ULL << (j % 64);
+      }
     }
   }
   return &r.pool[static_cast<std::size_t>(r.slot[index]) * 2 * r.words];
@@ -279,22 +285,37 @@ TimedEventProblem timed_event_problem(const Instance& instance, const ConflictRe
     point_b[j] = point(cb, j);
     op_b[j] = j > 0 ? cb[j - 1].state() : point_b[j];
   }
-  // Each A state against B's points 0..m, then its operations 1..m, in one look-up.
-  std::vector<ArmState> others(point_b.begin(), point_b.end());
-  others.insert(others.end(), op_b.begin() + 1, op_b.end());
-  std::vector<std::uint8_t> at_point(others.size()), in_op(others.size());
   TimedEventConflicts conflicts;
-  for (std::size_t i = 0; i <= n; ++i) {
-    relation.conflicts(0, point(ca, i), others, at_point.data());
-    if (i > 0) relation.conflicts(0, ca[i - 1].state(), others, in_op.data());
-    const int ii = static_cast<int>(i);
-    for (std::size_t j = 0; j <= m; ++j) {
-      const int jj = static_cast<int>(j);
-      if (at_point[j]) conflicts.point_point.push_back({ii, jj});
-      if (i > 0 && in_op[j]) conflicts.op_point.push_back({ii, jj});
-      if (j == 0) continue;
-      if (i > 0 && in_op[m + j]) conflicts.op_op.push_back({ii, jj});
-      if (at_point[m + j]) conflicts.point_op.push_back({ii, jj});
+  auto add = [&](std::size_t i, std::size_t j, bool pp, bool op, bool oo, bool po) {
+    const int ii = static_cast<int>(i), jj = static_cast<int>(j);
+    if (pp) conflicts.point_point.push_back({ii, jj});
+    if (op) conflicts.op_point.push_back({ii, jj});
+    if (oo) conflicts.op_op.push_back({ii, jj});
+    if (po) conflicts.point_op.push_back({ii, jj});
+  };
+  if (relation.dense()) {  // one A state's row at a time against B's state indices
+    std::vector<std::uint32_t> point_bi(m + 1), op_bi(m + 1);
+    for (std::size_t j = 0; j <= m; ++j)
+      point_bi[j] = state_index(point_b[j]), op_bi[j] = state_index(op_b[j]);
+    for (std::size_t i = 0; i <= n; ++i) {
+      const std::uint64_t* at_point = relation.dense_row(point(ca, i));
+      const std::uint64_t* in_op = relation.dense_row(i > 0 ? ca[i - 1].state() : point(ca, 0));
+      for (std::size_t j = 0; j <= m; ++j)
+        add(i, j, ConflictRelation::row_conflict(at_point, point_bi[j]),
+            i > 0 && ConflictRelation::row_conflict(in_op, point_bi[j]),
+            i > 0 && j > 0 && ConflictRelation::row_conflict(in_op, op_bi[j]),
+            j > 0 && ConflictRelation::row_conflict(at_point, op_bi[j]));
+    }
+  } else {  // each A state against B's points 0..m, then its ops 1..m, in one look-up
+    std::vector<ArmState> others(point_b.begin(), point_b.end());
+    others.insert(others.end(), op_b.begin() + 1, op_b.end());
+    std::vector<std::uint8_t> at_point(others.size()), in_op(others.size(), 0);
+    for (std::size_t i = 0; i <= n; ++i) {
+      relation.conflicts(0, point(ca, i), others, at_point.data());
+      if (i > 0) relation.conflicts(0, ca[i - 1].state(), others, in_op.data());
+      for (std::size_t j = 0; j <= m; ++j)
+        add(i, j, at_point[j] != 0, i > 0 && in_op[j] != 0, i > 0 && j > 0 && in_op[m + j] != 0,
+            j > 0 && at_point[m + j] != 0);
     }
   }
   return {std::move(a), std::move(b), std::move(conflicts)};
