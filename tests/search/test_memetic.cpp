@@ -1,7 +1,9 @@
 // The memetic search on exact makespans.
 #include <catch2/catch.hpp>
 
+#include "bench/random_problems.hpp"
 #include "core/errors.hpp"
+#include "core/rng.hpp"
 #include "model/generators.hpp"
 #include "model/verify.hpp"
 #include "solvers/search/memetic.hpp"
@@ -67,6 +69,25 @@ TEST_CASE("memetic: reproducible, never worse than its start, every plan verifie
   // The history only improves.
   for (std::size_t k = 1; k < x.history.size(); ++k)
     CHECK(x.history[k].second < x.history[k - 1].second);
+}
+
+TEST_CASE("memetic: start plans screened by their busy-time bound, the best kept", "[search]") {
+  Setup s(random_cell(30, 4, 0.3), 30);
+  Rng rng(3);
+  for (int k = 0; k < 30; ++k) s.initial.push_back(bench::random_plan(s.instance, rng));
+  ExactPlanTimer fresh(s.instance, s.relation), timer(s.instance, s.relation);
+  double best = std::numeric_limits<double>::infinity();
+  for (const Plan& p : s.initial) best = std::min(best, fresh.makespan(p));
+  REQUIRE(std::isfinite(best));
+  MemeticOptions o = quick(1);
+  o.population = 3;
+  o.local_search_moves = 0;  // the result is the best start plan
+  const MemeticResult r =
+      run_memetic(timer, s.initial, o, Termination::after_iterations(0), nullptr);
+  CHECK(r.makespan == Approx(best).epsilon(1e-12));
+  CHECK(fresh.makespan(r.best) == Approx(best).epsilon(1e-12));
+  // Plans whose bound exceeds the population's worst makespan were not timed.
+  CHECK(r.evaluations < s.initial.size());
 }
 
 TEST_CASE("memetic: a stop keeps the best plan found", "[search]") {
